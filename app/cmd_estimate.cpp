@@ -26,6 +26,7 @@ struct EstimateConfig {
   bool orientations = false;
   bool smooth = false;
   bool no_mag = false;
+  std::string heading = "per-sensor";
 };
 
 void run_estimate(const EstimateConfig& c) {
@@ -40,6 +41,7 @@ void run_estimate(const EstimateConfig& c) {
   opt.write_orientations = c.orientations;
   opt.smooth_orientation = c.smooth;
   opt.orientation.use_mag = !c.no_mag;
+  opt.params.heading = c.heading == "pelvis" ? kinematics::HeadingReference::pelvis : kinematics::HeadingReference::per_sensor;
   const Trajectory traj = pipeline::estimate(rec, body, opt);
   write_trajectory_csv(traj, c.output, WriteOptions{c.force});
   std::size_t flights = 0;
@@ -70,6 +72,11 @@ void add_estimate_command(CLI::App& app) {
   cmd->add_flag("--orientations", c->orientations, "Also write each segment's q_WB");
   cmd->add_flag("--smooth-orientation", c->smooth, "Offline forward-backward orientation smoother instead of the causal filter");
   cmd->add_flag("--no-mag", c->no_mag, "Ignore the magnetometers (heading from the gyroscopes alone)");
+  cmd->add_option("--heading", c->heading,
+                  "per-sensor: each sensor's heading from its segment facing forward at the start (the calibration "
+                  "pose; for disturbed or absent magnetometers); pelvis: the pelvis' heading for all (one common field)")
+      ->check(CLI::IsMember({"per-sensor", "pelvis"}))
+      ->capture_default_str();
   cmd->callback([c] { run_estimate(*c); });
 }
 

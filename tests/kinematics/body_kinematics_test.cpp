@@ -100,13 +100,44 @@ TEST(BodyKinematics, SegmentOrientationsCancelFrames) {
   const Eigen::Quaterniond q_EB(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()));
   std::array<Eigen::Quaterniond, kSegmentCount> q_ES;
   for (auto& q : q_ES) q = q_EB * q_BS[0];
-  const Eigen::Quaterniond q_WE = calc_heading_W_from_E(q_EB);
+  const auto q_WE = calc_headings_W_from_E(q_ES, q_BS);
   Orientations q_WB;
   calc_segment_orientations(q_ES, q_BS, q_WE, q_WB);
   const Eigen::Vector3d x_W = q_WB[0] * Eigen::Vector3d::UnitX();
   EXPECT_NEAR(x_W.y(), 0.0, 1e-12);  // forward axis has no heading in W
   EXPECT_GT(x_W.x(), 0.9);
-  EXPECT_TRUE(q_WB[3].isApprox(q_WE * q_EB));
+  EXPECT_TRUE(q_WB[3].isApprox(q_WE[3] * q_EB));
+}
+
+TEST(BodyKinematics, EachSensorsEarthFrameIsTurnedOnItsOwn) {
+  // A disturbed floor field: every sensor's earth frame E_i is turned from the true one by its own yaw. At the
+  // calibration pose every segment faces +X; 1 s later the body has turned 40 degrees and the right shank
+  // flexed 30 degrees. Per-sensor headings read both back.
+  const std::array<double, kSegmentCount> yaw_deg{0, 25, -170, 60, -40, 10, 90};
+  std::array<Eigen::Quaterniond, kSegmentCount> q_BS, q_ES0, q_ES1;
+  const auto about_z = [](double deg) { return Eigen::Quaterniond(Eigen::AngleAxisd(deg * std::numbers::pi / 180, Eigen::Vector3d::UnitZ())); };
+  const Eigen::Quaterniond q_W1 = about_z(40);
+  const Eigen::Quaterniond flex(Eigen::AngleAxisd(0.5236, Eigen::Vector3d::UnitY()));
+  for (std::size_t i = 0; i < kSegmentCount; ++i) {
+    q_BS[i] = Eigen::Quaterniond(Eigen::AngleAxisd(0.1 * static_cast<double>(i) + 0.2, Eigen::Vector3d(1, 2, 3).normalized()));
+    const Eigen::Quaterniond q_EW = about_z(yaw_deg[i]);
+    const Eigen::Quaterniond q_WB1 = i == index(Segment::shank_r) ? q_W1 * flex : q_W1;
+    q_ES0[i] = q_EW * q_BS[i];
+    q_ES1[i] = q_EW * q_WB1 * q_BS[i];
+  }
+  const auto q_WE = calc_headings_W_from_E(q_ES0, q_BS);
+  Orientations q_WB;
+  calc_segment_orientations(q_ES1, q_BS, q_WE, q_WB);
+  for (std::size_t i = 0; i < kSegmentCount; ++i) {
+    const Eigen::Quaterniond want = i == index(Segment::shank_r) ? q_W1 * flex : q_W1;
+    EXPECT_LT(q_WB[i].angularDistance(want), 1e-9) << name(kSegments[i]);
+  }
+  // The old way, the pelvis' heading for every sensor, leaves the shank off by its own yaw.
+  std::array<Eigen::Quaterniond, kSegmentCount> pelvis_only;
+  pelvis_only.fill(q_WE[index(Segment::pelvis)]);
+  calc_segment_orientations(q_ES1, q_BS, pelvis_only, q_WB);
+  EXPECT_NEAR(q_WB[index(Segment::shank_r)].angularDistance(q_W1 * flex),
+              yaw_deg[index(Segment::shank_r)] * std::numbers::pi / 180, 1e-9);
 }
 
 }  // namespace

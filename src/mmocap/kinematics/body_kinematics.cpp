@@ -56,11 +56,22 @@ Eigen::Quaterniond calc_heading_W_from_E(const Eigen::Quaterniond& q_EB_pelvis) 
   return Eigen::Quaterniond(Eigen::AngleAxisd(-heading, Eigen::Vector3d::UnitZ()));
 }
 
+std::array<Eigen::Quaterniond, kSegmentCount> calc_headings_W_from_E(
+    const std::array<Eigen::Quaterniond, kSegmentCount>& q_ES_calibration_pose,
+    const std::array<Eigen::Quaterniond, kSegmentCount>& q_BS, HeadingReference reference) {
+  std::array<Eigen::Quaterniond, kSegmentCount> q_WE;
+  for (std::size_t i = 0; i < kSegmentCount; ++i) {
+    const std::size_t k = reference == HeadingReference::per_sensor ? i : index(Segment::pelvis);
+    q_WE[i] = calc_heading_W_from_E(q_ES_calibration_pose[k] * q_BS[k].conjugate());
+  }
+  return q_WE;
+}
+
 void calc_segment_orientations(const std::array<Eigen::Quaterniond, kSegmentCount>& q_ES,
                                const std::array<Eigen::Quaterniond, kSegmentCount>& q_BS,
-                               const Eigen::Quaterniond& q_WE, Orientations& q_WB) {
+                               const std::array<Eigen::Quaterniond, kSegmentCount>& q_WE, Orientations& q_WB) {
   for (std::size_t i = 0; i < kSegmentCount; ++i) {
-    q_WB[i] = (q_WE * q_ES[i] * q_BS[i].conjugate()).normalized();
+    q_WB[i] = (q_WE[i] * q_ES[i] * q_BS[i].conjugate()).normalized();
   }
 }
 

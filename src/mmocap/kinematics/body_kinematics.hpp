@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <cstdint>
 #include <cstddef>
 
 #include "mmocap/core/body.hpp"
@@ -57,10 +58,28 @@ KinematicModel make_kinematic_model(const Body& body, const SoleParams& sole = {
 // onto +X. q_EB_pelvis is the pelvis segment's orientation in E at the start.
 Eigen::Quaterniond calc_heading_W_from_E(const Eigen::Quaterniond& q_EB_pelvis);
 
-// q_WB = q_WE * q_ES * q_SB for each segment. q_BS[i] is how sensor i sits on segment i.
+// How each sensor's earth frame E is turned into W.
+enum class HeadingReference : std::uint8_t {
+  // Every sensor by its own heading at the calibration pose: each segment faces +X there, as CONVENTIONS.md's
+  // B frames do. Sensors whose magnetometers a floor disturbs (or that run without one) each have their own
+  // earth frame, turned from the others by a constant yaw (on neura-s02 up to 180 degrees at a shank).
+  per_sensor,
+  // Every sensor by the pelvis' heading: one common earth frame, for magnetometers that all see the same field
+  // and mountings that say how each segment is turned at the start (a simulation's true ones, say).
+  pelvis,
+};
+
+// W from each sensor's E, given q_ES at the calibration pose (a sample where the subject stands in it, e.g.
+// the first): calc_heading_W_from_E of every segment's (per_sensor) or of the pelvis' (pelvis) orientation.
+std::array<Eigen::Quaterniond, kSegmentCount> calc_headings_W_from_E(
+    const std::array<Eigen::Quaterniond, kSegmentCount>& q_ES_calibration_pose,
+    const std::array<Eigen::Quaterniond, kSegmentCount>& q_BS,
+    HeadingReference reference = HeadingReference::per_sensor);
+
+// q_WB = q_WE[i] * q_ES * q_SB for each segment i. q_BS[i] is how sensor i sits on segment i.
 void calc_segment_orientations(const std::array<Eigen::Quaterniond, kSegmentCount>& q_ES,
                                const std::array<Eigen::Quaterniond, kSegmentCount>& q_BS,
-                               const Eigen::Quaterniond& q_WE, Orientations& q_WB);
+                               const std::array<Eigen::Quaterniond, kSegmentCount>& q_WE, Orientations& q_WB);
 
 // One leg's chain relative to the root, in W (metres).
 struct LegPose {

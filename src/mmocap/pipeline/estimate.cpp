@@ -66,7 +66,7 @@ Trajectory estimate_with_orientations(const Recording& rec, const Body& body,
 
 std::vector<kinematics::Orientations> calc_orientations_W(
     const std::array<std::vector<Eigen::Quaterniond>, kSegmentCount>& q_ES,
-    const std::array<Eigen::Quaterniond, kSegmentCount>& q_BS) {
+    const std::array<Eigen::Quaterniond, kSegmentCount>& q_BS, kinematics::HeadingReference heading) {
   const std::size_t n = q_ES[0].size();
   std::vector<kinematics::Orientations> out(n);
   std::size_t first = n;
@@ -76,8 +76,9 @@ std::vector<kinematics::Orientations> calc_orientations_W(
     if (all) first = i;
   }
   if (first == n) return {};
-  const Eigen::Quaterniond q_WE = kinematics::calc_heading_W_from_E(
-      q_ES[index(Segment::pelvis)][first] * q_BS[index(Segment::pelvis)].conjugate());
+  std::array<Eigen::Quaterniond, kSegmentCount> q_ES_first;
+  for (std::size_t s = 0; s < kSegmentCount; ++s) q_ES_first[s] = q_ES[s][first];
+  const auto q_WE = kinematics::calc_headings_W_from_E(q_ES_first, q_BS, heading);
   std::array<Eigen::Quaterniond, kSegmentCount> frame;
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t s = 0; s < kSegmentCount; ++s) {
@@ -97,7 +98,7 @@ EstimatePair estimate_both(const Recording& rec, const Body& body, const Estimat
     OrientationConfig cfg = options.orientation;
     cfg.offline = options.smooth_orientation;
     for (std::size_t s = 0; s < kSegmentCount; ++s) q_ES[s] = estimate_orientation(rec.time_s, series[s]->samples, cfg);
-    const auto q_WB = calc_orientations_W(q_ES, q_BS);
+    const auto q_WB = calc_orientations_W(q_ES, q_BS, options.params.heading);
     if (q_WB.empty()) throw InputError(rec.source + ": no sample gives every sensor an orientation");
     return estimate_both_with_orientations(rec, body, q_WB, options);
   }

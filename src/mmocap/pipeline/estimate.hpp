@@ -46,9 +46,11 @@ Trajectory estimate(const Recording& rec, const Body& body, const EstimateOption
 EstimatePair estimate_both(const Recording& rec, const Body& body, const EstimateOptions& options = {});
 
 // Segment orientations q_WB per sample from the sensors' q_ES (NaN before a filter's first estimate: those
-// samples take the first complete one), with W's heading from the pelvis at that first complete sample.
+// samples take the first complete one), each sensor's heading turned so that its segment faces +X at that
+// first complete sample (the calibration pose; kinematics::calc_headings_W_from_E).
 std::vector<kinematics::Orientations> calc_orientations_W(
     const std::array<std::vector<Eigen::Quaterniond>, kSegmentCount>& q_ES,
-    const std::array<Eigen::Quaterniond, kSegmentCount>& q_BS);
+    const std::array<Eigen::Quaterniond, kSegmentCount>& q_BS,
+    kinematics::HeadingReference heading = kinematics::HeadingReference::per_sensor);
 
 }  // namespace mmocap::pipeline

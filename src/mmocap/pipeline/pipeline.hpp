@@ -19,6 +19,7 @@ namespace mmocap::pipeline {
 enum class Method { paper, int_baseline };
 
 struct PipelineParams {
+  kinematics::HeadingReference heading = kinematics::HeadingReference::per_sensor;  // E -> W per sensor
   kinematics::SoleParams sole;
   gait::GaitPatternParams gait;
   gait::SupportParams support;

@@ -13,7 +13,7 @@ std::array<CkfFilter, kSegmentCount> make_filters(const CkfParams& ckf, bool use
 
 StreamingEstimator::StreamingEstimator(const Body& body, const std::array<Eigen::Quaterniond, kSegmentCount>& q_BS,
                                        const PipelineParams& params, const CkfParams& ckf, bool use_mag)
-    : q_BS_(q_BS), filters_(make_filters(ckf, use_mag)), pipeline_(body, q_BS, params) {}
+    : q_BS_(q_BS), heading_(params.heading), filters_(make_filters(ckf, use_mag)), pipeline_(body, q_BS, params) {}
 
 const FrameOutput* StreamingEstimator::update(double time_s, const std::array<const ImuSample*, kSegmentCount>& imu) {
   const double dt = started_ ? time_s - t_prev_ : 0.0;
@@ -27,8 +27,7 @@ const FrameOutput* StreamingEstimator::update(double time_s, const std::array<co
   }
   if (!all) return nullptr;
   if (!q_WE_) {
-    const Eigen::Quaterniond q_EB_pelvis = q_ES_[index(Segment::pelvis)] * q_BS_[index(Segment::pelvis)].conjugate();
-    q_WE_ = kinematics::calc_heading_W_from_E(q_EB_pelvis);
+    q_WE_ = kinematics::calc_headings_W_from_E(q_ES_, q_BS_, heading_);
   }
   kinematics::calc_segment_orientations(q_ES_, q_BS_, *q_WE_, q_WB_);
   return &pipeline_.update(time_s, q_WB_, imu);

@@ -2,8 +2,9 @@
 // The whole method as one streaming step per frame, the seven orientation filters included (Fig. 1 of the
 // paper): IMU samples -> q_ES per sensor (CKF) -> q_WB -> Pipeline. No heap allocation per frame.
 //
-// W is fixed at the first frame at which every filter has an orientation: its heading is the pelvis' forward
-// direction there (kinematics::calc_heading_W_from_E) and the root's displacement is 0 there. Frames before
+// W is fixed at the first frame at which every filter has an orientation, the calibration pose: each sensor's
+// earth frame is turned so that its segment faces +X there (kinematics::calc_headings_W_from_E), and the root's
+// displacement is 0 there. Frames before
 // that have no estimate (update() returns nullptr).
 
 #include <array>
@@ -25,11 +26,12 @@ class StreamingEstimator {
 
  private:
   std::array<Eigen::Quaterniond, kSegmentCount> q_BS_;
+  kinematics::HeadingReference heading_;
   std::array<CkfFilter, kSegmentCount> filters_;
   Pipeline pipeline_;
   std::array<Eigen::Quaterniond, kSegmentCount> q_ES_;
   kinematics::Orientations q_WB_;
-  std::optional<Eigen::Quaterniond> q_WE_;
+  std::optional<std::array<Eigen::Quaterniond, kSegmentCount>> q_WE_;
   bool started_ = false;
   double t_prev_ = 0.0;
 };
