@@ -37,7 +37,9 @@ void run_estimate(const EstimateConfig& c) {
   // A body file without some mountings: calibrate them from the recording (its still start and first steps).
   const Body body = complete_mountings(read_body_json(c.body), rec);
   pipeline::EstimateOptions opt;
-  opt.method = c.method == "int" ? pipeline::Method::int_baseline : pipeline::Method::paper;
+  opt.method = c.method == "int"    ? pipeline::Method::int_baseline
+               : c.method == "zupt" ? pipeline::Method::zupt
+                                    : pipeline::Method::paper;
   opt.write_orientations = c.orientations;
   opt.smooth_orientation = c.smooth;
   opt.orientation.use_mag = !c.no_mag;
@@ -65,8 +67,10 @@ void add_estimate_command(CLI::App& app) {
                   "from the recording")
       ->required();
   cmd->add_option("-o,--output", c->output, "Trajectory to write (*.traj.csv)")->required();
-  cmd->add_option("--method", c->method, "paper: gait pattern-aware; int: double integration of the pelvis")
-      ->check(CLI::IsMember({"paper", "int"}))
+  cmd->add_option("--method", c->method,
+                  "paper: gait pattern-aware; int: double integration of the pelvis; zupt: paper, re-anchored on the "
+                  "feet's zero-velocity strapdowns (not in the paper; docs/METHOD.md)")
+      ->check(CLI::IsMember({"paper", "int", "zupt"}))
       ->capture_default_str();
   cmd->add_flag("--force", c->force, "Overwrite the output if it exists");
   cmd->add_flag("--orientations", c->orientations, "Also write each segment's q_WB");

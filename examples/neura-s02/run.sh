@@ -14,11 +14,11 @@ mkdir -p "$out"
 
 "$mmocap" calibrate "$data/rawimu-mt" --sensors "$here/SENSORS.json" --body "$here/BODY.json" \
   -o "$out/s02.body.json" --force
-for method in paper int; do
+for method in paper zupt int; do
   "$mmocap" estimate "$data/rawimu-mt" --sensors "$here/SENSORS.json" --body "$out/s02.body.json" \
     --method "$method" -o "$out/s02_$method.traj.csv" --force
 done
-for method in paper int; do
+for method in paper zupt int; do
   echo "== $method vs Vicon"
   "$mmocap" evaluate "$out/s02_$method.traj.csv" "$data/vicon/S02-Trial-Walk-1.csv" --truth-format vicon-csv \
     --align start+yaw

@@ -9,6 +9,39 @@
 
 namespace mmocap::pipeline {
 
+namespace {
+
+// Three trajectories on the recording's time axis, holding the start (displacement 0, phase stand) until filled.
+EstimatePair make_pair_for(const Recording& rec, const EstimateOptions& options) {
+  EstimatePair out;
+  for (Trajectory* t : {&out.paper, &out.int_baseline, &out.zupt}) {
+    t->time_s = rec.time_s;
+    t->p_W_root.assign(rec.size(), Eigen::Vector3d::Zero());
+    t->phase.assign(rec.size(), Phase::stand);
+    t->support.assign(rec.size(), Support::both);
+    if (options.write_orientations) {
+      for (auto& q : t->q_WB) q.assign(rec.size(), Eigen::Quaterniond::Identity());
+    }
+  }
+  return out;
+}
+
+void put_frame(EstimatePair& out, std::size_t i, const FrameOutput& f, const kinematics::Orientations& q_WB,
+               const EstimateOptions& options) {
+  out.paper.p_W_root[i] = f.p_W_root;
+  out.int_baseline.p_W_root[i] = f.p_W_root_int;
+  out.zupt.p_W_root[i] = f.p_W_root_zupt;
+  for (Trajectory* t : {&out.paper, &out.int_baseline, &out.zupt}) {
+    t->phase[i] = f.phase;
+    t->support[i] = f.support;
+    if (options.write_orientations) {
+      for (std::size_t s = 0; s < kSegmentCount; ++s) t->q_WB[s][i] = q_WB[s];
+    }
+  }
+}
+
+}  // namespace
+
 std::array<Eigen::Quaterniond, kSegmentCount> require_mountings(const Body& body, const std::string& source) {
   std::array<Eigen::Quaterniond, kSegmentCount> q_BS;
   for (Segment seg : kSegments) {
@@ -32,27 +65,11 @@ EstimatePair estimate_both_with_orientations(const Recording& rec, const Body& b
   }
   const auto q_BS = require_mountings(body, "body");
   auto pipe = std::make_unique<Pipeline>(body, q_BS, options.params);
-  EstimatePair out;
-  for (Trajectory* t : {&out.paper, &out.int_baseline}) {
-    t->time_s = rec.time_s;
-    t->p_W_root.resize(rec.size());
-    t->phase.resize(rec.size());
-    t->support.resize(rec.size());
-    if (options.write_orientations) {
-      for (auto& q : t->q_WB) q.resize(rec.size());
-    }
-  }
+  EstimatePair out = make_pair_for(rec, options);
   std::array<const ImuSample*, kSegmentCount> imu{};
   for (std::size_t i = 0; i < rec.size(); ++i) {
     for (std::size_t s = 0; s < kSegmentCount; ++s) imu[s] = &series[s]->samples[i];
-    const FrameOutput& f = pipe->update(rec.time_s[i], q_WB[i], imu);
-    out.paper.p_W_root[i] = f.p_W_root;
-    out.int_baseline.p_W_root[i] = f.p_W_root_int;
-    out.paper.phase[i] = out.int_baseline.phase[i] = f.phase;
-    out.paper.support[i] = out.int_baseline.support[i] = f.support;
-    if (options.write_orientations) {
-      for (std::size_t s = 0; s < kSegmentCount; ++s) out.paper.q_WB[s][i] = out.int_baseline.q_WB[s][i] = q_WB[i][s];
-    }
+    put_frame(out, i, pipe->update(rec.time_s[i], q_WB[i], imu), q_WB[i], options);
   }
   return out;
 }
@@ -61,7 +78,7 @@ Trajectory estimate_with_orientations(const Recording& rec, const Body& body,
                                       const std::vector<kinematics::Orientations>& q_WB,
                                       const EstimateOptions& options) {
   EstimatePair both = estimate_both_with_orientations(rec, body, q_WB, options);
-  return options.method == Method::paper ? std::move(both.paper) : std::move(both.int_baseline);
+  return std::move(both.of(options.method));
 }
 
 std::vector<kinematics::Orientations> calc_orientations_W(
@@ -104,16 +121,7 @@ EstimatePair estimate_both(const Recording& rec, const Body& body, const Estimat
   }
   auto est = std::make_unique<StreamingEstimator>(body, q_BS, options.params, options.orientation.ckf,
                                                   options.orientation.use_mag);
-  EstimatePair out;
-  for (Trajectory* t : {&out.paper, &out.int_baseline}) {
-    t->time_s = rec.time_s;
-    t->p_W_root.assign(rec.size(), Eigen::Vector3d::Zero());
-    t->phase.assign(rec.size(), Phase::stand);
-    t->support.assign(rec.size(), Support::both);
-    if (options.write_orientations) {
-      for (auto& q : t->q_WB) q.assign(rec.size(), Eigen::Quaterniond::Identity());
-    }
-  }
+  EstimatePair out = make_pair_for(rec, options);
   std::array<const ImuSample*, kSegmentCount> imu{};
   std::size_t first = rec.size();
   for (std::size_t i = 0; i < rec.size(); ++i) {
@@ -121,18 +129,12 @@ EstimatePair estimate_both(const Recording& rec, const Body& body, const Estimat
     const FrameOutput* f = est->update(rec.time_s[i], imu);
     if (!f) continue;
     first = std::min(first, i);
-    out.paper.p_W_root[i] = f->p_W_root;
-    out.int_baseline.p_W_root[i] = f->p_W_root_int;
-    out.paper.phase[i] = out.int_baseline.phase[i] = f->phase;
-    out.paper.support[i] = out.int_baseline.support[i] = f->support;
-    if (options.write_orientations) {
-      for (std::size_t s = 0; s < kSegmentCount; ++s) out.paper.q_WB[s][i] = out.int_baseline.q_WB[s][i] = est->q_WB()[s];
-    }
+    put_frame(out, i, *f, est->q_WB(), options);
   }
   if (first == rec.size()) throw InputError(rec.source + ": no sample gives every sensor an orientation");
   if (options.write_orientations) {
-    for (std::size_t s = 0; s < kSegmentCount; ++s) {
-      for (std::size_t i = 0; i < first; ++i) out.paper.q_WB[s][i] = out.int_baseline.q_WB[s][i] = out.paper.q_WB[s][first];
+    for (Trajectory* t : {&out.paper, &out.int_baseline, &out.zupt}) {
+      for (auto& q : t->q_WB) std::fill(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(first), q[first]);
     }
   }
   return out;
@@ -140,7 +142,7 @@ EstimatePair estimate_both(const Recording& rec, const Body& body, const Estimat
 
 Trajectory estimate(const Recording& rec, const Body& body, const EstimateOptions& options) {
   EstimatePair both = estimate_both(rec, body, options);
-  return options.method == Method::paper ? std::move(both.paper) : std::move(both.int_baseline);
+  return std::move(both.of(options.method));
 }
 
 }  // namespace mmocap::pipeline

@@ -31,10 +31,13 @@ Trajectory estimate_with_orientations(const Recording& rec, const Body& body,
                                       const std::vector<kinematics::Orientations>& q_WB,
                                       const EstimateOptions& options = {});
 
-// Both methods from one run: the pattern-aware estimate and INT share orientations and time axis.
+// Every method from one run: the pattern-aware estimate, INT and the re-anchored one share orientations, phases,
+// support and time axis.
 struct EstimatePair {
   Trajectory paper;
   Trajectory int_baseline;
+  Trajectory zupt;
+  Trajectory& of(Method m) { return m == Method::paper ? paper : m == Method::int_baseline ? int_baseline : zupt; }
 };
 EstimatePair estimate_both_with_orientations(const Recording& rec, const Body& body,
                                              const std::vector<kinematics::Orientations>& q_WB,

@@ -12,7 +12,10 @@ Pipeline::Pipeline(const Body& body, const std::array<Eigen::Quaterniond, kSegme
       p_S_root_pelvis_(-sensor_position(body, Segment::pelvis)),
       gait_(params.gait),
       support_(params.support),
-      disp_(model_, params.displacement) {}
+      disp_(model_, params.displacement),
+      foot_ins_{displacement::FootIns(params.foot_ins), displacement::FootIns(params.foot_ins)},
+      p_B_foot_sensor_{sensor_position(body, Segment::foot_l), sensor_position(body, Segment::foot_r)},
+      anchoring_(params.foot_anchoring) {}
 
 const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientations& q_WB,
                                     const std::array<const ImuSample*, kSegmentCount>& imu) {
@@ -82,6 +85,23 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
   din.anchor = out_.anchor;
   out_.p_W_root = disp_.update(din);
   out_.p_W_root_int = int_.update(time_s, a_W_sensor);
+
+  // The feet's own paths, and where the chain puts the same points.
+  std::array<displacement::FootObservation, 2> feet;
+  for (Side s : kSides) {
+    const std::size_t i = index(s);
+    const Eigen::Quaterniond& q_WB_foot = q_WB[index(foot(s))];
+    const ImuSample& f = *imu[index(foot(s))];
+    feet[i].p_W_chain = out_.p_W_root + out_.pose.leg(s).ankle + q_WB_foot * p_B_foot_sensor_[i];
+    foot_ins_[i].update(time_s, q_WB_foot * q_BS_[index(foot(s))], f.acc_S, f.gyr_S, feet[i].p_W_chain);
+    feet[i].standing = foot_ins_[i].standing();
+    feet[i].flew = flew_since_stood_[i] || gait_.airborne();
+    flew_since_stood_[i] = feet[i].standing ? gait_.airborne() : feet[i].flew;
+    feet[i].p_W_ins = foot_ins_[i].position();
+    feet[i].epoch = foot_ins_[i].epoch();
+  }
+  const Eigen::Vector3d x_W_pelvis = q_WB[index(Segment::pelvis)] * Eigen::Vector3d::UnitX();
+  out_.p_W_root_zupt = anchoring_.update(time_s, out_.p_W_root, std::atan2(x_W_pelvis.y(), x_W_pelvis.x()), feet);
 
   prev_phase_ = out_.phase;
   prev_pose_ = out_.pose;

@@ -10,13 +10,17 @@
 #include "mmocap/core/recording.hpp"
 #include "mmocap/core/trajectory.hpp"
 #include "mmocap/displacement/displacement.hpp"
+#include "mmocap/displacement/foot_anchoring.hpp"
+#include "mmocap/displacement/foot_ins.hpp"
 #include "mmocap/gait/gait_pattern.hpp"
 #include "mmocap/gait/support_leg.hpp"
 #include "mmocap/kinematics/body_kinematics.hpp"
 
 namespace mmocap::pipeline {
 
-enum class Method { paper, int_baseline };
+// paper: the gait pattern-aware method; int_baseline: the paper's INT; zupt: the paper's chain re-anchored on
+// the feet's zero-velocity strapdowns (displacement/foot_anchoring.hpp; not in the paper).
+enum class Method { paper, int_baseline, zupt };
 
 struct PipelineParams {
   kinematics::HeadingReference heading = kinematics::HeadingReference::per_sensor;  // E -> W per sensor
@@ -24,6 +28,8 @@ struct PipelineParams {
   gait::GaitPatternParams gait;
   gait::SupportParams support;
   displacement::DisplacementParams displacement;
+  displacement::FootInsParams foot_ins;
+  displacement::FootAnchoringParams foot_anchoring;
   // Move the pelvis sensor's acceleration to the root (rigid-body lever arm from its gyroscope); the INT
   // baseline never does, as in the paper.
   bool lever_arm = true;
@@ -32,6 +38,7 @@ struct PipelineParams {
 struct FrameOutput {
   Eigen::Vector3d p_W_root = Eigen::Vector3d::Zero();      // pattern-aware displacement, m
   Eigen::Vector3d p_W_root_int = Eigen::Vector3d::Zero();  // INT baseline, m
+  Eigen::Vector3d p_W_root_zupt = Eigen::Vector3d::Zero(); // pattern-aware, re-anchored on the feet, m
   Phase phase = Phase::stand;
   Support support = Support::both;
   Side anchor = Side::left;
@@ -61,6 +68,10 @@ class Pipeline {
   gait::SupportDetector support_;
   displacement::PatternAwareDisplacement disp_;
   displacement::IntegrationBaseline int_;
+  std::array<displacement::FootIns, 2> foot_ins_;       // left, right
+  std::array<Eigen::Vector3d, 2> p_B_foot_sensor_;      // each foot sensor in its foot frame, m
+  std::array<bool, 2> flew_since_stood_{};
+  displacement::FootAnchoring anchoring_;
   FrameOutput out_;
   bool started_ = false;
   double t_prev_ = 0.0;

@@ -1,0 +1,66 @@
+#include "mmocap/displacement/foot_anchoring.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace mmocap::displacement {
+
+namespace {
+Eigen::Matrix2d rot2(double a) {
+  Eigen::Matrix2d R;
+  R << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+  return R;
+}
+}  // namespace
+
+FootAnchoring::FootAnchoring(const FootAnchoringParams& params) : params_(params) {
+  P_.diagonal().segment<4>(2).setConstant(params_.bias_prior_m * params_.bias_prior_m);
+}
+
+const Eigen::Vector3d& FootAnchoring::update(double time_s, const Eigen::Vector3d& p_W_root_chain, double heading_rad,
+                                             const std::array<FootObservation, 2>& feet) {
+  if (!started_) {
+    started_ = true;
+    heading0_ = heading_rad;
+    for (std::size_t k = 0; k < 2; ++k) {
+      epoch_[k] = feet[k].epoch;
+      was_standing_[k] = true;  // the start is a stance, not a landing
+    }
+  } else {
+    const double dt = time_s - t_prev_;
+    if (dt > 0) P_.topLeftCorner<2, 2>().diagonal().array() += params_.drift_m_per_sqrt_s * params_.drift_m_per_sqrt_s * dt;
+  }
+  t_prev_ = time_s;
+  const Eigen::Matrix2d dR = rot2(heading0_) - rot2(heading_rad);
+  const double r = params_.observation_m * params_.observation_m;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const FootObservation& f = feet[k];
+    const bool landing = f.standing && !was_standing_[k];
+    was_standing_[k] = f.standing;
+    if (!f.standing) continue;
+    Eigen::Matrix<double, 2, 6> H = Eigen::Matrix<double, 2, 6>::Zero();
+    H.leftCols<2>().setIdentity();
+    H.middleCols<2>(2 + 2 * k) = dR;
+    const Eigen::Vector2d z_raw = (f.p_W_ins - f.p_W_chain).head<2>();
+    if (f.epoch != epoch_[k] || (landing && f.flew)) {  // re-base the strapdown on what the filter expects
+      epoch_[k] = f.epoch;
+      rebase_[k] = H * x_ - z_raw;
+    }
+    const Eigen::Vector2d innovation = z_raw + rebase_[k] - H * x_;
+    const Eigen::Matrix2d S = H * P_ * H.transpose() + r * Eigen::Matrix2d::Identity();
+    const Eigen::Matrix2d S_inv = S.inverse();
+    if (innovation.dot(S_inv * innovation) > params_.gate_chi2) {
+      if (landing) rebase_[k] -= innovation;
+      continue;
+    }
+    const Eigen::Matrix<double, 6, 2> K = P_ * H.transpose() * S_inv;
+    x_ += K * innovation;
+    P_ = (Eigen::Matrix<double, 6, 6>::Identity() - K * H) * P_;
+    P_ = 0.5 * (P_ + P_.transpose()).eval();
+  }
+  pos_ = p_W_root_chain;
+  pos_.head<2>() += x_.head<2>();
+  return pos_;
+}
+
+}  // namespace mmocap::displacement

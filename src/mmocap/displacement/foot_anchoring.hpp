@@ -1,0 +1,75 @@
+#pragma once
+// The chain's root re-anchored on the feet's own paths: a Kalman filter that reads, while a foot stands, how far
+// its zero-velocity strapdown (foot_ins.hpp) and the support-leg chain (displacement.hpp) disagree about where
+// that foot is, and moves the chain's root by the part of it that is the chain's accumulated error. Not in the
+// paper: mmocap's --method zupt (docs/METHOD.md, "Feet as anchors"). Streaming, no allocation.
+//
+// Why: the chain's steps come out short where thigh sensors on soft tissue swing less than the femur (on
+// neura-s02 the thighs' flexion is 84-94 % of Vicon's, the shanks' 100-103 %; the sensors' onboard filter sees
+// the same), and that error adds up step by step. A foot sensor sits on the shoe, rigidly, and its ZUPT
+// strapdown drifts only within a swing. But the chain's root -> foot vector has a constant bias of its own in the
+// body frame (the thighs' and shanks' stance lean that calibration takes as zero, and where the foot sensor sits
+// on the foot), which a heading change turns: after a 180 degree turn it is twice as large in W. So it is
+// estimated, not ignored.
+//
+// Horizontal only (W's x, y; m); the height stays the chain's. State x = [d, b_left, b_right] (2 + 2 + 2):
+//  - d: the chain root's horizontal error, p_root = p_root_chain + d; a random walk (drift_m_per_sqrt_s);
+//  - b_k: leg k's constant bias of the chain's root -> foot-sensor vector, in the pelvis' heading frame
+//    (prior bias_prior_m).
+// The foot strapdown starts where the chain puts the foot sensor at the first frame, so while foot k stands,
+//     z_k = p_foot_ins - (p_root_chain + r_root_foot_chain) = d + (R(psi_0) - R(psi)) b_k + noise,
+// psi the pelvis' heading (psi_0 at the first frame), noise observation_m per sample. An observation whose
+// normalised innovation squared exceeds gate_chi2 is not used; if it is the first of a stance, the swing before
+// it went wrong (a hard landing that saturated the sensor, a slip), and that foot's strapdown is re-based so
+// that it has no innovation there, as it is after a restart (FootIns::epoch) and after a flight (a jump's
+// landing is too hard a test for the strapdown; in the simulator's jumps its landings are off by centimetres
+// where the chain's are not).
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+
+namespace mmocap::displacement {
+
+struct FootAnchoringParams {
+  double drift_m_per_sqrt_s = 0.05;  // random walk of the chain's horizontal error, m / sqrt(s)
+  double bias_prior_m = 0.10;        // prior std of each leg's root -> foot bias, per axis, m
+  double observation_m = 0.10;       // std of one standing sample's disagreement, m (a stance gives dozens)
+  double gate_chi2 = 13.8;           // normalised innovation squared above this (2 dof, 99.9 %) is not believed
+};
+
+// What one foot says at this frame.
+struct FootObservation {
+  bool standing = false;                              // the foot strapdown's zero-velocity test
+  Eigen::Vector3d p_W_ins = Eigen::Vector3d::Zero();  // the foot sensor by its strapdown, m
+  Eigen::Vector3d p_W_chain = Eigen::Vector3d::Zero();  // the same point by the chain: root + root -> sensor, m
+  std::uint32_t epoch = 0;                             // FootIns::epoch
+  bool flew = false;  // the body was airborne since this foot last stood: its landing re-bases the strapdown
+};
+
+class FootAnchoring {
+ public:
+  explicit FootAnchoring(const FootAnchoringParams& params = {});
+
+  // One frame: the chain's root, the pelvis' heading (rad, about W's z), and both feet (left, right).
+  // Returns the re-anchored root.
+  const Eigen::Vector3d& update(double time_s, const Eigen::Vector3d& p_W_root_chain, double heading_rad,
+                                const std::array<FootObservation, 2>& feet);
+  const Eigen::Vector3d& position() const { return pos_; }
+  Eigen::Vector2d chain_error() const { return x_.head<2>(); }  // d, m
+  Eigen::Vector2d bias(std::size_t side) const { return x_.segment<2>(2 + 2 * side); }  // b_k, m
+
+ private:
+  FootAnchoringParams params_;
+  bool started_ = false;
+  double t_prev_ = 0.0;
+  double heading0_ = 0.0;
+  Eigen::Matrix<double, 6, 1> x_ = Eigen::Matrix<double, 6, 1>::Zero();
+  Eigen::Matrix<double, 6, 6> P_ = Eigen::Matrix<double, 6, 6>::Zero();
+  std::array<std::uint32_t, 2> epoch_{};
+  std::array<bool, 2> was_standing_{};
+  std::array<Eigen::Vector2d, 2> rebase_{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+  Eigen::Vector3d pos_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace mmocap::displacement

@@ -1,0 +1,56 @@
+#include "mmocap/displacement/foot_ins.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mmocap::displacement {
+
+void FootIns::update(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,
+                     const Eigen::Vector3d& omega_S, const Eigen::Vector3d& p_W_start) {
+  if (!f_S.allFinite() || !omega_S.allFinite() || !q_WS.coeffs().allFinite()) return;
+  const double f_norm = f_S.norm();
+  if (!started_) {
+    started_ = true;
+    t_prev_ = time_s;
+    g_ = f_norm;
+    p_W_ = p_stand_ = p_W_start;
+    standing_ = true;
+    swing_t0_ = time_s;
+    a_prev_.setZero();
+    return;
+  }
+  const double dt = time_s - t_prev_;
+  if (!(dt > 0)) return;
+  const double t_last = t_prev_;  // the previous sample: the last of a swing that ends now
+  t_prev_ = time_s;
+  const bool still = omega_S.norm() < params_.max_gyro_rad_s && std::abs(f_norm - g_) < params_.max_acc_deviation_m_s2;
+  const Eigen::Vector3d a_W = q_WS * f_S - g_ * Eigen::Vector3d::UnitZ();
+  if (still) {
+    if (!standing_) {
+      // Landing: the swing's velocity error, taken as growing linearly in time from t0 to its last sample,
+      // comes off its path (and the velocity from there to now is zero).
+      const double T = t_last - swing_t0_;
+      if (T > 0 && T <= params_.max_swing_s) {
+        p_W_ -= v_ / T * swing_moment_;
+      } else if (T > params_.max_swing_s) {
+        p_W_ = p_stand_;
+        ++epoch_;
+      }
+    }
+    standing_ = true;
+    v_.setZero();
+    p_stand_ = p_W_;
+    swing_t0_ = time_s;
+    swing_moment_ = 0.0;
+    const double k = std::min(1.0, dt / params_.gravity_time_constant_s);
+    g_ += k * (f_norm - g_);
+  } else {
+    standing_ = false;
+    v_ += 0.5 * (a_W + a_prev_) * dt;
+    p_W_ += v_ * dt;
+    swing_moment_ += (time_s - swing_t0_) * dt;
+  }
+  a_prev_ = a_W;
+}
+
+}  // namespace mmocap::displacement

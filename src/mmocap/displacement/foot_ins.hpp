@@ -1,0 +1,59 @@
+#pragma once
+// A foot sensor's own path: strapdown integration with zero-velocity updates (ZUPT, Foxlin 2005), streaming, one
+// update() per frame, no allocation. The foot sensor sits on the shoe, rigidly, unlike thigh and shank sensors
+// on soft tissue; its stride is what the chain's steps are checked against (foot_anchoring.hpp).
+//
+// Frames and units: W (docs/CONVENTIONS.md), Z up; the sensor's orientation q_WS comes from the orientation
+// filter; specific force f_S in m/s^2 and angular rate in rad/s, in S. Position of the sensor's origin in W, m.
+//
+// The foot stands when |omega| < max_gyro_rad_s and ||f| - g| < max_acc_deviation_m_s2. Then its velocity is
+// zero. Over a swing (from the last standing sample to the next) the velocity is integrated,
+// v(t) = sum (q_WS f_S - g e_z) dt, and at landing its end value v_end is the integration's error: taken as
+// growing linearly over the swing, v(t) - v_end (t - t0) / T, it moves the landing position by
+// -v_end / T * sum (t - t0) dt, which update() applies the moment the foot stands again. So the position is
+// drift-corrected while the foot stands, which is when foot_anchoring.hpp reads it; in the swing it is the plain
+// integration. g is the foot's own mean |f| while it stands (exponential mean, gravity_time_constant_s), which
+// cancels its accelerometer's scale error along the vertical. A swing longer than max_swing_s (a foot that never
+// stood still) is not trusted: the position restarts from the foot's last standing one and epoch() counts up.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+
+namespace mmocap::displacement {
+
+struct FootInsParams {
+  double max_gyro_rad_s = 0.6;          // standing: the foot turns slower than this ...
+  double max_acc_deviation_m_s2 = 0.8;  // ... and |f| is this close to g
+  double max_swing_s = 2.0;             // a longer swing is not integrated (the strapdown's error grows as t^3)
+  double gravity_time_constant_s = 2.0; // the exponential mean of |f| while standing
+};
+
+class FootIns {
+ public:
+  explicit FootIns(const FootInsParams& params = {}) : params_(params) {}
+
+  // One frame. A sample with a non-finite f_S or omega_S is skipped (a dropped sample). Starts at p_W_start.
+  void update(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,
+              const Eigen::Vector3d& omega_S, const Eigen::Vector3d& p_W_start = Eigen::Vector3d::Zero());
+
+  bool standing() const { return standing_; }
+  const Eigen::Vector3d& position() const { return p_W_; }  // the sensor's origin in W, m
+  std::uint32_t epoch() const { return epoch_; }          // counts the restarts after untrusted swings
+
+ private:
+  FootInsParams params_;
+  bool started_ = false;
+  bool standing_ = false;
+  double t_prev_ = 0.0;
+  double g_ = 0.0;
+  double swing_t0_ = 0.0;
+  double swing_moment_ = 0.0;  // sum (t - t0) dt over the swing, s^2
+  std::uint32_t epoch_ = 0;
+  Eigen::Vector3d a_prev_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_W_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_stand_ = Eigen::Vector3d::Zero();  // where it last stood
+};
+
+}  // namespace mmocap::displacement
