@@ -25,7 +25,18 @@ struct EvaluateConfig {
   std::string plot;  // SVG of the estimate against the truth (docs/REPORTS.md); "" = none
   bool force = false;
   std::string truth_format = "csv";
+  std::string traj_format = "csv";
 };
+
+// TRAJ or TRUTH in its format (csv, vicon-csv, bvh); `option` names the flag for the message.
+Trajectory read_in_format(const std::string& path, const std::string& format, const std::string& option) {
+  const auto f = find_trajectory_format(format);
+  if (!f) throw InputError(option + ": expected csv, vicon-csv or bvh, got '" + format + "'");
+  TrajectoryInput in;
+  in.path = path;
+  in.format = *f;
+  return read_trajectory_input(in);
+}
 
 void print_metrics(const EvaluateConfig& c, const evaluation::Metrics& m) {
   fmt::print("estimate    {}\n", c.estimate_path);
@@ -51,7 +62,7 @@ void add_evaluate_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("evaluate", "Compare an estimated trajectory with the truth: per-axis RMSE, "
                                              "horizontal RMSE, end-point error, phase and support agreement");
   auto c = std::make_shared<EvaluateConfig>();
-  cmd->add_option("TRAJ", c->estimate_path, "Estimated trajectory (*.traj.csv)")->required();
+  cmd->add_option("TRAJ", c->estimate_path, "Estimated trajectory (*.traj.csv, or a peer's: --traj-format)")->required();
   cmd->add_option("TRUTH", c->truth_path, "Truth (*.truth.csv)")->required();
   cmd->add_option("--align", c->align, "Alignment of the estimate onto the truth: start, start+yaw or none")
       ->check(CLI::IsMember({"none", "start", "start+yaw"}))
@@ -61,14 +72,14 @@ void add_evaluate_command(CLI::App& app) {
   cmd->add_option("--truth-format", c->truth_format, "Format of TRUTH: csv (*.truth.csv), vicon-csv or bvh")
       ->check(CLI::IsMember({"csv", "vicon-csv", "bvh"}))
       ->capture_default_str();
+  cmd->add_option("--traj-format", c->traj_format,
+                  "Format of TRAJ: csv (*.traj.csv), vicon-csv or bvh (a peer's estimate, e.g. Xsens MVN's export: "
+                  "the root is the midpoint of its hip joints, time = frame * frame time)")
+      ->check(CLI::IsMember({"csv", "vicon-csv", "bvh"}))
+      ->capture_default_str();
   cmd->callback([c] {
-    const Trajectory est = read_trajectory_csv(c->estimate_path);
-    TrajectoryInput tin;
-    tin.path = c->truth_path;
-    const auto tf = find_trajectory_format(c->truth_format);
-    if (!tf) throw InputError("--truth-format: expected csv, vicon-csv or bvh, got '" + c->truth_format + "'");
-    tin.format = *tf;
-    const Trajectory truth = read_trajectory_input(tin);
+    const Trajectory est = read_in_format(c->estimate_path, c->traj_format, "--traj-format");
+    const Trajectory truth = read_in_format(c->truth_path, c->truth_format, "--truth-format");
     const auto align = evaluation::find_alignment(c->align);
     if (!align) throw InputError("--align: expected none, start or start+yaw, got '" + c->align + "'");
     if (!c->plot.empty()) check_can_write(c->plot, c->force);  // refuse before the work, not after
@@ -77,7 +88,7 @@ void add_evaluate_command(CLI::App& app) {
       report::PlotInput in;
       in.estimate = {"estimate", &est};
       in.truth = report::PlotTrajectory{"truth", &truth};
-      in.f_z_mps2 = report::read_vertical_force_column(c->estimate_path);
+      if (c->traj_format == "csv") in.f_z_mps2 = report::read_vertical_force_column(c->estimate_path);
       for (const auto& path : report::write_figure_files(report::make_result_figure(in), c->plot, c->force)) {
         fmt::print("plot        {}\n", path);
       }

@@ -69,3 +69,20 @@ TEST(Cli, InfoReadsXsensMtExportsWithASensorMap) {
 
 }  // namespace
 }  // namespace mmocap
+
+namespace mmocap {
+namespace {
+
+TEST(Cli, EvaluateTakesAPeersBvhAsTheEstimate) {
+  // Xsens MVN's export of neura-s02 against the Vicon root, as the issue aligns them: 0.134 m horizontal.
+  const auto r = test::run_cli("evaluate " + test::shared_data("neura-s02/xsens/S02-Trial-Walk-1.bvh") + " " +
+                               test::shared_data("neura-s02/vicon/S02-Trial-Walk-1.csv") +
+                               " --traj-format bvh --truth-format vicon-csv --align start+yaw");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, ::testing::HasSubstr("rmse        horizontal 0.134 m"));
+  const auto bad = test::run_cli("evaluate a.bvh b.csv --traj-format c3d");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+}
+
+}  // namespace
+}  // namespace mmocap
