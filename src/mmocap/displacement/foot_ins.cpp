@@ -23,7 +23,13 @@ void FootIns::update(double time_s, const Eigen::Quaterniond& q_WS, const Eigen:
   if (!(dt > 0)) return;
   const double t_last = t_prev_;  // the previous sample: the last of a swing that ends now
   t_prev_ = time_s;
-  const bool still = omega_S.norm() < params_.max_gyro_rad_s && std::abs(f_norm - g_) < params_.max_acc_deviation_m_s2;
+  const bool still_sample = omega_S.norm() < params_.max_gyro_rad_s && std::abs(f_norm - g_) < params_.max_acc_deviation_m_s2;
+  if (!still_sample) {
+    still_since_ = -1.0;
+  } else if (still_since_ < 0) {
+    still_since_ = time_s;
+  }
+  const bool still = still_sample && (standing_ || time_s - still_since_ >= params_.min_still_s - 1e-9);
   const Eigen::Vector3d a_W = q_WS * f_S - g_ * Eigen::Vector3d::UnitZ();
   if (still) {
     if (!standing_) {

@@ -6,8 +6,9 @@
 // Frames and units: W (docs/CONVENTIONS.md), Z up; the sensor's orientation q_WS comes from the orientation
 // filter; specific force f_S in m/s^2 and angular rate in rad/s, in S. Position of the sensor's origin in W, m.
 //
-// The foot stands when |omega| < max_gyro_rad_s and ||f| - g| < max_acc_deviation_m_s2. Then its velocity is
-// zero. Over a swing (from the last standing sample to the next) the velocity is integrated,
+// A sample is still when |omega| < max_gyro_rad_s and ||f| - g| < max_acc_deviation_m_s2; the foot stands
+// once it has been still for min_still_s in a row (a swing passes through still-looking samples: at its
+// turning points the foot's rate crosses zero), and then its velocity is zero. Over a swing (from the last standing sample to the next) the velocity is integrated,
 // v(t) = sum (q_WS f_S - g e_z) dt, and at landing its end value v_end is the integration's error: taken as
 // growing linearly over the swing, v(t) - v_end (t - t0) / T, it moves the landing position by
 // -v_end / T * sum (t - t0) dt, which update() applies the moment the foot stands again. So the position is
@@ -23,8 +24,9 @@
 namespace mmocap::displacement {
 
 struct FootInsParams {
-  double max_gyro_rad_s = 0.6;          // standing: the foot turns slower than this ...
+  double max_gyro_rad_s = 1.0;          // still: the foot turns slower than this ...
   double max_acc_deviation_m_s2 = 0.8;  // ... and |f| is this close to g
+  double min_still_s = 0.05;            // still this long (consecutively) before it counts as standing
   double max_swing_s = 2.0;             // a longer swing is not integrated (the strapdown's error grows as t^3)
   double gravity_time_constant_s = 2.0; // the exponential mean of |f| while standing
 };
@@ -49,6 +51,7 @@ class FootIns {
   double g_ = 0.0;
   double swing_t0_ = 0.0;
   double swing_moment_ = 0.0;  // sum (t - t0) dt over the swing, s^2
+  double still_since_ = -1.0;  // time of the first sample of the current run of still samples; < 0: none
   std::uint32_t epoch_ = 0;
   Eigen::Vector3d a_prev_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_ = Eigen::Vector3d::Zero();
