@@ -132,6 +132,7 @@ void run_report(const ReportConfig& c) {
   if (truth) {
     progress.begin("evaluating", 0);
     r.evaluation = report::evaluation_table({{"paper", evaluation::evaluate(both.paper, *truth, *align)},
+                                             {"zupt", evaluation::evaluate(both.zupt, *truth, *align)},
                                              {"INT", evaluation::evaluate(both.int_baseline, *truth, *align)}});
   }
 
@@ -140,6 +141,7 @@ void run_report(const ReportConfig& c) {
   in.estimate = {"estimate", &both.paper};
   if (truth) in.truth = report::PlotTrajectory{"truth", &*truth};
   in.compare.push_back({"INT", &both.int_baseline});
+  in.compare.push_back({"zupt", &both.zupt});
   in.f_z_mps2 = report::calc_pelvis_vertical_force(rec, both.paper, body);
   in.f_z_label = "pelvis sensor, vertical in W";
   report::PlotOptions popt;
@@ -150,7 +152,8 @@ void run_report(const ReportConfig& c) {
       "Top: the root's path seen from above (equal axes; x forward and y left at the start). Then the displacement "
       "per axis over time, the root's vertical specific force with the begin (BoJ) and end (EoJ) of each jump, "
       "and the gait phase and support leg. Dashed vermillion: the paper's method; dotted blue: INT (double "
-      "integration of the pelvis acceleration); solid black: the truth.");
+      "integration of the pelvis acceleration); the third line: zupt (the paper's chain re-anchored on the feet's "
+      "zero-velocity strapdowns, docs/METHOD.md); solid black: the truth.");
   r.notes.push_back(in.f_z_mps2.empty()
                         ? "The vertical specific force is derived from the root's height (the truth's where one is "
                           "given): the estimate has no pelvis orientation to turn the measured one into W."

@@ -19,7 +19,9 @@ std::vector<KeyValue> settings_rows(const pipeline::EstimateOptions& o) {
   auto flag = [&](std::string key, bool value, std::string note) {
     rows.push_back({std::move(key), value ? "true" : "false", std::move(note)});
   };
-  rows.push_back({"method", o.method == pipeline::Method::paper ? "paper" : "int", "the trajectory reported (INT is drawn beside it)"});
+  rows.push_back({"method",
+                  o.method == pipeline::Method::paper ? "paper" : o.method == pipeline::Method::zupt ? "zupt" : "int",
+                  "the trajectory reported (INT and zupt are drawn beside it)"});
   flag("smooth_orientation", o.smooth_orientation, "offline forward-backward orientation smoother instead of the causal filter");
   rows.push_back({"orientation.filter", o.orientation.filter == FilterKind::ckf ? "ckf" : "madgwick", ""});
   rows.push_back({"orientation.earth", std::string(name(o.orientation.earth)), "the filter's level frame E"});
