@@ -20,6 +20,7 @@ struct Result {
   double worst_after_turn_m = 0;
   double chain_worst_m = 0;
   Eigen::Vector2d bias_l, bias_r;
+  double scale_error = 0;
 };
 
 Result walk(const FootAnchoringParams& params) {
@@ -63,15 +64,16 @@ Result walk(const FootAnchoringParams& params) {
   }
   r.bias_l = f.bias(0);
   r.bias_r = f.bias(1);
+  r.scale_error = f.scale_error();
   return r;
 }
 
 TEST(FootAnchoring, TakesOutTheChainsShortStepsAndLearnsTheLegBiasesAtTheTurn) {
   const Result r = walk({});
   EXPECT_GT(r.chain_worst_m, 0.15);
-  // The chain's error grows by 0.1 m every second here, faster than the random walk the filter expects
-  // (0.05 m/sqrt(s)): it follows with a lag of about 4 cm.
-  EXPECT_LT(r.worst_after_turn_m, 0.05);
+  EXPECT_LT(r.worst_after_turn_m, 0.01) << r.worst_after_turn_m;
+  // The chain walks 0.9 of every step: its error grows by s = 0.1 / 0.9 of the chain's own step.
+  EXPECT_NEAR(r.scale_error, 0.1 / 0.9, 0.01);
   // Each leg's bias is observable only through the turn: there it is learned to within 2 cm.
   EXPECT_LT((r.bias_l - Eigen::Vector2d(0.10, 0.02)).norm(), 0.02);
   EXPECT_LT((r.bias_r - Eigen::Vector2d(0.08, -0.03)).norm(), 0.02);
@@ -81,7 +83,7 @@ TEST(FootAnchoring, WithoutTheBiasStatesTheTurnLeavesTwiceTheBias) {
   FootAnchoringParams no_bias;
   no_bias.bias_prior_m = 1e-6;
   const Result r = walk(no_bias);
-  EXPECT_GT(r.worst_after_turn_m, 0.12);  // |2 b| is 0.2 and 0.17 m
+  EXPECT_GT(r.worst_after_turn_m, 0.12) << r.worst_after_turn_m;  // |2 b| is 0.2 and 0.17 m
 }
 
 }  // namespace

@@ -15,6 +15,7 @@ Eigen::Matrix2d rot2(double a) {
 
 FootAnchoring::FootAnchoring(const FootAnchoringParams& params) : params_(params) {
   P_.diagonal().segment<4>(2).setConstant(params_.bias_prior_m * params_.bias_prior_m);
+  P_(6, 6) = params_.scale_prior * params_.scale_prior;
 }
 
 const Eigen::Vector3d& FootAnchoring::update(double time_s, const Eigen::Vector3d& p_W_root_chain, double heading_rad,
@@ -28,9 +29,19 @@ const Eigen::Vector3d& FootAnchoring::update(double time_s, const Eigen::Vector3
     }
   } else {
     const double dt = time_s - t_prev_;
-    if (dt > 0) P_.topLeftCorner<2, 2>().diagonal().array() += params_.drift_m_per_sqrt_s * params_.drift_m_per_sqrt_s * dt;
+    // d grows by s times the chain's own step: F = I with dd/ds = that step.
+    const Eigen::Vector2d step = p_W_root_chain.head<2>() - p_chain_prev_;
+    Eigen::Matrix<double, kN, kN> F = Eigen::Matrix<double, kN, kN>::Identity();
+    F.block<2, 1>(0, 6) = step;
+    x_.head<2>() += x_(6) * step;
+    P_ = F * P_ * F.transpose();
+    if (dt > 0) {
+      P_.topLeftCorner<2, 2>().diagonal().array() += params_.drift_m_per_sqrt_s * params_.drift_m_per_sqrt_s * dt;
+      P_(6, 6) += params_.scale_per_sqrt_s * params_.scale_per_sqrt_s * dt;
+    }
   }
   t_prev_ = time_s;
+  p_chain_prev_ = p_W_root_chain.head<2>();
   const Eigen::Matrix2d dR = rot2(heading0_) - rot2(heading_rad);
   const double r = params_.observation_m * params_.observation_m;
   for (std::size_t k = 0; k < 2; ++k) {
@@ -38,7 +49,7 @@ const Eigen::Vector3d& FootAnchoring::update(double time_s, const Eigen::Vector3
     const bool landing = f.standing && !was_standing_[k];
     was_standing_[k] = f.standing;
     if (!f.standing) continue;
-    Eigen::Matrix<double, 2, 6> H = Eigen::Matrix<double, 2, 6>::Zero();
+    Eigen::Matrix<double, 2, kN> H = Eigen::Matrix<double, 2, kN>::Zero();
     H.leftCols<2>().setIdentity();
     H.middleCols<2>(2 + 2 * k) = dR;
     const Eigen::Vector2d z_raw = (f.p_W_ins - f.p_W_chain).head<2>();
@@ -53,9 +64,9 @@ const Eigen::Vector3d& FootAnchoring::update(double time_s, const Eigen::Vector3
       if (landing) rebase_[k] -= innovation;
       continue;
     }
-    const Eigen::Matrix<double, 6, 2> K = P_ * H.transpose() * S_inv;
+    const Eigen::Matrix<double, kN, 2> K = P_ * H.transpose() * S_inv;
     x_ += K * innovation;
-    P_ = (Eigen::Matrix<double, 6, 6>::Identity() - K * H) * P_;
+    P_ = (Eigen::Matrix<double, kN, kN>::Identity() - K * H) * P_;
     P_ = 0.5 * (P_ + P_.transpose()).eval();
   }
   pos_ = p_W_root_chain;

@@ -12,10 +12,13 @@
 // on the foot), which a heading change turns: after a 180 degree turn it is twice as large in W. So it is
 // estimated, not ignored.
 //
-// Horizontal only (W's x, y; m); the height stays the chain's. State x = [d, b_left, b_right] (2 + 2 + 2):
-//  - d: the chain root's horizontal error, p_root = p_root_chain + d; a random walk (drift_m_per_sqrt_s);
+// Horizontal only (W's x, y; m); the height stays the chain's. State x = [d, b_left, b_right, s] (2+2+2+1):
+//  - d: the chain root's horizontal error, p_root = p_root_chain + d. It grows by s times the chain's own
+//    horizontal motion each frame (steps short or long by a constant fraction: the thighs' soft tissue, a
+//    length error), plus a random walk (drift_m_per_sqrt_s);
 //  - b_k: leg k's constant bias of the chain's root -> foot-sensor vector, in the pelvis' heading frame
-//    (prior bias_prior_m).
+//    (prior bias_prior_m);
+//  - s: the chain's step scale error (prior scale_prior, a slow random walk scale_per_sqrt_s).
 // The foot strapdown starts where the chain puts the foot sensor at the first frame, so while foot k stands,
 //     z_k = p_foot_ins - (p_root_chain + r_root_foot_chain) = d + (R(psi_0) - R(psi)) b_k + noise,
 // psi the pelvis' heading (psi_0 at the first frame), noise observation_m per sample. An observation whose
@@ -32,8 +35,10 @@
 namespace mmocap::displacement {
 
 struct FootAnchoringParams {
-  double drift_m_per_sqrt_s = 0.05;  // random walk of the chain's horizontal error, m / sqrt(s)
+  double drift_m_per_sqrt_s = 0.02;  // random walk of the chain's horizontal error beyond s, m / sqrt(s)
   double bias_prior_m = 0.10;        // prior std of each leg's root -> foot bias, per axis, m
+  double scale_prior = 0.10;         // prior std of the chain's step scale error (0.1: steps 10 % off)
+  double scale_per_sqrt_s = 0.002;   // its random walk, 1 / sqrt(s)
   double observation_m = 0.10;       // std of one standing sample's disagreement, m (a stance gives dozens)
   double gate_chi2 = 13.8;           // normalised innovation squared above this (2 dof, 99.9 %) is not believed
 };
@@ -58,14 +63,17 @@ class FootAnchoring {
   const Eigen::Vector3d& position() const { return pos_; }
   Eigen::Vector2d chain_error() const { return x_.head<2>(); }  // d, m
   Eigen::Vector2d bias(std::size_t side) const { return x_.segment<2>(2 + 2 * side); }  // b_k, m
+  double scale_error() const { return x_(6); }  // s
 
  private:
   FootAnchoringParams params_;
   bool started_ = false;
   double t_prev_ = 0.0;
   double heading0_ = 0.0;
-  Eigen::Matrix<double, 6, 1> x_ = Eigen::Matrix<double, 6, 1>::Zero();
-  Eigen::Matrix<double, 6, 6> P_ = Eigen::Matrix<double, 6, 6>::Zero();
+  static constexpr int kN = 7;
+  Eigen::Matrix<double, kN, 1> x_ = Eigen::Matrix<double, kN, 1>::Zero();
+  Eigen::Matrix<double, kN, kN> P_ = Eigen::Matrix<double, kN, kN>::Zero();
+  Eigen::Vector2d p_chain_prev_ = Eigen::Vector2d::Zero();
   std::array<std::uint32_t, 2> epoch_{};
   std::array<bool, 2> was_standing_{};
   std::array<Eigen::Vector2d, 2> rebase_{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
