@@ -1,4 +1,4 @@
-// mmocap estimate REC.csv --body BODY.json -o TRAJ.csv [--method paper|int]: where the root went.
+// mmocap estimate REC.csv --body BODY.json -o TRAJ.csv [--method paper|zupt|int]: where the root went.
 
 #include <fmt/format.h>
 
@@ -11,6 +11,8 @@
 #include "mmocap/io/recording_input.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
 #include "mmocap/pipeline/estimate.hpp"
+#include "mmocap/pipeline/parameters.hpp"
+#include "param_option.hpp"
 #include "recording_options.hpp"
 
 namespace mmocap::cli {
@@ -27,15 +29,14 @@ struct EstimateConfig {
   bool smooth = false;
   bool no_mag = false;
   std::string heading = "per-sensor";
+  std::vector<std::string> params;
 };
 
 void run_estimate(const EstimateConfig& c) {
   if (!c.force && std::filesystem::exists(c.output)) {
     throw InputError(c.output + ": exists; pass --force to overwrite it");
   }
-  const Recording rec = read_recording_input(c.recording.input());
-  // A body file without some mountings: calibrate them from the recording (its still start and first steps).
-  const Body body = complete_mountings(read_body_json(c.body), rec);
+  // The options first: a bad --param is refused before any reading.
   pipeline::EstimateOptions opt;
   opt.method = c.method == "int"    ? pipeline::Method::int_baseline
                : c.method == "zupt" ? pipeline::Method::zupt
@@ -43,7 +44,14 @@ void run_estimate(const EstimateConfig& c) {
   opt.write_orientations = c.orientations;
   opt.smooth_orientation = c.smooth;
   opt.orientation.use_mag = !c.no_mag;
+  for (const std::string& p : c.params) {
+    const auto [name, value] = parse_param(p, "--param");
+    pipeline::set_parameter(opt.params, name, value, "--param");
+  }
   opt.params.heading = c.heading == "pelvis" ? kinematics::HeadingReference::pelvis : kinematics::HeadingReference::per_sensor;
+  const Recording rec = read_recording_input(c.recording.input());
+  // A body file without some mountings: calibrate them from the recording (its still start and first steps).
+  const Body body = complete_mountings(read_body_json(c.body), rec);
   const Trajectory traj = pipeline::estimate(rec, body, opt);
   write_trajectory_csv(traj, c.output, WriteOptions{c.force});
   std::size_t flights = 0;
@@ -81,6 +89,9 @@ void add_estimate_command(CLI::App& app) {
                   "pose; for disturbed or absent magnetometers); pelvis: the pelvis' heading for all (one common field)")
       ->check(CLI::IsMember({"per-sensor", "pelvis"}))
       ->capture_default_str();
+  cmd->add_option("--param", c->params,
+                  "Pipeline parameter NAME=VALUE in SI units, repeatable: displacement.*, foot_ins.*, "
+                  "foot_anchoring.* (docs/METHOD.md; an unknown name lists them all)");
   cmd->callback([c] { run_estimate(*c); });
 }
 

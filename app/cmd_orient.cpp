@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "param_option.hpp"
 #include "mmocap/core/error.hpp"
 #include "mmocap/evaluation/orientation_error.hpp"
 #include "mmocap/io/broad_hdf5.hpp"
@@ -46,17 +47,8 @@ OrientationConfig make_config(const OrientArgs& a) {
   c.offline = a.offline;
   c.use_mag = !a.no_mag;
   for (const std::string& p : a.params) {
-    const auto eq = p.find('=');
-    if (eq == std::string::npos) fail_input("--param", 0, "'" + p + "': expected NAME=VALUE");
-    double value = 0;
-    try {
-      std::size_t used = 0;
-      value = std::stod(p.substr(eq + 1), &used);
-      if (used != p.size() - eq - 1) throw std::invalid_argument(p);
-    } catch (const std::exception&) {
-      fail_input("--param", 0, "'" + p + "': expected a number after '='");
-    }
-    set_parameter(c, p.substr(0, eq), value, "--param");
+    const auto [name, value] = parse_param(p, "--param");
+    set_parameter(c, name, value, "--param");
   }
   return c;
 }

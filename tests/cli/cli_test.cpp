@@ -86,3 +86,19 @@ TEST(Cli, EvaluateTakesAPeersBvhAsTheEstimate) {
 
 }  // namespace
 }  // namespace mmocap
+
+namespace mmocap {
+namespace {
+
+TEST(Cli, EstimateParamNamesWhatIsWrong) {
+  const std::string rec = std::string(MMOCAP_TEST_FIXTURES) + "/rec_valid.csv";
+  const auto no_eq = test::run_cli("estimate " + rec + " --body b.json -o t.csv --param foot_ins.min_still_s");
+  EXPECT_EQ(no_eq.exit_code, 1);
+  EXPECT_THAT(no_eq.output, ::testing::HasSubstr("--param: 'foot_ins.min_still_s': expected NAME=VALUE"));
+  const auto not_number = test::run_cli("estimate " + rec + " --body b.json -o t.csv --param foot_ins.min_still_s=x");
+  EXPECT_EQ(not_number.exit_code, 1);
+  EXPECT_THAT(not_number.output, ::testing::HasSubstr("expected a number after '='"));
+}
+
+}  // namespace
+}  // namespace mmocap

@@ -16,6 +16,7 @@ Eigen::Matrix2d rot2(double a) {
 FootAnchoring::FootAnchoring(const FootAnchoringParams& params) : params_(params) {
   P_.diagonal().segment<4>(2).setConstant(params_.bias_prior_m * params_.bias_prior_m);
   P_(6, 6) = params_.scale_prior * params_.scale_prior;
+  P_(7, 7) = P_(8, 8) = params_.foot_heading_prior_rad * params_.foot_heading_prior_rad;
 }
 
 const Eigen::Vector3d& FootAnchoring::update(double time_s, const Eigen::Vector3d& p_W_root_chain, double heading_rad,
@@ -25,6 +26,7 @@ const Eigen::Vector3d& FootAnchoring::update(double time_s, const Eigen::Vector3
     heading0_ = heading_rad;
     for (std::size_t k = 0; k < 2; ++k) {
       epoch_[k] = feet[k].epoch;
+      p_ins0_[k] = feet[k].p_W_ins.head<2>();
       was_standing_[k] = true;  // the start is a stance, not a landing
     }
   } else {
@@ -52,6 +54,8 @@ const Eigen::Vector3d& FootAnchoring::update(double time_s, const Eigen::Vector3
     Eigen::Matrix<double, 2, kN> H = Eigen::Matrix<double, 2, kN>::Zero();
     H.leftCols<2>().setIdentity();
     H.middleCols<2>(2 + 2 * k) = dR;
+    const Eigen::Vector2d travelled = f.p_W_ins.head<2>() - p_ins0_[k];
+    H.col(7 + static_cast<Eigen::Index>(k)) = Eigen::Vector2d(-travelled.y(), travelled.x());
     const Eigen::Vector2d z_raw = (f.p_W_ins - f.p_W_chain).head<2>();
     if (f.epoch != epoch_[k] || (landing && f.flew)) {  // re-base the strapdown on what the filter expects
       epoch_[k] = f.epoch;

@@ -12,15 +12,18 @@
 // on the foot), which a heading change turns: after a 180 degree turn it is twice as large in W. So it is
 // estimated, not ignored.
 //
-// Horizontal only (W's x, y; m); the height stays the chain's. State x = [d, b_left, b_right, s] (2+2+2+1):
+// Horizontal only (W's x, y; m); the height stays the chain's. State x = [d, b_left, b_right, s, delta_left,
+// delta_right] (2+2+2+1+2):
 //  - d: the chain root's horizontal error, p_root = p_root_chain + d. It grows by s times the chain's own
 //    horizontal motion each frame (steps short or long by a constant fraction: the thighs' soft tissue, a
 //    length error), plus a random walk (drift_m_per_sqrt_s);
 //  - b_k: leg k's constant bias of the chain's root -> foot-sensor vector, in the pelvis' heading frame
 //    (prior bias_prior_m);
-//  - s: the chain's step scale error (prior scale_prior, a slow random walk scale_per_sqrt_s).
+//  - s: the chain's step scale error (prior scale_prior, a slow random walk scale_per_sqrt_s);
+//  - delta_k: foot k's strapdown heading error (prior foot_heading_prior_rad, default 0: off). It turns the
+//    strapdown's path since the start, Delta_k, so it adds delta_k * (e_z x Delta_k) to z_k.
 // The foot strapdown starts where the chain puts the foot sensor at the first frame, so while foot k stands,
-//     z_k = p_foot_ins - (p_root_chain + r_root_foot_chain) = d + (R(psi_0) - R(psi)) b_k + noise,
+//     z_k = p_foot_ins - (p_root_chain + r_root_foot_chain) = d + (R(psi_0) - R(psi)) b_k [+ delta_k e_z x Delta_k] + noise,
 // psi the pelvis' heading (psi_0 at the first frame), noise observation_m per sample. An observation whose
 // normalised innovation squared exceeds gate_chi2 is not used; if it is the first of a stance, the swing before
 // it went wrong (a hard landing that saturated the sensor, a slip), and that foot's strapdown is re-based so
@@ -39,6 +42,10 @@ struct FootAnchoringParams {
   double bias_prior_m = 0.10;        // prior std of each leg's root -> foot bias, per axis, m
   double scale_prior = 0.10;         // prior std of the chain's step scale error (0.1: steps 10 % off)
   double scale_per_sqrt_s = 0.002;   // its random walk, 1 / sqrt(s)
+  // Prior std of each foot strapdown's constant heading error, rad; 0: none (the default: with calibrated
+  // mountings each foot faces forward at the start by construction). 0.1 helps where the start is not a
+  // calibration pose (docs/METHOD.md).
+  double foot_heading_prior_rad = 0.0;
   double observation_m = 0.10;       // std of one standing sample's disagreement, m (a stance gives dozens)
   double gate_chi2 = 13.8;           // normalised innovation squared above this (2 dof, 99.9 %) is not believed
 };
@@ -70,7 +77,8 @@ class FootAnchoring {
   bool started_ = false;
   double t_prev_ = 0.0;
   double heading0_ = 0.0;
-  static constexpr int kN = 7;
+  static constexpr int kN = 9;
+  std::array<Eigen::Vector2d, 2> p_ins0_{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
   Eigen::Matrix<double, kN, 1> x_ = Eigen::Matrix<double, kN, 1>::Zero();
   Eigen::Matrix<double, kN, kN> P_ = Eigen::Matrix<double, kN, kN>::Zero();
   Eigen::Vector2d p_chain_prev_ = Eigen::Vector2d::Zero();

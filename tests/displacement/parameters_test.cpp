@@ -1,0 +1,32 @@
+// Pipeline parameters by name (pipeline/parameters.hpp), as `estimate --param` sets them.
+
+#include "mmocap/pipeline/parameters.hpp"
+
+#include <gtest/gtest.h>
+
+#include "input_error.hpp"
+
+namespace mmocap::pipeline {
+namespace {
+
+TEST(PipelineParameters, SetByName) {
+  PipelineParams p;
+  set_parameter(p, "foot_anchoring.observation_m", 0.3, "--param");
+  set_parameter(p, "foot_ins.max_gyro_rad_s", 0.7, "--param");
+  set_parameter(p, "displacement.floor_time_constant_s", 0.0, "--param");
+  EXPECT_EQ(p.foot_anchoring.observation_m, 0.3);
+  EXPECT_EQ(p.foot_ins.max_gyro_rad_s, 0.7);
+  EXPECT_EQ(p.displacement.floor_time_constant_s, 0.0);
+  EXPECT_EQ(p.foot_anchoring.drift_m_per_sqrt_s, PipelineParams{}.foot_anchoring.drift_m_per_sqrt_s);
+  EXPECT_EQ(parameter_names().size(), 14u);
+}
+
+TEST(PipelineParameters, AnUnknownNameListsTheKnownOnes) {
+  PipelineParams p;
+  const std::string m = test::input_error_of([&] { set_parameter(p, "foot_anchoring.nope", 1.0, "--param"); });
+  EXPECT_NE(m.find("--param: unknown parameter 'foot_anchoring.nope': expected one of displacement."), std::string::npos) << m;
+  EXPECT_NE(m.find("foot_anchoring.gate_chi2"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace mmocap::pipeline
