@@ -24,6 +24,7 @@ struct ReproduceConfig {
   bool no_bvh = false;
   bool smooth = false;
   bool truth_orientations = false;
+  bool acc_compensation = false;
 };
 
 void run_reproduce_command(const ReproduceConfig& c) {
@@ -35,6 +36,7 @@ void run_reproduce_command(const ReproduceConfig& c) {
   o.alignment = *evaluation::find_alignment(c.align);
   o.estimate.smooth_orientation = c.smooth;
   o.truth_orientations = c.truth_orientations;
+  o.estimate.params.acc_compensation = c.acc_compensation;
   if (!c.no_bvh) {
     const std::string dir = c.bvh_dir.empty() ? std::string(MMOCAP_DEFAULT_BVH_DIR) : c.bvh_dir;
     if (!std::filesystem::is_directory(dir)) {
@@ -71,6 +73,8 @@ void add_reproduce_command(CLI::App& app) {
   cmd->add_flag("--smooth-orientation", c->smooth, "Offline forward-backward orientation smoother");
   cmd->add_flag("--truth-orientation", c->truth_orientations,
                 "Use the simulator's true segment orientations (the method's own error, without the filters')");
+  cmd->add_flag("--acc-compensation", c->acc_compensation,
+                "Remove each sensor's own acceleration (from the chain) before its orientation filter (docs/METHOD.md)");
   cmd->callback([c] { run_reproduce_command(*c); });
 }
 

@@ -87,5 +87,30 @@ TEST(Reproduce, PrintsTheThreeTablesInThePapersLayout) {
   EXPECT_DOUBLE_EQ(m.sd, 1.0);
 }
 
+// The orientation filters' inclination error in walking: with ideal sensors and an exact body file the chain
+// itself is exact, so what is left of the circle's error is the filters'. Their accelerometer reference is
+// gravity plus the sensor's own acceleration (a 3 s low-pass in the earth frame does not remove a swinging
+// leg's), which makes every stride about 1.4 % long. Removing the acceleration that the chain gives must remove
+// most of that error (measured: 0.245 m -> 0.014 m horizontal on seed 1).
+TEST(Simulated, AccelerationCompensationRemovesTheFiltersWalkingError) {
+  sim::SimulationConfig cfg;
+  cfg.scenario = sim::Scenario::walk_circle;
+  cfg.seed = 1;
+  cfg.noise = sim::NoisePreset::ideal;
+  cfg.length_error_sd_m = 0.0;
+  const sim::Simulation s = sim::simulate(cfg);
+  EstimateOptions plain;
+  EstimateOptions compensated;
+  compensated.params.acc_compensation = true;
+  const evaluation::Metrics m_plain = evaluation::evaluate(estimate(s.recording, s.measured_body, plain), s.truth);
+  const evaluation::Metrics m_comp =
+      evaluation::evaluate(estimate(s.recording, s.measured_body, compensated), s.truth);
+  EXPECT_GT(m_plain.rmse_horizontal_m, 0.1);
+  EXPECT_LT(m_comp.rmse_horizontal_m, 0.04);
+  EXPECT_LT(m_comp.rmse_horizontal_m, 0.25 * m_plain.rmse_horizontal_m);
+  ASSERT_TRUE(m_comp.support_agreement);
+  EXPECT_GE(*m_comp.support_agreement, 0.98);
+}
+
 }  // namespace
 }  // namespace mmocap::pipeline

@@ -26,6 +26,11 @@ struct PipelineParams {
   // Move the pelvis sensor's acceleration to the root (rigid-body lever arm from its gyroscope); the INT
   // baseline never does, as in the paper.
   bool lever_arm = true;
+  // Streaming estimator only: remove each sensor's own acceleration, as the chain and the displacement give it,
+  // from its accelerometer before the orientation filter sees it (docs/METHOD.md, "Acceleration
+  // compensation"). Off by default: with ideal sensors it removes the filters' systematic inclination error,
+  // but with the simulated MEMS errors and on neura-s02 the result was worse (the filters' heading errors).
+  bool acc_compensation = false;
 };
 
 struct FrameOutput {

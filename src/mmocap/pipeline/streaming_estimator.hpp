@@ -5,6 +5,11 @@
 // W is fixed at the first frame at which every filter has an orientation: its heading is the pelvis' forward
 // direction there (kinematics::calc_heading_W_from_E) and the root's displacement is 0 there. Frames before
 // that have no estimate (update() returns nullptr).
+//
+// With PipelineParams::acc_compensation (off by default; docs/METHOD.md, "Acceleration compensation") each
+// filter gets its accelerometer sample minus that sensor's own acceleration as the chain and the displacement
+// gave it over the last three frames (rotated into S with the filter's last orientation), so that its
+// inclination reference is gravity alone. The pipeline itself always sees the raw samples.
 
 #include <array>
 #include <optional>
@@ -24,6 +29,9 @@ class StreamingEstimator {
   const kinematics::Orientations& q_WB() const { return q_WB_; }
 
  private:
+  void compensate(const std::array<const ImuSample*, kSegmentCount>& imu);
+  void push_sensor_positions(double time_s, const FrameOutput& f);
+
   std::array<Eigen::Quaterniond, kSegmentCount> q_BS_;
   std::array<CkfFilter, kSegmentCount> filters_;
   Pipeline pipeline_;
@@ -32,6 +40,13 @@ class StreamingEstimator {
   std::optional<Eigen::Quaterniond> q_WE_;
   bool started_ = false;
   double t_prev_ = 0.0;
+  bool acc_compensation_ = false;
+  std::array<Eigen::Vector3d, kSegmentCount> p_B_sensor_;     // each sensor in its segment frame, m
+  std::array<ImuSample, kSegmentCount> comp_;                 // this frame's samples as the filters get them
+  // The last three frames' sensor positions in W from the chain (oldest first), m, and their times, s.
+  std::array<std::array<Eigen::Vector3d, kSegmentCount>, 3> hist_p_{};
+  std::array<double, 3> hist_t_{};
+  std::size_t hist_n_ = 0;
 };
 
 }  // namespace mmocap::pipeline
