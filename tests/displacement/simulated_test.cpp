@@ -39,6 +39,9 @@ TEST_P(Seeds, EveryJumpIsDetectedAndTracked) {
     EXPECT_EQ(r.jumps.false_jumps, 0u);
     for (int a = 0; a < 3; ++a) EXPECT_LT(r.ours.rmse_m[a], 0.06) << "axis " << a;
     EXPECT_GT(r.integration.rmse_3d_m, 5.0 * r.ours.rmse_3d_m);
+    // Push-off from the countermovement on, landing until the body is back up (70 % before both were done).
+    ASSERT_TRUE(r.ours.phase_agreement);
+    EXPECT_GE(*r.ours.phase_agreement, 0.88);
   }
 }
 
@@ -67,6 +70,8 @@ TEST(Simulated, CompoundMovementDetectsItsJumpsAndNoOthers) {
   EXPECT_LT(r.ours.rmse_horizontal_m, 0.15);
   ASSERT_TRUE(r.ours.support_agreement);
   EXPECT_GE(*r.ours.support_agreement, 0.98);
+  ASSERT_TRUE(r.ours.phase_agreement);
+  EXPECT_GE(*r.ours.phase_agreement, 0.90);  // 0.84 with the paper's BoJ and a landing that ended at still feet
 }
 
 TEST(Reproduce, PrintsTheThreeTablesInThePapersLayout) {
@@ -77,7 +82,8 @@ TEST(Reproduce, PrintsTheThreeTablesInThePapersLayout) {
   ASSERT_EQ(ex.size(), 4u);
   EXPECT_EQ(ex[0].axes, 2);
   const std::string text = report::format_tables(ex, o);
-  for (const char* s : {"Table I:", "Table II (a)", "Table II (b)", "Table III", "Est(m)", "INT(m)", "support leg agrees"}) {
+  for (const char* s : {"Table I:", "Table II (a)", "Table II (b)", "Table III", "Est(m)", "INT(m)", "support leg agrees",
+                        "phase label agrees"}) {
     EXPECT_NE(text.find(s), std::string::npos) << s;
   }
   // INT at least ten times worse on the walk, as in the paper.

@@ -132,5 +132,100 @@ TEST(GaitPattern, NaNInputsHoldTheLastValues) {
   EXPECT_EQ(det.jumps(), 1u);
 }
 
+// The landing lasts until the body has straightened out of its crouch, not only until the feet are still: here
+// the feet and the root's force settle at 2.0 s, the root is 12 cm low until 2.4 s and back up by 2.6 s.
+TEST(GaitPattern, LandingLastsUntilTheRootIsBackUp) {
+  GaitPatternDetector det;
+  const auto phases = run(100, 4.0, [](double t) {
+    Signals s = jump(t);
+    if (t >= 1.7 && t < 2.4) s.height = 0.84;
+    if (t >= 2.4 && t < 2.6) s.height = 0.84 + 0.12 * (t - 2.4) / 0.2;
+    return s;
+  }, det);
+  EXPECT_EQ(det.jumps(), 1u);
+  EXPECT_EQ(phases[230], Phase::landing);  // feet still, root still low: not yet a squat or a stand
+  EXPECT_EQ(phases[250], Phase::landing);
+  EXPECT_EQ(phases[270], Phase::stand);
+}
+
+// Without the root coming back up the landing still ends after landing_max_s.
+TEST(GaitPattern, LandingEndsAtItsLongestIfTheRootStaysLow) {
+  GaitPatternDetector det;
+  const auto phases = run(100, 4.0, [](double t) {
+    Signals s = jump(t);
+    if (t >= 1.7) s.height = 0.80;
+    return s;
+  }, det);
+  const GaitPatternParams p;
+  EXPECT_EQ(phases[static_cast<std::size_t>((1.7 + p.landing_max_s - 0.05) * 100)], Phase::landing);
+  EXPECT_EQ(phases[static_cast<std::size_t>((1.7 + p.landing_max_s + 0.05) * 100)], Phase::squat);
+}
+
+struct Labelled {
+  std::vector<double> t, height;
+  std::vector<Phase> phase;
+  void add(double time, double h, Phase p) {
+    t.push_back(time);
+    height.push_back(h);
+    phase.push_back(p);
+  }
+};
+
+// Standing 0.96 m until 1.0 s, down to 0.80 m and back up to 0.99 m (on the toes) at take-off, 1.6 s: the
+// detector called the dip squat and then walk; offline it is all push-off, from where the dip began.
+Labelled countermovement_jump(bool with_flight) {
+  Labelled l;
+  for (int i = 0; i < 300; ++i) {
+    const double t = 0.01 * i;
+    double h = 0.96;
+    Phase p = Phase::stand;
+    if (t >= 1.0 && t < 1.3) h = 0.96 - 0.16 * (t - 1.0) / 0.3;
+    if (t >= 1.3 && t < 1.6) h = 0.80 + 0.19 * (t - 1.3) / 0.3;
+    if (t >= 1.1 && t < 1.4) p = Phase::squat;
+    if (t >= 1.4 && t < 1.6) p = Phase::walk;
+    if (t >= 1.55 && t < 1.6) p = Phase::jump;  // the paper's BoJ: the falling edge just before take-off
+    if (with_flight && t >= 1.6 && t < 2.0) p = Phase::flight;
+    if (with_flight && t >= 2.0 && t < 2.5) p = Phase::landing;
+    l.add(t, h, p);
+  }
+  return l;
+}
+
+TEST(Countermovement, ThePushOffBeginsWhereTheRootWentDown) {
+  Labelled l = countermovement_jump(true);
+  label_countermovements(l.t, l.height, 0.96, l.phase);
+  const CountermovementParams p;
+  // The dip passes the tolerance at 1.0 + 0.3 * tolerance / 0.16 s.
+  const double begin = 1.0 + 0.3 * p.tolerance_m / 0.16;
+  for (std::size_t i = 0; i < l.t.size(); ++i) {
+    const double t = l.t[i];
+    if (t < begin - 0.011) {
+      EXPECT_EQ(l.phase[i], Phase::stand) << t;
+    } else if (t > begin + 0.011 && t < 1.6) {
+      EXPECT_EQ(l.phase[i], Phase::jump) << t;
+    } else if (t >= 1.6 && t < 2.0) {
+      EXPECT_EQ(l.phase[i], Phase::flight) << t;
+    } else if (t >= 2.0 && t < 2.5) {
+      EXPECT_EQ(l.phase[i], Phase::landing) << t;
+    }
+  }
+}
+
+TEST(Countermovement, ASquatWithoutAFlightKeepsItsLabels) {
+  Labelled l = countermovement_jump(false);
+  const std::vector<Phase> before = l.phase;
+  label_countermovements(l.t, l.height, 0.96, l.phase);
+  EXPECT_EQ(l.phase, before);
+}
+
+TEST(Countermovement, ADipThatBeganTooLongBeforeTheFlightIsLeftAlone) {
+  Labelled l = countermovement_jump(true);
+  const std::vector<Phase> before = l.phase;
+  CountermovementParams p;
+  p.max_s = 0.4;  // the dip began 0.6 s before take-off
+  label_countermovements(l.t, l.height, 0.96, l.phase, p);
+  EXPECT_EQ(l.phase, before);
+}
+
 }  // namespace
 }  // namespace mmocap::gait

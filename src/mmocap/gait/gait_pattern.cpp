@@ -1,5 +1,6 @@
 #include "mmocap/gait/gait_pattern.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mmocap::gait {
@@ -102,7 +103,8 @@ Phase GaitPatternDetector::update(const GaitInput& raw) {
     case Mode::landing: {
       const double dur = t - mode_since_;
       const bool settled = any_still && std::abs(a - g) < p_.foot_band_mps2;
-      if (dur >= p_.landing_min_s && (settled || dur >= p_.landing_max_s)) {
+      const bool upright = in.root_height_m >= stand_height_ - p_.stand_tolerance_m;
+      if (dur >= p_.landing_min_s && ((settled && upright) || dur >= p_.landing_max_s)) {
         enter(Mode::ground);
         last_moving_ = -1e300;  // the landing's own foot motion is not walking
       }
@@ -129,6 +131,31 @@ Phase GaitPatternDetector::update(const GaitInput& raw) {
   }
   last_ = in;
   return phase_;
+}
+
+void label_countermovements(const std::vector<double>& time_s, const std::vector<double>& root_height_m,
+                            double stand_height_m, std::vector<Phase>& phase, const CountermovementParams& p) {
+  const std::size_t n = std::min({time_s.size(), root_height_m.size(), phase.size()});
+  for (std::size_t i = 1; i < n; ++i) {
+    if (phase[i] != Phase::flight || phase[i - 1] == Phase::flight) continue;
+    // Back from the flight: first the extension (the root may stand higher than when standing, on the toes),
+    // then the dip below the standing height; the countermovement began where the dip began.
+    bool dipped = false;
+    std::size_t begin = i;
+    for (std::size_t j = i; j-- > 0;) {
+      if (phase[j] == Phase::flight || phase[j] == Phase::landing || time_s[i] - time_s[j] > p.max_s) break;
+      const bool low = root_height_m[j] < stand_height_m - p.tolerance_m;
+      if (dipped && !low) {
+        begin = j + 1;
+        break;
+      }
+      dipped = dipped || low;
+    }
+    if (begin == i) continue;  // no dip that began from standing within max_s: leave the detector's labels
+    for (std::size_t j = begin; j < i; ++j) {
+      if (phase[j] != Phase::flight) phase[j] = Phase::jump;
+    }
+  }
 }
 
 }  // namespace mmocap::gait

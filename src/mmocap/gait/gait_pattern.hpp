@@ -20,9 +20,12 @@
 //    foot leaving the ground still reads about g for a few samples.
 // Phases: stand and walk on the ground (walk while a foot has moved within walk_hold_s), squat (feet still
 // and the root lower than its standing height by squat_depth_m), jump = push-off from BoJ to take-off, flight,
-// landing from EoJ until the feet are still or landing_max_s has passed.
+// landing from EoJ until the feet are still and the root is back up within stand_tolerance_m of its standing
+// height (the body has straightened out of the landing's crouch), or landing_max_s has passed.
+// Offline, label_countermovements() extends the push-off back over the countermovement before each flight.
 
 #include <array>
+#include <vector>
 
 #include "mmocap/core/trajectory.hpp"
 
@@ -39,8 +42,9 @@ struct GaitPatternParams {
   double land_acc_mps2 = 5.0;       // end of flight: root's vertical specific force above this
   double foot_band_mps2 = 2.5;      // e of the paper: a foot with | |f| - g | < e may be on the ground
   double push_max_s = 0.6;          // a push-off that does not take off within this is no jump, s
-  double landing_max_s = 0.5;       // the landing phase ends at the latest after this, s
+  double landing_max_s = 1.5;       // the landing phase ends at the latest after this, s
   double landing_min_s = 0.1;       // and lasts at least this, s
+  double stand_tolerance_m = 0.01;  // landing ends once the root is back within this of its standing height, m
   double still_acc_mps2 = 1.0;      // a foot is still when | |f| - g | is below this ...
   double still_gyr_radps = 1.0;     // ... and |omega| below this
   double walk_hold_s = 0.6;         // walking while a foot moved within this, s
@@ -73,6 +77,7 @@ class GaitPatternDetector {
   // integrates the root's acceleration while this holds.
   bool airborne() const { return mode_ == Mode::flight; }
   bool in_flight() const { return mode_ == Mode::flight && confirmed_; }  // a confirmed flight
+  double stand_height_m() const { return stand_height_; }  // root above the lower contact at the first frame, m
 
  private:
   enum class Mode { ground, push, flight, landing };
@@ -98,5 +103,23 @@ class GaitPatternDetector {
   std::size_t hist_n_ = 0;
   std::size_t hist_head_ = 0;
 };
+
+// Offline relabelling of the push-off (docs/METHOD.md, "Gait pattern"). A jump begins with a countermovement:
+// the root goes down and comes back up before it leaves the ground. While it happens nothing tells it from a
+// squat (both arm the search, and the paper's BoJ, the falling edge, is only the last few tens of
+// milliseconds before take-off), but once a flight has followed it is known to have been a push-off. So, for
+// each flight, the samples before it are labelled `jump` back to where the root began to go down from its
+// standing height (by more than tolerance_m; the extension just before take-off may be higher than standing,
+// on the toes). At most max_s back, never across another flight or landing; where no such dip is found the
+// detector's labels stay.
+// phase, time_s and root_height_m are parallel (one per sample); root_height_m is the root above the lower
+// contact point (from the chain), stand_height_m the same when standing.
+struct CountermovementParams {
+  double tolerance_m = 0.01;  // the countermovement starts where the root leaves its standing height by this, m
+  double max_s = 1.5;         // longest countermovement looked for, s
+};
+void label_countermovements(const std::vector<double>& time_s, const std::vector<double>& root_height_m,
+                            double stand_height_m, std::vector<Phase>& phase,
+                            const CountermovementParams& params = {});
 
 }  // namespace mmocap::gait

@@ -9,6 +9,21 @@
 
 namespace mmocap::pipeline {
 
+namespace {
+
+// The root above the lower contact point: what the gait detector compares with its standing height.
+double root_height(const FrameOutput& f) {
+  return -std::min(f.pose.leg(Side::left).contact.z(), f.pose.leg(Side::right).contact.z());
+}
+
+// The offline part of the gait labels: each flight's countermovement is push-off (gait::label_countermovements).
+void relabel_offline(EstimatePair& out, const std::vector<double>& root_height_m, double stand_height_m) {
+  gait::label_countermovements(out.paper.time_s, root_height_m, stand_height_m, out.paper.phase);
+  out.int_baseline.phase = out.paper.phase;
+}
+
+}  // namespace
+
 std::array<Eigen::Quaterniond, kSegmentCount> require_mountings(const Body& body, const std::string& source) {
   std::array<Eigen::Quaterniond, kSegmentCount> q_BS;
   for (Segment seg : kSegments) {
@@ -43,9 +58,11 @@ EstimatePair estimate_both_with_orientations(const Recording& rec, const Body& b
     }
   }
   std::array<const ImuSample*, kSegmentCount> imu{};
+  std::vector<double> height(rec.size(), kNaN);
   for (std::size_t i = 0; i < rec.size(); ++i) {
     for (std::size_t s = 0; s < kSegmentCount; ++s) imu[s] = &series[s]->samples[i];
     const FrameOutput& f = pipe->update(rec.time_s[i], q_WB[i], imu);
+    height[i] = root_height(f);
     out.paper.p_W_root[i] = f.p_W_root;
     out.int_baseline.p_W_root[i] = f.p_W_root_int;
     out.paper.phase[i] = out.int_baseline.phase[i] = f.phase;
@@ -54,6 +71,7 @@ EstimatePair estimate_both_with_orientations(const Recording& rec, const Body& b
       for (std::size_t s = 0; s < kSegmentCount; ++s) out.paper.q_WB[s][i] = out.int_baseline.q_WB[s][i] = q_WB[i][s];
     }
   }
+  relabel_offline(out, height, pipe->gait_detector().stand_height_m());
   return out;
 }
 
@@ -114,11 +132,13 @@ EstimatePair estimate_both(const Recording& rec, const Body& body, const Estimat
     }
   }
   std::array<const ImuSample*, kSegmentCount> imu{};
+  std::vector<double> height(rec.size(), kNaN);
   std::size_t first = rec.size();
   for (std::size_t i = 0; i < rec.size(); ++i) {
     for (std::size_t s = 0; s < kSegmentCount; ++s) imu[s] = &series[s]->samples[i];
     const FrameOutput* f = est->update(rec.time_s[i], imu);
     if (!f) continue;
+    height[i] = root_height(*f);
     first = std::min(first, i);
     out.paper.p_W_root[i] = f->p_W_root;
     out.int_baseline.p_W_root[i] = f->p_W_root_int;
@@ -129,6 +149,7 @@ EstimatePair estimate_both(const Recording& rec, const Body& body, const Estimat
     }
   }
   if (first == rec.size()) throw InputError(rec.source + ": no sample gives every sensor an orientation");
+  relabel_offline(out, height, est->pipeline().gait_detector().stand_height_m());
   if (options.write_orientations) {
     for (std::size_t s = 0; s < kSegmentCount; ++s) {
       for (std::size_t i = 0; i < first; ++i) out.paper.q_WB[s][i] = out.int_baseline.q_WB[s][i] = out.paper.q_WB[s][first];

@@ -27,6 +27,7 @@ class StreamingEstimator {
   // One frame of the seven sensors (kSegments order). nullptr until the filters are all initialised.
   const FrameOutput* update(double time_s, const std::array<const ImuSample*, kSegmentCount>& imu);
   const kinematics::Orientations& q_WB() const { return q_WB_; }
+  const Pipeline& pipeline() const { return pipeline_; }
 
  private:
   void compensate(const std::array<const ImuSample*, kSegmentCount>& imu);

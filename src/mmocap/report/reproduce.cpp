@@ -118,13 +118,14 @@ std::string format_tables(const std::vector<Experiment>& experiments, const Repr
       fmt::format_to(out, "  {:<5} {:>15} {:>15}\n", axis_names[a], fmt::format("{:.3f}+-{:.3f}", mo.mean, mo.sd),
                      fmt::format("{:.2f}+-{:.2f}", mi.mean, mi.sd));
     }
-    std::vector<double> hor, end_pct, sup;
+    std::vector<double> hor, end_pct, sup, phase;
     std::size_t jt = 0, jd = 0, jf = 0;
     double secs = 0.0, dist = 0.0;
     for (const Trial& t : e.trials) {
       hor.push_back(t.ours.rmse_horizontal_m);
       end_pct.push_back(t.ours.end_error_percent);
       if (t.ours.support_agreement) sup.push_back(*t.ours.support_agreement);
+      if (t.ours.phase_agreement) phase.push_back(*t.ours.phase_agreement);
       jt += t.jumps.truth;
       jd += t.jumps.detected;
       jf += t.jumps.false_jumps;
@@ -141,6 +142,10 @@ std::string format_tables(const std::vector<Experiment>& experiments, const Repr
       for (double x : sup) worst = std::min(worst, x);
       fmt::format_to(out, "  support leg agrees with the truth on {:.1f} % of walking samples (worst trial {:.1f} %)\n",
                      100.0 * sp.mean, 100.0 * worst);
+    }
+    if (!phase.empty()) {
+      const MeanSd ph = mean_sd(phase);
+      fmt::format_to(out, "  phase label agrees with the truth on {:.1f} % of samples\n", 100.0 * ph.mean);
     }
     fmt::format_to(out, "  jumps: {} of {} detected, {} false\n", jd, jt, jf);
   }
