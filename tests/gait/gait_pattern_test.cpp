@@ -161,6 +161,19 @@ TEST(GaitPattern, LandingEndsAtItsLongestIfTheRootStaysLow) {
   EXPECT_EQ(phases[static_cast<std::size_t>((1.7 + p.landing_max_s + 0.05) * 100)], Phase::squat);
 }
 
+// The chain's height drifts while standing (here 8 cm over 40 s): the standing height follows it, so no
+// squat is seen and the reference is where the root now stands.
+TEST(GaitPattern, TheStandingHeightFollowsASlowDrift) {
+  GaitPatternDetector det;
+  const auto phases = run(100, 40.0, [](double t) {
+    Signals s;
+    s.height = 0.96 - 0.002 * t;
+    return s;
+  }, det);
+  for (Phase p : phases) ASSERT_EQ(p, Phase::stand);
+  EXPECT_NEAR(det.stand_height_m(), 0.96 - 0.002 * 40.0, 0.01);
+}
+
 struct Labelled {
   std::vector<double> t, height;
   std::vector<Phase> phase;
@@ -168,6 +181,11 @@ struct Labelled {
     t.push_back(time);
     height.push_back(h);
     phase.push_back(p);
+  }
+  std::vector<double> depth(double stand_height) const {
+    std::vector<double> d;
+    for (double h : height) d.push_back(stand_height - h);
+    return d;
   }
 };
 
@@ -193,7 +211,7 @@ Labelled countermovement_jump(bool with_flight) {
 
 TEST(Countermovement, ThePushOffBeginsWhereTheRootWentDown) {
   Labelled l = countermovement_jump(true);
-  label_countermovements(l.t, l.height, 0.96, l.phase);
+  label_countermovements(l.t, l.depth(0.96), l.phase);
   const CountermovementParams p;
   // The dip passes the tolerance at 1.0 + 0.3 * tolerance / 0.16 s.
   const double begin = 1.0 + 0.3 * p.tolerance_m / 0.16;
@@ -214,7 +232,7 @@ TEST(Countermovement, ThePushOffBeginsWhereTheRootWentDown) {
 TEST(Countermovement, ASquatWithoutAFlightKeepsItsLabels) {
   Labelled l = countermovement_jump(false);
   const std::vector<Phase> before = l.phase;
-  label_countermovements(l.t, l.height, 0.96, l.phase);
+  label_countermovements(l.t, l.depth(0.96), l.phase);
   EXPECT_EQ(l.phase, before);
 }
 
@@ -223,8 +241,42 @@ TEST(Countermovement, ADipThatBeganTooLongBeforeTheFlightIsLeftAlone) {
   const std::vector<Phase> before = l.phase;
   CountermovementParams p;
   p.max_s = 0.4;  // the dip began 0.6 s before take-off
-  label_countermovements(l.t, l.height, 0.96, l.phase, p);
+  label_countermovements(l.t, l.depth(0.96), l.phase, p);
   EXPECT_EQ(l.phase, before);
+}
+
+// A squat from standing (0.96 m) down to 0.76 m over 1.0-1.4 s, held, and up again over 2.0-2.4 s. Streaming,
+// it is `squat` only while 10 cm down; offline, from 1 cm down to 1 cm up, and the walk after it stays walk.
+TEST(Squats, TheWholeWayDownAndUpIsSquat) {
+  Labelled l;
+  for (int i = 0; i < 300; ++i) {
+    const double t = 0.01 * i;
+    double h = 0.96;
+    if (t >= 1.0 && t < 1.4) h = 0.96 - 0.2 * (t - 1.0) / 0.4;
+    if (t >= 1.4 && t < 2.0) h = 0.76;
+    if (t >= 2.0 && t < 2.4) h = 0.76 + 0.2 * (t - 2.0) / 0.4;
+    Phase p = 0.96 - h >= 0.10 ? Phase::squat : Phase::stand;
+    if (t >= 2.3) p = Phase::walk;
+    l.add(t, h, p);
+  }
+  label_squats(l.depth(0.96), l.phase, 0.01);
+  for (std::size_t i = 0; i < l.t.size(); ++i) {
+    const double t = l.t[i];
+    if (t < 1.0 + 0.4 * 0.01 / 0.2 - 0.011) {
+      EXPECT_EQ(l.phase[i], Phase::stand) << t;
+    } else if (t > 1.0 + 0.4 * 0.01 / 0.2 + 0.011 && t < 2.3) {
+      EXPECT_EQ(l.phase[i], Phase::squat) << t;
+    } else if (t >= 2.3) {
+      EXPECT_EQ(l.phase[i], Phase::walk) << t;
+    }
+  }
+}
+
+TEST(Squats, StandingLowWithoutASquatLabelStaysStand) {
+  Labelled l;
+  for (int i = 0; i < 100; ++i) l.add(0.01 * i, 0.90, Phase::stand);
+  label_squats(l.depth(0.96), l.phase, 0.01);
+  for (Phase p : l.phase) EXPECT_EQ(p, Phase::stand);
 }
 
 }  // namespace

@@ -126,6 +126,10 @@ Phase GaitPatternDetector::update(const GaitInput& raw) {
         phase_ = Phase::squat;
       } else {
         phase_ = Phase::stand;
+        const double dt = t - last_.time_s;
+        if (p_.stand_track_s > 0 && dt > 0 && std::abs(in.root_height_m - stand_height_) < 3.0 * p_.stand_tolerance_m) {
+          stand_height_ += std::min(1.0, dt / p_.stand_track_s) * (in.root_height_m - stand_height_);
+        }
       }
       break;
   }
@@ -133,9 +137,9 @@ Phase GaitPatternDetector::update(const GaitInput& raw) {
   return phase_;
 }
 
-void label_countermovements(const std::vector<double>& time_s, const std::vector<double>& root_height_m,
-                            double stand_height_m, std::vector<Phase>& phase, const CountermovementParams& p) {
-  const std::size_t n = std::min({time_s.size(), root_height_m.size(), phase.size()});
+void label_countermovements(const std::vector<double>& time_s, const std::vector<double>& depth_m,
+                            std::vector<Phase>& phase, const CountermovementParams& p) {
+  const std::size_t n = std::min({time_s.size(), depth_m.size(), phase.size()});
   for (std::size_t i = 1; i < n; ++i) {
     if (phase[i] != Phase::flight || phase[i - 1] == Phase::flight) continue;
     // Back from the flight: first the extension (the root may stand higher than when standing, on the toes),
@@ -144,7 +148,7 @@ void label_countermovements(const std::vector<double>& time_s, const std::vector
     std::size_t begin = i;
     for (std::size_t j = i; j-- > 0;) {
       if (phase[j] == Phase::flight || phase[j] == Phase::landing || time_s[i] - time_s[j] > p.max_s) break;
-      const bool low = root_height_m[j] < stand_height_m - p.tolerance_m;
+      const bool low = depth_m[j] > p.tolerance_m;
       if (dipped && !low) {
         begin = j + 1;
         break;
@@ -155,6 +159,19 @@ void label_countermovements(const std::vector<double>& time_s, const std::vector
     for (std::size_t j = begin; j < i; ++j) {
       if (phase[j] != Phase::flight) phase[j] = Phase::jump;
     }
+  }
+}
+
+void label_squats(const std::vector<double>& depth_m, std::vector<Phase>& phase, double tolerance_m) {
+  const std::size_t n = std::min(depth_m.size(), phase.size());
+  auto low = [&](std::size_t j) { return depth_m[j] > tolerance_m; };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (phase[i] != Phase::squat) continue;
+    for (std::size_t j = i; j-- > 0 && phase[j] == Phase::stand && low(j);) phase[j] = Phase::squat;
+    std::size_t k = i;
+    while (k < n && phase[k] == Phase::squat) ++k;
+    for (; k < n && phase[k] == Phase::stand && low(k); ++k) phase[k] = Phase::squat;
+    i = k;
   }
 }
 

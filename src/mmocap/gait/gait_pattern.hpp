@@ -45,6 +45,8 @@ struct GaitPatternParams {
   double landing_max_s = 1.5;       // the landing phase ends at the latest after this, s
   double landing_min_s = 0.1;       // and lasts at least this, s
   double stand_tolerance_m = 0.01;  // landing ends once the root is back within this of its standing height, m
+  double stand_track_s = 2.0;       // the standing height follows the chain's root height while `stand` and
+                                    // within 3 stand_tolerance_m of it (a drift, not a descent), s
   double still_acc_mps2 = 1.0;      // a foot is still when | |f| - g | is below this ...
   double still_gyr_radps = 1.0;     // ... and |omega| below this
   double walk_hold_s = 0.6;         // walking while a foot moved within this, s
@@ -77,7 +79,9 @@ class GaitPatternDetector {
   // integrates the root's acceleration while this holds.
   bool airborne() const { return mode_ == Mode::flight; }
   bool in_flight() const { return mode_ == Mode::flight && confirmed_; }  // a confirmed flight
-  double stand_height_m() const { return stand_height_; }  // root above the lower contact at the first frame, m
+  // The root's standing height above the lower contact: the first frame's, then followed (stand_track_s) while
+  // the phase is `stand`, so that the chain's slow height drift is not taken for a squat. m
+  double stand_height_m() const { return stand_height_; }
 
  private:
   enum class Mode { ground, push, flight, landing };
@@ -112,14 +116,18 @@ class GaitPatternDetector {
 // standing height (by more than tolerance_m; the extension just before take-off may be higher than standing,
 // on the toes). At most max_s back, never across another flight or landing; where no such dip is found the
 // detector's labels stay.
-// phase, time_s and root_height_m are parallel (one per sample); root_height_m is the root above the lower
-// contact point (from the chain), stand_height_m the same when standing.
+// phase, time_s and depth_m are parallel (one per sample); depth_m is how far the root is below its standing
+// height (GaitPatternDetector::stand_height_m() minus the root's height above the lower contact), m.
+// Likewise a squat: the streaming label needs the root 10 cm down (squat_depth_m), but the squat is the whole
+// way down and up. Each run of `squat` is extended backwards and forwards over `stand` samples while the root
+// is more than tolerance_m below its standing height.
+void label_squats(const std::vector<double>& depth_m, std::vector<Phase>& phase, double tolerance_m = 0.01);
+
 struct CountermovementParams {
   double tolerance_m = 0.01;  // the countermovement starts where the root leaves its standing height by this, m
   double max_s = 1.5;         // longest countermovement looked for, s
 };
-void label_countermovements(const std::vector<double>& time_s, const std::vector<double>& root_height_m,
-                            double stand_height_m, std::vector<Phase>& phase,
-                            const CountermovementParams& params = {});
+void label_countermovements(const std::vector<double>& time_s, const std::vector<double>& depth_m,
+                            std::vector<Phase>& phase, const CountermovementParams& params = {});
 
 }  // namespace mmocap::gait

@@ -11,14 +11,17 @@ namespace mmocap::pipeline {
 
 namespace {
 
-// The root above the lower contact point: what the gait detector compares with its standing height.
-double root_height(const FrameOutput& f) {
-  return -std::min(f.pose.leg(Side::left).contact.z(), f.pose.leg(Side::right).contact.z());
+// How far the root is below its standing height: the gait detector's standing height minus the root's height
+// above the lower contact point.
+double depth_below_standing(const FrameOutput& f, const gait::GaitPatternDetector& gait) {
+  return gait.stand_height_m() + std::min(f.pose.leg(Side::left).contact.z(), f.pose.leg(Side::right).contact.z());
 }
 
-// The offline part of the gait labels: each flight's countermovement is push-off (gait::label_countermovements).
-void relabel_offline(EstimatePair& out, const std::vector<double>& root_height_m, double stand_height_m) {
-  gait::label_countermovements(out.paper.time_s, root_height_m, stand_height_m, out.paper.phase);
+// The offline part of the gait labels: a squat is the whole way down and up (gait::label_squats), each flight's
+// countermovement is push-off (gait::label_countermovements).
+void relabel_offline(EstimatePair& out, const std::vector<double>& depth_m) {
+  gait::label_squats(depth_m, out.paper.phase);
+  gait::label_countermovements(out.paper.time_s, depth_m, out.paper.phase);
   out.int_baseline.phase = out.paper.phase;
 }
 
@@ -58,11 +61,11 @@ EstimatePair estimate_both_with_orientations(const Recording& rec, const Body& b
     }
   }
   std::array<const ImuSample*, kSegmentCount> imu{};
-  std::vector<double> height(rec.size(), kNaN);
+  std::vector<double> depth(rec.size(), kNaN);
   for (std::size_t i = 0; i < rec.size(); ++i) {
     for (std::size_t s = 0; s < kSegmentCount; ++s) imu[s] = &series[s]->samples[i];
     const FrameOutput& f = pipe->update(rec.time_s[i], q_WB[i], imu);
-    height[i] = root_height(f);
+    depth[i] = depth_below_standing(f, pipe->gait_detector());
     out.paper.p_W_root[i] = f.p_W_root;
     out.int_baseline.p_W_root[i] = f.p_W_root_int;
     out.paper.phase[i] = out.int_baseline.phase[i] = f.phase;
@@ -71,7 +74,7 @@ EstimatePair estimate_both_with_orientations(const Recording& rec, const Body& b
       for (std::size_t s = 0; s < kSegmentCount; ++s) out.paper.q_WB[s][i] = out.int_baseline.q_WB[s][i] = q_WB[i][s];
     }
   }
-  relabel_offline(out, height, pipe->gait_detector().stand_height_m());
+  relabel_offline(out, depth);
   return out;
 }
 
@@ -132,13 +135,13 @@ EstimatePair estimate_both(const Recording& rec, const Body& body, const Estimat
     }
   }
   std::array<const ImuSample*, kSegmentCount> imu{};
-  std::vector<double> height(rec.size(), kNaN);
+  std::vector<double> depth(rec.size(), kNaN);
   std::size_t first = rec.size();
   for (std::size_t i = 0; i < rec.size(); ++i) {
     for (std::size_t s = 0; s < kSegmentCount; ++s) imu[s] = &series[s]->samples[i];
     const FrameOutput* f = est->update(rec.time_s[i], imu);
     if (!f) continue;
-    height[i] = root_height(*f);
+    depth[i] = depth_below_standing(*f, est->pipeline().gait_detector());
     first = std::min(first, i);
     out.paper.p_W_root[i] = f->p_W_root;
     out.int_baseline.p_W_root[i] = f->p_W_root_int;
@@ -149,7 +152,7 @@ EstimatePair estimate_both(const Recording& rec, const Body& body, const Estimat
     }
   }
   if (first == rec.size()) throw InputError(rec.source + ": no sample gives every sensor an orientation");
-  relabel_offline(out, height, est->pipeline().gait_detector().stand_height_m());
+  relabel_offline(out, depth);
   if (options.write_orientations) {
     for (std::size_t s = 0; s < kSegmentCount; ++s) {
       for (std::size_t i = 0; i < first; ++i) out.paper.q_WB[s][i] = out.int_baseline.q_WB[s][i] = out.paper.q_WB[s][first];
