@@ -39,6 +39,9 @@ TEST_P(Seeds, EveryJumpIsDetectedAndTracked) {
     EXPECT_EQ(r.jumps.false_jumps, 0u);
     for (int a = 0; a < 3; ++a) EXPECT_LT(r.ours.rmse_m[a], 0.06) << "axis " << a;
     EXPECT_GT(r.integration.rmse_3d_m, 5.0 * r.ours.rmse_3d_m);
+    // Push-off from the countermovement on, landing until the body is back up (70 % before both were done).
+    ASSERT_TRUE(r.ours.phase_agreement);
+    EXPECT_GE(*r.ours.phase_agreement, 0.88);
   }
 }
 
@@ -67,6 +70,8 @@ TEST(Simulated, CompoundMovementDetectsItsJumpsAndNoOthers) {
   EXPECT_LT(r.ours.rmse_horizontal_m, 0.15);
   ASSERT_TRUE(r.ours.support_agreement);
   EXPECT_GE(*r.ours.support_agreement, 0.98);
+  ASSERT_TRUE(r.ours.phase_agreement);
+  EXPECT_GE(*r.ours.phase_agreement, 0.90);  // 0.84 with the paper's BoJ and a landing that ended at still feet
 }
 
 TEST(Reproduce, PrintsTheThreeTablesInThePapersLayout) {
@@ -77,7 +82,8 @@ TEST(Reproduce, PrintsTheThreeTablesInThePapersLayout) {
   ASSERT_EQ(ex.size(), 4u);
   EXPECT_EQ(ex[0].axes, 2);
   const std::string text = report::format_tables(ex, o);
-  for (const char* s : {"Table I:", "Table II (a)", "Table II (b)", "Table III", "Est(m)", "INT(m)", "support leg agrees"}) {
+  for (const char* s : {"Table I:", "Table II (a)", "Table II (b)", "Table III", "Est(m)", "INT(m)", "support leg agrees",
+                        "phase label agrees"}) {
     EXPECT_NE(text.find(s), std::string::npos) << s;
   }
   // INT at least ten times worse on the walk, as in the paper.
@@ -85,6 +91,31 @@ TEST(Reproduce, PrintsTheThreeTablesInThePapersLayout) {
   const report::MeanSd m = report::mean_sd({1.0, 2.0, 3.0});
   EXPECT_DOUBLE_EQ(m.mean, 2.0);
   EXPECT_DOUBLE_EQ(m.sd, 1.0);
+}
+
+// The orientation filters' inclination error in walking: with ideal sensors and an exact body file the chain
+// itself is exact, so what is left of the circle's error is the filters'. Their accelerometer reference is
+// gravity plus the sensor's own acceleration (a 3 s low-pass in the earth frame does not remove a swinging
+// leg's), which makes every stride about 1.4 % long. Removing the acceleration that the chain gives must remove
+// most of that error (measured: 0.245 m -> 0.014 m horizontal on seed 1).
+TEST(Simulated, AccelerationCompensationRemovesTheFiltersWalkingError) {
+  sim::SimulationConfig cfg;
+  cfg.scenario = sim::Scenario::walk_circle;
+  cfg.seed = 1;
+  cfg.noise = sim::NoisePreset::ideal;
+  cfg.length_error_sd_m = 0.0;
+  const sim::Simulation s = sim::simulate(cfg);
+  EstimateOptions plain;
+  EstimateOptions compensated;
+  compensated.params.acc_compensation = true;
+  const evaluation::Metrics m_plain = evaluation::evaluate(estimate(s.recording, s.measured_body, plain), s.truth);
+  const evaluation::Metrics m_comp =
+      evaluation::evaluate(estimate(s.recording, s.measured_body, compensated), s.truth);
+  EXPECT_GT(m_plain.rmse_horizontal_m, 0.1);
+  EXPECT_LT(m_comp.rmse_horizontal_m, 0.04);
+  EXPECT_LT(m_comp.rmse_horizontal_m, 0.25 * m_plain.rmse_horizontal_m);
+  ASSERT_TRUE(m_comp.support_agreement);
+  EXPECT_GE(*m_comp.support_agreement, 0.98);
 }
 
 }  // namespace

@@ -20,9 +20,12 @@
 //    foot leaving the ground still reads about g for a few samples.
 // Phases: stand and walk on the ground (walk while a foot has moved within walk_hold_s), squat (feet still
 // and the root lower than its standing height by squat_depth_m), jump = push-off from BoJ to take-off, flight,
-// landing from EoJ until the feet are still or landing_max_s has passed.
+// landing from EoJ until the feet are still and the root is back up within stand_tolerance_m of its standing
+// height (the body has straightened out of the landing's crouch), or landing_max_s has passed.
+// Offline, label_countermovements() extends the push-off back over the countermovement before each flight.
 
 #include <array>
+#include <vector>
 
 #include "mmocap/core/trajectory.hpp"
 
@@ -39,8 +42,11 @@ struct GaitPatternParams {
   double land_acc_mps2 = 5.0;       // end of flight: root's vertical specific force above this
   double foot_band_mps2 = 2.5;      // e of the paper: a foot with | |f| - g | < e may be on the ground
   double push_max_s = 0.6;          // a push-off that does not take off within this is no jump, s
-  double landing_max_s = 0.5;       // the landing phase ends at the latest after this, s
+  double landing_max_s = 1.5;       // the landing phase ends at the latest after this, s
   double landing_min_s = 0.1;       // and lasts at least this, s
+  double stand_tolerance_m = 0.01;  // landing ends once the root is back within this of its standing height, m
+  double stand_track_s = 2.0;       // the standing height follows the chain's root height while `stand` and
+                                    // within 3 stand_tolerance_m of it (a drift, not a descent), s
   double still_acc_mps2 = 1.0;      // a foot is still when | |f| - g | is below this ...
   double still_gyr_radps = 1.0;     // ... and |omega| below this
   double walk_hold_s = 0.6;         // walking while a foot moved within this, s
@@ -73,6 +79,9 @@ class GaitPatternDetector {
   // integrates the root's acceleration while this holds.
   bool airborne() const { return mode_ == Mode::flight; }
   bool in_flight() const { return mode_ == Mode::flight && confirmed_; }  // a confirmed flight
+  // The root's standing height above the lower contact: the first frame's, then followed (stand_track_s) while
+  // the phase is `stand`, so that the chain's slow height drift is not taken for a squat. m
+  double stand_height_m() const { return stand_height_; }
 
  private:
   enum class Mode { ground, push, flight, landing };
@@ -98,5 +107,27 @@ class GaitPatternDetector {
   std::size_t hist_n_ = 0;
   std::size_t hist_head_ = 0;
 };
+
+// Offline relabelling of the push-off (docs/METHOD.md, "Gait pattern"). A jump begins with a countermovement:
+// the root goes down and comes back up before it leaves the ground. While it happens nothing tells it from a
+// squat (both arm the search, and the paper's BoJ, the falling edge, is only the last few tens of
+// milliseconds before take-off), but once a flight has followed it is known to have been a push-off. So, for
+// each flight, the samples before it are labelled `jump` back to where the root began to go down from its
+// standing height (by more than tolerance_m; the extension just before take-off may be higher than standing,
+// on the toes). At most max_s back, never across another flight or landing; where no such dip is found the
+// detector's labels stay.
+// phase, time_s and depth_m are parallel (one per sample); depth_m is how far the root is below its standing
+// height (GaitPatternDetector::stand_height_m() minus the root's height above the lower contact), m.
+// Likewise a squat: the streaming label needs the root 10 cm down (squat_depth_m), but the squat is the whole
+// way down and up. Each run of `squat` is extended backwards and forwards over `stand` samples while the root
+// is more than tolerance_m below its standing height.
+void label_squats(const std::vector<double>& depth_m, std::vector<Phase>& phase, double tolerance_m = 0.01);
+
+struct CountermovementParams {
+  double tolerance_m = 0.01;  // the countermovement starts where the root leaves its standing height by this, m
+  double max_s = 1.5;         // longest countermovement looked for, s
+};
+void label_countermovements(const std::vector<double>& time_s, const std::vector<double>& depth_m,
+                            std::vector<Phase>& phase, const CountermovementParams& params = {});
 
 }  // namespace mmocap::gait

@@ -40,6 +40,20 @@ void put_frame(EstimatePair& out, std::size_t i, const FrameOutput& f, const kin
   }
 }
 
+// How far the root is below its standing height: the gait detector's standing height minus the root's height
+// above the lower contact point.
+double depth_below_standing(const FrameOutput& f, const gait::GaitPatternDetector& gait) {
+  return gait.stand_height_m() + std::min(f.pose.leg(Side::left).contact.z(), f.pose.leg(Side::right).contact.z());
+}
+
+// The offline part of the gait labels: a squat is the whole way down and up (gait::label_squats), each flight's
+// countermovement is push-off (gait::label_countermovements).
+void relabel_offline(EstimatePair& out, const std::vector<double>& depth_m) {
+  gait::label_squats(depth_m, out.paper.phase);
+  gait::label_countermovements(out.paper.time_s, depth_m, out.paper.phase);
+  out.int_baseline.phase = out.zupt.phase = out.paper.phase;
+}
+
 }  // namespace
 
 std::array<Eigen::Quaterniond, kSegmentCount> require_mountings(const Body& body, const std::string& source) {
@@ -67,10 +81,14 @@ EstimatePair estimate_both_with_orientations(const Recording& rec, const Body& b
   auto pipe = std::make_unique<Pipeline>(body, q_BS, options.params);
   EstimatePair out = make_pair_for(rec, options);
   std::array<const ImuSample*, kSegmentCount> imu{};
+  std::vector<double> depth(rec.size(), kNaN);
   for (std::size_t i = 0; i < rec.size(); ++i) {
     for (std::size_t s = 0; s < kSegmentCount; ++s) imu[s] = &series[s]->samples[i];
-    put_frame(out, i, pipe->update(rec.time_s[i], q_WB[i], imu), q_WB[i], options);
+    const FrameOutput& f = pipe->update(rec.time_s[i], q_WB[i], imu);
+    depth[i] = depth_below_standing(f, pipe->gait_detector());
+    put_frame(out, i, f, q_WB[i], options);
   }
+  relabel_offline(out, depth);
   return out;
 }
 
@@ -123,15 +141,18 @@ EstimatePair estimate_both(const Recording& rec, const Body& body, const Estimat
                                                   options.orientation.use_mag);
   EstimatePair out = make_pair_for(rec, options);
   std::array<const ImuSample*, kSegmentCount> imu{};
+  std::vector<double> depth(rec.size(), kNaN);
   std::size_t first = rec.size();
   for (std::size_t i = 0; i < rec.size(); ++i) {
     for (std::size_t s = 0; s < kSegmentCount; ++s) imu[s] = &series[s]->samples[i];
     const FrameOutput* f = est->update(rec.time_s[i], imu);
     if (!f) continue;
+    depth[i] = depth_below_standing(*f, est->pipeline().gait_detector());
     first = std::min(first, i);
     put_frame(out, i, *f, est->q_WB(), options);
   }
   if (first == rec.size()) throw InputError(rec.source + ": no sample gives every sensor an orientation");
+  relabel_offline(out, depth);
   if (options.write_orientations) {
     for (Trajectory* t : {&out.paper, &out.int_baseline, &out.zupt}) {
       for (auto& q : t->q_WB) std::fill(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(first), q[first]);

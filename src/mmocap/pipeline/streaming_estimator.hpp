@@ -6,6 +6,11 @@
 // earth frame is turned so that its segment faces +X there (kinematics::calc_headings_W_from_E), and the root's
 // displacement is 0 there. Frames before
 // that have no estimate (update() returns nullptr).
+//
+// With PipelineParams::acc_compensation (off by default; docs/METHOD.md, "Acceleration compensation") each
+// filter gets its accelerometer sample minus that sensor's own acceleration as the chain and the displacement
+// gave it over the last three frames (rotated into S with the filter's last orientation), so that its
+// inclination reference is gravity alone. The pipeline itself always sees the raw samples.
 
 #include <array>
 #include <optional>
@@ -23,8 +28,12 @@ class StreamingEstimator {
   // One frame of the seven sensors (kSegments order). nullptr until the filters are all initialised.
   const FrameOutput* update(double time_s, const std::array<const ImuSample*, kSegmentCount>& imu);
   const kinematics::Orientations& q_WB() const { return q_WB_; }
+  const Pipeline& pipeline() const { return pipeline_; }
 
  private:
+  void compensate(const std::array<const ImuSample*, kSegmentCount>& imu);
+  void push_sensor_positions(double time_s, const FrameOutput& f);
+
   std::array<Eigen::Quaterniond, kSegmentCount> q_BS_;
   kinematics::HeadingReference heading_;
   std::array<CkfFilter, kSegmentCount> filters_;
@@ -34,6 +43,13 @@ class StreamingEstimator {
   std::optional<std::array<Eigen::Quaterniond, kSegmentCount>> q_WE_;
   bool started_ = false;
   double t_prev_ = 0.0;
+  bool acc_compensation_ = false;
+  std::array<Eigen::Vector3d, kSegmentCount> p_B_sensor_;     // each sensor in its segment frame, m
+  std::array<ImuSample, kSegmentCount> comp_;                 // this frame's samples as the filters get them
+  // The last three frames' sensor positions in W from the chain (oldest first), m, and their times, s.
+  std::array<std::array<Eigen::Vector3d, kSegmentCount>, 3> hist_p_{};
+  std::array<double, 3> hist_t_{};
+  std::size_t hist_n_ = 0;
 };
 
 }  // namespace mmocap::pipeline
