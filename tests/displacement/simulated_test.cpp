@@ -82,7 +82,7 @@ TEST(Reproduce, PrintsTheThreeTablesInThePapersLayout) {
   ASSERT_EQ(ex.size(), 4u);
   EXPECT_EQ(ex[0].axes, 2);
   const std::string text = report::format_tables(ex, o);
-  for (const char* s : {"Table I:", "Table II (a)", "Table II (b)", "Table III", "Est(m)", "INT(m)", "support leg agrees",
+  for (const char* s : {"Table I:", "Table II (a)", "Table II (b)", "Table III", "Est(m)", "INT(m)", "Est+ZUPT(m)", "support leg agrees",
                         "phase label agrees"}) {
     EXPECT_NE(text.find(s), std::string::npos) << s;
   }

@@ -28,6 +28,7 @@ Trial run_trial(const sim::SimulationConfig& cfg, const ReproduceOptions& o) {
   t.seed = cfg.seed;
   t.ours = evaluation::evaluate(est.paper, s.truth, o.alignment);
   t.integration = evaluation::evaluate(est.int_baseline, s.truth, o.alignment);
+  t.zupt = evaluation::evaluate(est.zupt, s.truth, o.alignment);
   t.jumps = evaluation::match_jumps(est.paper, s.truth);
   t.seconds = s.recording.time_s.empty() ? 0.0 : s.recording.time_s.back() - s.recording.time_s.front();
   return t;
@@ -99,7 +100,8 @@ std::string format_tables(const std::vector<Experiment>& experiments, const Repr
                       "alignment {}\n",
                  o.trials, o.first_seed, o.first_seed + static_cast<std::uint64_t>(o.trials) - 1, o.noise, o.rate_hz,
                  evaluation::name(o.alignment));
-  fmt::format_to(out, "CoM (root) RMSE, mean +- std over the trials, metres\n");
+  fmt::format_to(out, "CoM (root) RMSE, mean +- std over the trials, metres; Est is the paper's method, Est+ZUPT "
+                      "the same chain re-anchored on the feet (estimate --method zupt; not in the paper)\n");
   const char* axis_names[] = {"X", "Y", "Z"};
   for (const Experiment& e : experiments) {
     fmt::format_to(out, "\n{}\n", e.title);
@@ -107,16 +109,17 @@ std::string format_tables(const std::vector<Experiment>& experiments, const Repr
       fmt::format_to(out, "  skipped: {}\n", e.skipped);
       continue;
     }
-    fmt::format_to(out, "  {:<5} {:>15} {:>15}\n", "Axes", "Est(m)", "INT(m)");
+    fmt::format_to(out, "  {:<5} {:>15} {:>15} {:>17}\n", "Axes", "Est(m)", "INT(m)", "Est+ZUPT(m)");
     for (int a = 0; a < e.axes; ++a) {
-      std::vector<double> ours, integ;
+      std::vector<double> ours, integ, zupt;
       for (const Trial& t : e.trials) {
         ours.push_back(t.ours.rmse_m[a]);
         integ.push_back(t.integration.rmse_m[a]);
+        zupt.push_back(t.zupt.rmse_m[a]);
       }
-      const MeanSd mo = mean_sd(ours), mi = mean_sd(integ);
-      fmt::format_to(out, "  {:<5} {:>15} {:>15}\n", axis_names[a], fmt::format("{:.3f}+-{:.3f}", mo.mean, mo.sd),
-                     fmt::format("{:.2f}+-{:.2f}", mi.mean, mi.sd));
+      const MeanSd mo = mean_sd(ours), mi = mean_sd(integ), mz = mean_sd(zupt);
+      fmt::format_to(out, "  {:<5} {:>15} {:>15} {:>17}\n", axis_names[a], fmt::format("{:.3f}+-{:.3f}", mo.mean, mo.sd),
+                     fmt::format("{:.2f}+-{:.2f}", mi.mean, mi.sd), fmt::format("{:.3f}+-{:.3f}", mz.mean, mz.sd));
     }
     std::vector<double> hor, end_pct, sup, phase;
     std::size_t jt = 0, jd = 0, jf = 0;

@@ -36,6 +36,7 @@ struct Trial {
   std::uint64_t seed = 0;
   evaluation::Metrics ours;
   evaluation::Metrics integration;
+  evaluation::Metrics zupt;              // the chain re-anchored on the feet (not in the paper)
   evaluation::JumpCounts jumps;
   double seconds = 0.0;                  // simulated duration
 };
