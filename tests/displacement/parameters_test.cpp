@@ -19,6 +19,11 @@ TEST(PipelineParameters, SetByName) {
   EXPECT_EQ(p.displacement.floor_time_constant_s, 0.0);
   EXPECT_EQ(p.foot_anchoring.drift_m_per_sqrt_s, PipelineParams{}.foot_anchoring.drift_m_per_sqrt_s);
   EXPECT_EQ(parameter_names().size(), 14u);
+  // Every name reads back what was set.
+  for (const auto& n : parameter_names()) {
+    set_parameter(p, n, 1.25, "--param");
+    EXPECT_EQ(get_parameter(p, n), 1.25) << n;
+  }
 }
 
 TEST(PipelineParameters, AnUnknownNameListsTheKnownOnes) {

@@ -16,4 +16,7 @@ void set_parameter(PipelineParams& params, std::string_view name, double value, 
 // Every name set_parameter takes, in a stable order.
 std::vector<std::string> parameter_names();
 
+// The value of a named parameter; throws InputError (where "parameter") for an unknown name.
+double get_parameter(const PipelineParams& params, std::string_view name);
+
 }  // namespace mmocap::pipeline

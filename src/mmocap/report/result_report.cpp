@@ -4,6 +4,8 @@
 
 #include <numbers>
 
+#include "mmocap/pipeline/parameters.hpp"
+
 namespace mmocap::report {
 
 namespace {
@@ -98,6 +100,10 @@ std::vector<KeyValue> settings_rows(const pipeline::EstimateOptions& o) {
   add("params.support.still_window_s", o.params.support.still_window_s, "stillness is the smallest over this trailing window, s");
   add("params.displacement.floor_time_constant_s", o.params.displacement.floor_time_constant_s, "vertical pull towards the floor; <= 0 turns it off, s");
   add("params.displacement.velocity_bandwidth_hz", o.params.displacement.velocity_bandwidth_hz, "complementary filter that gives the take-off velocity, Hz");
+  // The feet as anchors (method zupt): the names estimate --param takes, their units in the stages' headers.
+  for (const std::string& n : pipeline::parameter_names()) {
+    if (n.rfind("foot_", 0) == 0) add("params." + n, pipeline::get_parameter(o.params, n), "estimate --param " + n);
+  }
   return rows;
 }
 
