@@ -1,4 +1,4 @@
-// mmocap plot TRAJ.csv [--truth TRUTH.csv] [--compare [LABEL=]OTHER.csv ...] -o OUT.svg [--force] [--no-png]
+// mmocap plot TRAJ.csv [--truth TRUTH.csv [--align A]] [--compare [LABEL=]OTHER.csv|.bvh ...] -o OUT.svg [--force] [--no-png]
 // The paper's figures for one result (docs/REPORTS.md): top view, displacement per axis, the root's vertical
 // specific force with the jumps marked, the phase and support timeline. A PNG is written beside the SVG where
 // rsvg-convert is installed.
@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "mmocap/core/error.hpp"
+#include "mmocap/evaluation/metrics.hpp"
 #include "mmocap/io/output_file.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
 #include "mmocap/io/trajectory_input.hpp"
@@ -29,7 +30,15 @@ struct PlotConfig {
   std::string label = "estimate";
   bool force = false;
   bool no_png = false;
+  std::string align = "start";
 };
+
+// A trajectory to compare: a *.bvh file is a peer's export (the root is the midpoint of its hip joints), anything
+// else the trajectory CSV.
+Trajectory read_compared(const std::string& path) {
+  if (path.ends_with(".bvh")) return read_trajectory_input({path, TrajectoryFormat::bvh, {}});
+  return read_trajectory_csv(path);
+}
 
 std::string stem_of(const std::string& path) {
   std::string s = std::filesystem::path(path).filename().string();
@@ -54,9 +63,10 @@ void run_plot(const PlotConfig& cfg) {
   check_can_write(cfg.output, cfg.force);
   if (!cfg.no_png && report::find_png_converter()) check_can_write(report::png_path_for(cfg.output), cfg.force);
 
-  const Trajectory est = read_trajectory_csv(cfg.trajectory);
+  const auto alignment = evaluation::find_alignment(cfg.align);
+  if (!alignment) throw InputError("--align: expected none, start or start+yaw, got '" + cfg.align + "'");
+  Trajectory est = read_trajectory_csv(cfg.trajectory);
   report::PlotInput in;
-  in.estimate = {cfg.label, &est};
   in.f_z_mps2 = report::read_vertical_force_column(cfg.trajectory);
   Trajectory truth;
   if (!cfg.truth.empty()) {
@@ -65,12 +75,18 @@ void run_plot(const PlotConfig& cfg) {
     truth = read_trajectory_input({cfg.truth, *format, {}});
     in.truth = report::PlotTrajectory{"truth", &truth};
   }
+  // With a truth, every trajectory is laid over it as evaluate does (--align).
+  const auto onto_truth = [&](const Trajectory& t) {
+    return cfg.truth.empty() ? t : evaluation::aligned(t, evaluation::evaluate(t, truth, *alignment).alignment);
+  };
+  est = onto_truth(est);
+  in.estimate = {cfg.label, &est};
   std::vector<Trajectory> others;
   std::vector<std::string> labels;
   others.reserve(cfg.compare.size());
   for (const std::string& arg : cfg.compare) {
     auto [label, path] = split_label(arg);
-    others.push_back(read_trajectory_csv(path));
+    others.push_back(onto_truth(read_compared(path)));
     labels.push_back(label);
   }
   for (std::size_t i = 0; i < others.size(); ++i) in.compare.push_back({labels[i], &others[i]});
@@ -95,7 +111,13 @@ void add_plot_command(CLI::App& app) {
   cmd->add_option("--truth-format", cfg->truth_format, "csv (docs/FORMATS.md), vicon-csv or bvh (docs/FORMATS-REAL.md)")
       ->check(CLI::IsMember({"csv", "vicon-csv", "bvh"}))
       ->capture_default_str();
-  cmd->add_option("--compare", cfg->compare, "Other trajectories to draw (INT, a peer system), as FILE or LABEL=FILE");
+  cmd->add_option("--compare", cfg->compare,
+                  "Other trajectories to draw (INT, a peer system), as FILE or LABEL=FILE; a *.bvh FILE is a peer's "
+                  "export such as Xsens MVN's");
+  cmd->add_option("--align", cfg->align,
+                  "With --truth: lay every trajectory over it as evaluate does (none, start or start+yaw)")
+      ->check(CLI::IsMember({"none", "start", "start+yaw"}))
+      ->capture_default_str();
   cmd->add_option("-o,--output", cfg->output, "SVG file to write")->required();
   cmd->add_option("--label", cfg->label, "Legend name of TRAJ")->capture_default_str();
   cmd->add_flag("--force", cfg->force, "Replace existing output files");

@@ -47,6 +47,10 @@ TEST(Metrics, StartAndYawAlignmentUndoesATurnAndAShift) {
   EXPECT_EQ(name(Alignment::start_yaw), "start+yaw");
   EXPECT_EQ(find_alignment("start+yaw"), Alignment::start_yaw);
   EXPECT_FALSE(find_alignment("yaw"));
+  // aligned() draws it where evaluate laid it: on the truth.
+  const Trajectory drawn = aligned(est, yaw.alignment);
+  for (std::size_t i = 0; i < drawn.size(); i += 37) EXPECT_LT((drawn.p_W_root[i] - truth.p_W_root[i]).norm(), 1e-9);
+  EXPECT_LT(evaluate(drawn, truth, Alignment::none).rmse_3d_m, 1e-9);
 }
 
 TEST(Metrics, TruthIsInterpolatedAtEstimateTimes) {

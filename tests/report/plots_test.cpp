@@ -9,11 +9,13 @@
 #include <sstream>
 
 #include "mmocap/io/trajectory_csv.hpp"
+#include "mmocap/io/trajectory_input.hpp"
 #include "mmocap/report/figure_files.hpp"
 #include "report/synthetic.hpp"
 #include "report/xml_check.hpp"
 #include "run_cli.hpp"
 #include "temp_dir.hpp"
+#include "test_paths.hpp"
 
 namespace mmocap::report {
 namespace {
@@ -189,6 +191,25 @@ TEST_F(PlotCommand, WritesTheFigureAndRefusesToOverwrite) {
   EXPECT_THAT(again.output, HasSubstr("exists already; pass --force"));
   EXPECT_EQ(test::run_cli("plot " + traj + " -o " + out + " --force").exit_code, 0);
   EXPECT_FALSE(std::filesystem::exists(out + ".partial"));
+}
+
+TEST_F(PlotCommand, DrawsAPeersBvhOverARealTruth) {
+  // neura-s02: Xsens MVN's export laid over Vicon's root by start+yaw, beside the same path as a trajectory CSV.
+  const std::string data = test::shared_data("neura-s02");
+  const std::string mvn_bvh = data + "/xsens/S02-Trial-Walk-1.bvh";
+  const std::string vicon = " --truth " + data + "/vicon/S02-Trial-Walk-1.csv --truth-format vicon-csv --align start+yaw";
+  const std::string mvn_csv = dir.file("mvn.traj.csv");
+  write_trajectory_csv(read_trajectory_input({mvn_bvh, TrajectoryFormat::bvh, {}}), mvn_csv);
+  const std::string out = dir.file("mvn.svg");
+  const auto r = test::run_cli("plot " + mvn_csv + " --compare MVN=" + mvn_bvh + vicon + " --no-png -o " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string svg = slurp(out);
+  EXPECT_EQ(test::xml_problem(svg), "");
+  EXPECT_THAT(svg, HasSubstr(">MVN</text>"));
+  // A trajectory that does not overlap the truth in time cannot be laid over it: refused by name.
+  const auto apart = test::run_cli("plot " + traj + vicon + " --no-png -o " + dir.file("apart.svg"));
+  EXPECT_EQ(apart.exit_code, 1) << apart.output;
+  EXPECT_THAT(apart.output, HasSubstr("do not overlap in time"));
 }
 
 TEST_F(PlotCommand, BadInputNamesTheFile) {

@@ -50,6 +50,13 @@ std::optional<Support> truth_support(const Trajectory& truth, std::size_t i) {
   return Support::none;
 }
 
+Trajectory aligned(const Trajectory& t, const AlignmentUsed& a) {
+  Trajectory out = t;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(a.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  for (auto& p : out.p_W_root) p = R * p + a.offset_m;
+  return out;
+}
+
 Metrics evaluate(const Trajectory& estimate, const Trajectory& truth, Alignment alignment) {
   if (estimate.size() == 0) throw InputError("evaluate: the estimate has no samples");
   if (truth.size() == 0) throw InputError("evaluate: the truth has no samples");

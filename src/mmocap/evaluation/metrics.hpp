@@ -51,6 +51,10 @@ struct Metrics {
 // Throws InputError where the two do not overlap in time or a trajectory is empty.
 Metrics evaluate(const Trajectory& estimate, const Trajectory& truth, Alignment alignment = Alignment::start);
 
+// The trajectory as evaluate laid it over the truth: every root position turned and shifted by `a`
+// (p -> R_z(yaw) p + offset), for drawing several estimates on the truth's axes.
+Trajectory aligned(const Trajectory& t, const AlignmentUsed& a);
+
 // The truth's support label at sample i: from its support column, else from contact_l/contact_r.
 std::optional<Support> truth_support(const Trajectory& truth, std::size_t i);
 
