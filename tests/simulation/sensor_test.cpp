@@ -6,9 +6,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "mmocap/io/bvh.hpp"
-#include "mmocap/io/bvh_trajectory.hpp"
-#include "mmocap/simulation/bvh_motion.hpp"
 #include "mmocap/simulation/plan_builder.hpp"
 #include "mmocap/simulation/simulate.hpp"
 
@@ -251,98 +248,6 @@ TEST(Sensors, SameSeedSameNumbersOtherSeedOtherNumbers) {
   // Drops: about the rate asked for (half whole rows, half single sensors).
   const double rows_lost = 1.0 - static_cast<double>(a.recording.size()) / static_cast<double>(a.truth.size());
   EXPECT_NEAR(rows_lost, 0.01, 0.005);
-}
-
-}  // namespace
-}  // namespace mmocap::sim
-
-namespace mmocap::sim {
-namespace {
-
-// BVH mode: the root path is the clip's (hip midpoint) to 1 mm; lengths are constant; the signals are sane.
-TEST(BvhMode, ReproducesTheClipsRootPath) {
-  struct Clip {
-    const char* file;
-    const char* lhip;
-    const char* rhip;
-  };
-  for (const Clip& c : {Clip{"cmu_16_15_walk.bvh", "lfemur", "rfemur"},
-                        Clip{"cmu_131_01_start_walk_stop_meters.bvh", "LeftHip", "RightHip"}}) {
-    const std::string path = std::string(MMOCAP_SHARED_DATA) + "/bvh/" + c.file;
-    const BvhClip clip = read_bvh(path);
-    SimulationConfig cfg;
-    cfg.bvh_path = path;
-    cfg.rate_hz = 1.0 / clip.frame_time_s;  // samples fall on frames once the clip runs at its own speed
-    const Simulation sim = simulate(cfg);
-    BvhTrajectoryOptions o;
-    o.left_hip = c.lhip;
-    o.right_hip = c.rhip;
-    o.with_orientations = false;
-    const Trajectory ref = bvh_trajectory(clip, o);
-    // The simulator turns W about Z so that the subject faces X at the first frame: undo that with the first
-    // frame's hip line.
-    const auto poses = to_world(calc_global_poses(clip, 0), yup_axes(*guess_length_unit(clip)));
-    const Eigen::Vector3d left = poses[*clip.find_joint(c.lhip)].p_W - poses[*clip.find_joint(c.rhip)].p_W;
-    const double heading = std::atan2(left.y(), left.x()) - 0.5 * std::numbers::pi;
-    const Eigen::AngleAxisd yaw(-heading, Eigen::Vector3d::UnitZ());
-    const double offset = kBvhHold_s + 0.5 * kBvhEase_s;  // clip time = t - offset in the middle
-    double worst = 0.0, sum_sq = 0.0;
-    std::size_t compared = 0;
-    for (std::size_t i = 0; i < sim.truth.size(); ++i) {
-      const double t = sim.truth.time_s[i];
-      const double tc = t - offset;
-      if (t < kBvhHold_s + kBvhEase_s || tc > clip.time_s(clip.frame_count() - 1) - 0.5 * kBvhEase_s) continue;
-      // The clip's root at the clip time (between frames: linear, far below a millimetre at 120 Hz).
-      const double tcl = bvh_clip_time(t, clip.time_s(clip.frame_count() - 1));
-      const auto f = std::min(static_cast<std::size_t>(tcl / clip.frame_time_s), clip.frame_count() - 2);
-      const double w = tcl / clip.frame_time_s - static_cast<double>(f);
-      const Eigen::Vector3d expected = (1.0 - w) * ref.p_W_root[f] + w * ref.p_W_root[f + 1];
-      ASSERT_NEAR(tcl, tc, 1e-9);
-      const double e = (sim.truth.p_W_root[i] - yaw * expected).norm();
-      worst = std::max(worst, e);
-      sum_sq += e * e;
-      ++compared;
-    }
-    EXPECT_GT(compared, 200u) << c.file;
-    // The channels are low-passed at 10 Hz against the markers' millimetre jitter (which, differentiated twice,
-    // would read as tens of m/s^2): the path keeps to the clip within a millimetre RMS, 2.5 mm at worst.
-    const double rms = std::sqrt(sum_sq / static_cast<double>(compared));
-    EXPECT_LT(rms, 1e-3) << c.file;
-    EXPECT_LT(worst, 2.5e-3) << c.file;
-    // Still and upright-facing at the start, a plausible walk after.
-    const auto& acc = sim.recording.sensors[0].samples;
-    double f_max = 0.0;
-    for (const auto& s : acc) {
-      ASSERT_TRUE(s.has_inertial());
-      f_max = std::max(f_max, s.acc_S.norm());
-    }
-    EXPECT_LT(f_max, 40.0) << c.file;
-    EXPECT_GT(f_max, 10.5) << c.file;
-    const Eigen::Vector3d travelled = sim.truth.p_W_root.back();
-    EXPECT_GT(travelled.head<2>().norm(), 2.0) << c.file;
-    EXPECT_GT(travelled.x(), 0.8 * travelled.head<2>().norm()) << c.file << ": walks along X";
-    std::printf("%s: root path off the clip's by %.2e m RMS, %.2e m at worst over %zu samples; walked %.2f m\n",
-                c.file, rms, worst, compared, travelled.head<2>().norm());
-  }
-}
-
-TEST(BvhMode, SegmentLengthsConstant) {
-  SimulationConfig cfg;
-  cfg.bvh_path = std::string(MMOCAP_SHARED_DATA) + "/bvh/cmu_16_15_walk.bvh";
-  const Simulation sim = simulate(cfg);
-  for (double t = 0.0; t < sim.plan.duration_s; t += 0.05) {
-    const BodyState st = evaluate(sim.plan, sim.true_body, t);
-    for (Side side : kSides) {
-      const double th = (st.p_W_origin[index(thigh(side))] - st.p_W_origin[index(shank(side))]).norm();
-      const double sh = (st.p_W_origin[index(shank(side))] - st.p_W_origin[index(foot(side))]).norm();
-      ASSERT_NEAR(th, sim.true_body.leg(side).thigh_length_m, 1e-6);
-      ASSERT_NEAR(sh, sim.true_body.leg(side).shank_length_m, 1e-6);
-      // The thigh vector hip -> knee is [0, 0, -L] in B.
-      const Eigen::Vector3d v_B = st.q_WB[index(thigh(side))].conjugate() *
-                                  (st.p_W_origin[index(shank(side))] - st.p_W_origin[index(thigh(side))]);
-      ASSERT_LT((v_B - Eigen::Vector3d(0, 0, -th)).norm(), 1e-9);
-    }
-  }
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "mmocap/core/error.hpp"
 #include "mmocap/io/bvh.hpp"
+#include "mmocap/simulation/plan_builder.hpp"
 #include "mmocap/simulation/track.hpp"
 
 namespace mmocap::sim {
@@ -72,9 +73,88 @@ std::vector<double> filtfilt_lowpass(const std::vector<double>& x, double cutoff
 }
 
 
+// A smooth path that keeps within tol_m of every frame of x and passes through its first frame exactly (the
+// truth's origin is the root's first position): x low-passed, then pulled back into the tube of radius tol_m
+// around x (radius 0 at the first frame) by repeatedly adding the part that lies outside the tube, smoothed by a
+// Gaussian of sigma_frames (a local correction: the tube is only left at a few sharp events, and a correction as
+// wide as the low-pass would be undone by the neighbours it disturbs). Frames still outside after the iterations
+// are projected onto the tube, so the bound holds by construction.
+std::vector<Eigen::Vector3d> smooth_within(const std::vector<Eigen::Vector3d>& x, double cutoff_hz, double rate_hz,
+                                           double tol_m, double sigma_frames) {
+  const std::size_t n = x.size();
+  std::vector<Eigen::Vector3d> y(n);
+  for (int ax = 0; ax < 3; ++ax) {
+    std::vector<double> v(n);
+    for (std::size_t f = 0; f < n; ++f) v[f] = x[f][ax];
+    v = filtfilt_lowpass(v, cutoff_hz, rate_hz);
+    for (std::size_t f = 0; f < n; ++f) y[f][ax] = v[f];
+  }
+  const auto half = static_cast<std::ptrdiff_t>(std::ceil(3.0 * sigma_frames));
+  std::vector<double> kernel;
+  for (std::ptrdiff_t j = -half; j <= half; ++j) {
+    const double u = static_cast<double>(j) / sigma_frames;
+    kernel.push_back(std::exp(-0.5 * u * u));
+  }
+  constexpr double kGain = 2.0;  // over-relaxation: a lone excess is corrected in a few iterations
+  std::vector<Eigen::Vector3d> excess(n);
+  for (int it = 0; it < 200; ++it) {
+    bool outside = false;
+    for (std::size_t f = 0; f < n; ++f) {
+      const Eigen::Vector3d d = x[f] - y[f];
+      const double m = d.norm(), tol = f == 0 ? 0.0 : tol_m;
+      excess[f] = m > tol ? Eigen::Vector3d((1.0 - tol / m) * d) : Eigen::Vector3d::Zero();
+      outside = outside || m > tol + 1e-9;
+    }
+    if (!outside) break;
+    for (std::size_t f = 0; f < n; ++f) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      double w = 0.0;
+      for (std::ptrdiff_t j = -half; j <= half; ++j) {
+        const std::ptrdiff_t g = static_cast<std::ptrdiff_t>(f) + j;
+        if (g < 0 || g >= static_cast<std::ptrdiff_t>(n)) continue;
+        const double k = kernel[static_cast<std::size_t>(j + half)];
+        sum += k * excess[static_cast<std::size_t>(g)];
+        w += k;
+      }
+      y[f] += kGain * sum / w;
+    }
+  }
+  y[0] = x[0];
+  for (std::size_t f = 1; f < n; ++f) {
+    const Eigen::Vector3d d = x[f] - y[f];
+    if (d.norm() > tol_m) y[f] = x[f] - tol_m * d.normalized();
+  }
+  return y;
+}
+
+// Runs of equal flags: interior runs of `false` shorter than min_off frames are filled, then runs of `true`
+// shorter than min_on frames are cleared (hysteresis in time: a flag must hold for a real interval).
+void enforce_min_runs(std::vector<bool>& flags, std::size_t min_on, std::size_t min_off) {
+  auto pass = [&flags](bool value, std::size_t min_len, bool interior_only) {
+    const std::size_t n = flags.size();
+    std::size_t i = 0;
+    while (i < n) {
+      if (flags[i] != value) {
+        ++i;
+        continue;
+      }
+      std::size_t j = i;
+      while (j < n && flags[j] == value) ++j;
+      const bool interior = i > 0 && j < n;
+      if (j - i < min_len && (interior || !interior_only)) {
+        for (std::size_t k = i; k < j; ++k) flags[k] = !value;
+      }
+      i = j;
+    }
+  };
+  pass(false, min_off, true);
+  pass(true, min_on, false);
+}
+
 // The joints the segment frames are made of, per frame, in the aligned world (Z up, floor at 0).
 struct Points {
   std::array<Eigen::Vector3d, 2> hip, knee, ankle, toe, toe_end;
+  Eigen::Vector3d root = Eigen::Vector3d::Zero();  // hip midpoint
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  // the BVH root joint's "up" carried from frame 0
 };
 
@@ -135,12 +215,12 @@ class BvhMotion final : public ExternalMotion {
     hip_width_ = (frames[0].hip[0] - frames[0].hip[1]).norm();
     // Every coordinate low-passed without phase shift, then C2 through every frame.
     const double rate = 1.0 / frame_time_;
-    auto track_of = [&](auto get) {
+    auto track_of = [&](auto get, bool low_pass = true) {
       std::array<Track, 3> tr;
       for (int ax = 0; ax < 3; ++ax) {
         std::vector<double> v(nf);
         for (std::size_t f = 0; f < nf; ++f) v[f] = get(frames[f])[ax];
-        v = filtfilt_lowpass(v, kBvhCutoff_Hz, rate);
+        if (low_pass) v = filtfilt_lowpass(v, kBvhCutoff_Hz, rate);
         std::vector<Knot> k(nf);
         for (std::size_t f = 0; f < nf; ++f) k[f] = {clip.time_s(f), v[f]};
         // End rates from the first and last differences: the ease-in and ease-out bring them to rest.
@@ -149,44 +229,46 @@ class BvhMotion final : public ExternalMotion {
       }
       return tr;
     };
+    // The root (hip midpoint) is the truth the estimators are measured against: it keeps within
+    // kBvhRootTolerance_m of the clip's at every frame (smooth_within); the hip line is low-passed like the rest.
+    {
+      std::vector<Eigen::Vector3d> root(nf);
+      for (std::size_t f = 0; f < nf; ++f) root[f] = 0.5 * (frames[f].hip[0] + frames[f].hip[1]);
+      root = smooth_within(root, kBvhCutoff_Hz, rate, kBvhRootTolerance_m, kBvhRootCorrection_s * rate);
+      for (std::size_t f = 0; f < nf; ++f) frames[f].root = root[f];
+    }
+    root_ = track_of([](const Points& p) { return p.root; }, false);
+    hip_line_ = track_of([](const Points& p) { return Eigen::Vector3d(p.hip[0] - p.hip[1]); });
     for (std::size_t s = 0; s < 2; ++s) {
-      hip_[s] = track_of([s](const Points& p) { return p.hip[s]; });
       knee_[s] = track_of([s](const Points& p) { return p.knee[s]; });
       ankle_[s] = track_of([s](const Points& p) { return p.ankle[s]; });
       toe_[s] = track_of([s](const Points& p) { return p.toe[s]; });
     }
     up_ = track_of([](const Points& p) { return p.up; });
-    // Foot: its flat angle (ankle -> ball elevation in the lowest tenth of its frames) and ankle height.
+    // Foot: its flat angle (ankle -> ball elevation in the lowest tenth of its frames), and the heights of the
+    // ankle and of the ball of the foot when it stands flat (their median over those frames).
     for (std::size_t s = 0; s < 2; ++s) {
-      std::vector<std::pair<double, double>> lows;  // (ankle height, elevation)
+      struct Low {
+        double ankle_z, elevation, ball_z;
+      };
+      std::vector<Low> lows;
       for (const Points& p : frames) {
         const Eigen::Vector3d u = p.toe[s] - p.ankle[s];
-        lows.emplace_back(p.ankle[s].z(), std::atan2(-u.z(), u.head<2>().norm()));
+        lows.push_back({p.ankle[s].z(), std::atan2(-u.z(), u.head<2>().norm()), p.toe[s].z()});
       }
-      std::sort(lows.begin(), lows.end());
+      std::sort(lows.begin(), lows.end(), [](const Low& a, const Low& b) { return a.ankle_z < b.ankle_z; });
       const std::size_t m = std::max<std::size_t>(1, lows.size() / 10);
-      std::vector<double> el;
-      for (std::size_t i = 0; i < m; ++i) el.push_back(lows[i].second);
-      std::nth_element(el.begin(), el.begin() + static_cast<long>(el.size() / 2), el.end());
-      foot_drop_[s] = el[el.size() / 2];
-      ankle_height_[s] = lows[m / 2].first;
+      auto median = [&](double Low::*field) {
+        std::vector<double> v;
+        for (std::size_t i = 0; i < m; ++i) v.push_back(lows[i].*field);
+        std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+        return v[v.size() / 2];
+      };
+      foot_drop_[s] = median(&Low::elevation);
+      ankle_height_[s] = lows[m / 2].ankle_z;
+      ball_height_[s] = median(&Low::ball_z);
     }
-    // Contacts (estimated): the heel or the ball of the foot low and slow.
-    for (std::size_t f = 0; f < nf; ++f) {
-      const Points a = at(clip.time_s(f) - 0.5 * frame_time_), b = at(clip.time_s(f) + 0.5 * frame_time_);
-      const Points c = at(clip.time_s(f));
-      std::array<bool, 2> on{};
-      for (std::size_t s = 0; s < 2; ++s) {
-        const double v_ankle = (b.ankle[s] - a.ankle[s]).norm() / frame_time_;
-        const double v_toe = (b.toe[s] - a.toe[s]).norm() / frame_time_;
-        const bool heel_down = c.ankle[s].z() < ankle_height_[s] + 0.02 && v_ankle < 0.5;
-        const bool ball_down = c.toe[s].z() < kBallHeight + 0.02 && v_toe < 0.5;
-        on[s] = heel_down || ball_down;
-      }
-      contact_.push_back(on);
-      const Eigen::Vector3d ra = 0.5 * (a.hip[0] + a.hip[1]), rb = 0.5 * (b.hip[0] + b.hip[1]);
-      walking_.push_back((rb - ra).head<2>().norm() / frame_time_ > 0.15);
-    }
+    label_contacts_and_phases(clip);
   }
 
   double duration() const { return duration_; }
@@ -202,8 +284,7 @@ class BvhMotion final : public ExternalMotion {
     const double tc = bvh_clip_time(t, duration_);
     const Points r = at(tc);
     BodyState st;
-    const Eigen::Vector3d root = 0.5 * (r.hip[0] + r.hip[1]);
-    st.p_W_root = root;
+    st.p_W_root = r.root;
     // Pelvis: y exactly along the hip line, z the root joint's up made perpendicular to it.
     const Eigen::Vector3d y_p = (r.hip[0] - r.hip[1]).normalized();
     const Eigen::Vector3d z_p = (r.up - r.up.dot(y_p) * y_p).normalized();
@@ -211,23 +292,28 @@ class BvhMotion final : public ExternalMotion {
     Rp << y_p.cross(z_p), y_p, z_p;
     const Eigen::Quaterniond q_pelvis = Eigen::Quaterniond(Rp).normalized();
     st.q_WB[index(Segment::pelvis)] = q_pelvis;
-    st.p_W_origin[index(Segment::pelvis)] = root;
-    const Eigen::Vector3d fwd = q_pelvis * Eigen::Vector3d::UnitX();
-    auto bone_frame = [](const Eigen::Vector3d& z_dir, const Eigen::Vector3d& forward) {
-      const Eigen::Vector3d z = z_dir.normalized();
-      const Eigen::Vector3d x = (forward - forward.dot(z) * z).normalized();
-      Eigen::Matrix3d R;
-      R << x, z.cross(x), z;
-      return Eigen::Quaterniond(R).normalized();
+    st.p_W_origin[index(Segment::pelvis)] = r.root;
+    // Thigh and shank: z along the bone, turned from the parent segment by the shortest rotation that takes the
+    // parent's z onto it (no twist about the bone relative to the parent). Singular only for a hip or knee bent
+    // by 180 degrees; a frame built from the pelvis' forward direction instead spins about the bone whenever the
+    // bone points along that direction (a horizontal shank in a deep crouch: 131_01 at 3.56 s in the clip).
+    auto swing_from = [](const Eigen::Quaterniond& q_W_parent, const Eigen::Vector3d& z_W) {
+      const Eigen::Quaterniond swing = Eigen::Quaterniond::FromTwoVectors(q_W_parent * Eigen::Vector3d::UnitZ(), z_W);
+      return (swing * q_W_parent).normalized();
     };
-    const double fidx = std::clamp(tc / frame_time_, 0.0, static_cast<double>(contact_.size() - 1));
-    const auto f = static_cast<std::size_t>(std::lround(fidx));
+    const std::size_t f = frame_at(tc);
+    const bool held = t <= kBvhHold_s || t >= kBvhHold_s + duration_ + kBvhEase_s;  // first or last frame, still
     for (Side side : kSides) {
       const std::size_t s = index(side);
-      st.q_WB[index(thigh(side))] = bone_frame(r.hip[s] - r.knee[s], fwd);
-      st.q_WB[index(shank(side))] = bone_frame(r.knee[s] - r.ankle[s], fwd);
+      const Eigen::Quaterniond q_thigh = swing_from(q_pelvis, r.hip[s] - r.knee[s]);
+      const Eigen::Quaterniond q_shank = swing_from(q_thigh, r.knee[s] - r.ankle[s]);
+      st.q_WB[index(thigh(side))] = q_thigh;
+      st.q_WB[index(shank(side))] = q_shank;
+      // Foot: x along ankle -> ball turned up by its flat angle about y, the shank's y (the ankle's hinge) made
+      // perpendicular to it.
       const Eigen::Vector3d u = (r.toe[s] - r.ankle[s]).normalized();
-      const Eigen::Vector3d y = (y_p - y_p.dot(u) * u).normalized();
+      const Eigen::Vector3d y_s = q_shank * Eigen::Vector3d::UnitY();
+      const Eigen::Vector3d y = (y_s - y_s.dot(u) * u).normalized();
       const Eigen::Vector3d x = Eigen::AngleAxisd(-foot_drop_[s], y) * u;
       Eigen::Matrix3d R;
       R << x, y, x.cross(y);
@@ -235,25 +321,133 @@ class BvhMotion final : public ExternalMotion {
       st.p_W_origin[index(thigh(side))] = r.hip[s];
       st.p_W_origin[index(shank(side))] = r.knee[s];
       st.p_W_origin[index(foot(side))] = r.ankle[s];
-      st.contact[s] = contact_[f][s];
-      // On the ball of the foot once the heel is up, else below the ankle.
-      st.p_W_contact[s] = r.ankle[s].z() > ankle_height_[s] + 0.02 ? r.toe[s] : r.ankle[s];
+      st.contact[s] = (held ? (t <= kBvhHold_s ? hold_ : end_) : labels_[f]).contact[s];
+      // The sole point that carries the foot: the ball of the foot when it is the lower (relative to its flat
+      // height), else the point below the ankle; on the floor.
+      const bool on_ball = r.toe[s].z() - ball_height_[s] < r.ankle[s].z() - ankle_height_[s];
+      st.p_W_contact[s] = on_ball ? r.toe[s] : r.ankle[s];
       st.p_W_contact[s].z() = 0.0;
       const Eigen::Vector3d th = r.hip[s] - r.knee[s], sh = r.knee[s] - r.ankle[s];
       st.knee_flexion_rad[s] = std::acos(std::clamp(th.normalized().dot(sh.normalized()), -1.0, 1.0));
     }
-    bool any = contact_[f][0] || contact_[f][1];
-    if (t <= kBvhHold_s && !any) {
-      // Held still: the body stands on something, whatever the first frame's feet look like.
-      st.contact = {true, true};
-      any = true;
-    }
-    st.phase = !any ? Phase::flight : (t > kBvhHold_s && walking_[f] ? Phase::walk : Phase::stand);
+    // Walking is judged at the simulation's speed: the eased clock slows the clip's walk to rest at both ends.
+    const Label& lab = held ? (t <= kBvhHold_s ? hold_ : end_) : labels_[f];
+    st.phase = lab.phase;
+    const double rate = bvh_clock_rate(t, duration_);
+    if (st.phase == Phase::walk && rate < 1.0 && lab.speed_xy * rate <= kWalkSpeed) st.phase = Phase::stand;
     return st;
   }
 
  private:
-  static constexpr double kBallHeight = 0.03;  // the ball of the foot stands at most this high while on the ground
+  // Contact and phase labels of one clip frame (docs/SIMULATOR.md, "Contacts and phases in BVH mode").
+  struct Label {
+    std::array<bool, 2> contact{};
+    Phase phase = Phase::stand;
+    double speed_xy = 0.0;  // the root's horizontal speed at the clip's own pace, averaged over kMinPhase_s, m/s
+  };
+  static constexpr double kContactOn_m = 0.025;    // a sole point this close to its flat height ...
+  static constexpr double kContactOnSpeed = 0.4;   // ... and slower than this (m/s) puts the foot down
+  static constexpr double kContactOff_m = 0.04;    // it stays down while a point is this close ...
+  static constexpr double kContactOffSpeed = 0.8;  // ... and slower than this (m/s)
+  static constexpr double kMinContact_s = 0.08;    // shorter contacts are dropped, shorter lifts filled
+  static constexpr double kMinFlight_s = 0.05;     // a flight lasts at least this long ...
+  static constexpr double kBallisticTol = 3.0;     // ... with the root's vertical acceleration within this of -g
+                                                   // (m/s^2, median over the interval: the low-pass blurs its
+                                                   // ends; the hip midpoint is not the centre of mass)
+  static constexpr double kWalkSpeed = 0.15;       // root horizontal speed (m/s) above which the body walks
+  static constexpr double kMinPhase_s = 0.3;       // walking and standing stretches last at least this long
+
+  std::size_t frame_at(double tc) const {
+    const double fidx = std::clamp(tc / frame_time_, 0.0, static_cast<double>(labels_.size() - 1));
+    return static_cast<std::size_t>(std::lround(fidx));
+  }
+
+  // Per foot and frame: clearance of its heel and ball points above their flat heights and their speeds.
+  struct SolePoints {
+    std::array<double, 2> clearance{}, speed{};  // heel (below the ankle), ball
+  };
+  SolePoints sole_points(const Points& a, const Points& c, const Points& b, std::size_t s, double dt) const {
+    SolePoints p;
+    p.clearance = {c.ankle[s].z() - ankle_height_[s], c.toe[s].z() - ball_height_[s]};
+    p.speed = {(b.ankle[s] - a.ankle[s]).norm() / dt, (b.toe[s] - a.toe[s]).norm() / dt};
+    return p;
+  }
+
+  void label_contacts_and_phases(const BvhClip& clip) {
+    const std::size_t nf = clip.frame_count();
+    const double dt = frame_time_;
+    auto frames_of = [dt](double s) { return static_cast<std::size_t>(std::lround(s / dt)); };
+    std::array<std::vector<bool>, 2> on;
+    std::array<std::vector<double>, 2> low;  // the lower clearance of the two sole points
+    std::vector<double> a_z(nf), v_xy(nf);
+    for (std::size_t f = 0; f < nf; ++f) {
+      const double tf = clip.time_s(f);
+      const Points a = at(tf - 0.5 * dt), c = at(tf), b = at(tf + 0.5 * dt);
+      for (std::size_t s = 0; s < 2; ++s) {
+        const SolePoints p = sole_points(a, c, b, s, dt);
+        auto any = [&p](double h, double v) {
+          return (p.clearance[0] < h && p.speed[0] < v) || (p.clearance[1] < h && p.speed[1] < v);
+        };
+        const bool stay = any(kContactOff_m, kContactOffSpeed), enter = any(kContactOn_m, kContactOnSpeed);
+        on[s].push_back(f == 0 ? stay : (on[s].back() ? stay : enter));
+        low[s].push_back(std::min(p.clearance[0], p.clearance[1]));
+      }
+      a_z[f] = root_[2].state(tf).a;
+      v_xy[f] = std::hypot(root_[0].state(tf).v, root_[1].state(tf).v);
+    }
+    for (auto& o : on) enforce_min_runs(o, frames_of(kMinContact_s), frames_of(kMinContact_s));
+    // Neither foot down: a flight if it lasts and the root falls freely, else the body is carried by a foot the
+    // clip does not show on the floor (sliding markers, a floor that is not level): at each frame the lower one
+    // (the trailing foot until the leading one comes lower: the weight passes from one to the other).
+    std::vector<bool> flight(nf, false);
+    for (std::size_t i = 0; i < nf;) {
+      if (on[0][i] || on[1][i]) {
+        ++i;
+        continue;
+      }
+      std::size_t j = i;
+      std::vector<double> dev;
+      for (; j < nf && !on[0][j] && !on[1][j]; ++j) dev.push_back(std::abs(a_z[j] + kGravity));
+      std::nth_element(dev.begin(), dev.begin() + static_cast<long>(dev.size() / 2), dev.end());
+      const bool ballistic = static_cast<double>(j - i) * dt >= kMinFlight_s && dev[dev.size() / 2] < kBallisticTol;
+      for (std::size_t k = i; k < j; ++k) {
+        if (ballistic) {
+          flight[k] = true;
+        } else {
+          on[low[0][k] <= low[1][k] ? 0 : 1][k] = true;
+        }
+      }
+      i = j;
+    }
+    std::vector<bool> walking(nf);
+    for (std::size_t f = 0; f < nf; ++f) walking[f] = v_xy[f] > kWalkSpeed;
+    enforce_min_runs(walking, frames_of(kMinPhase_s), frames_of(kMinPhase_s));
+    labels_.resize(nf);
+    for (std::size_t f = 0; f < nf; ++f) {
+      labels_[f].contact = {on[0][f], on[1][f]};
+      labels_[f].phase = flight[f] ? Phase::flight : (walking[f] ? Phase::walk : Phase::stand);
+      const std::size_t w = frames_of(0.5 * kMinPhase_s), lo = f > w ? f - w : 0, hi = std::min(nf - 1, f + w);
+      double sum = 0.0;
+      for (std::size_t k = lo; k <= hi; ++k) sum += v_xy[k];
+      labels_[f].speed_xy = sum / static_cast<double>(hi - lo + 1);
+    }
+    // The held first and last frames stand still on every foot near the floor, or on the lower one.
+    auto held_label = [&](double tc) {
+      const Points c = at(tc);
+      Label lab;
+      std::array<double, 2> lowest{};
+      for (std::size_t s = 0; s < 2; ++s) {
+        const SolePoints p = sole_points(c, c, c, s, dt);
+        lowest[s] = std::min(p.clearance[0], p.clearance[1]);
+        lab.contact[s] = lowest[s] < kContactOff_m;
+      }
+      if (!lab.contact[0] && !lab.contact[1]) lab.contact[lowest[0] <= lowest[1] ? 0 : 1] = true;
+      return lab;
+    };
+    hold_ = held_label(0.0);
+    end_ = held_label(duration_);
+  }
+
 
   // The interpolated joints at the clip's time tc, made rigid again: filtering each coordinate alone would let
   // the bones stretch by a fraction of a millimetre, so each bone is set back to its length along its direction.
@@ -262,9 +456,9 @@ class BvhMotion final : public ExternalMotion {
       return Eigen::Vector3d(tr[0].value(tc), tr[1].value(tc), tr[2].value(tc));
     };
     Points p;
-    const Eigen::Vector3d hl = v(hip_[0]), hr = v(hip_[1]);
-    const Eigen::Vector3d mid = 0.5 * (hl + hr), half = 0.5 * hip_width_ * (hl - hr).normalized();
-    p.hip = {mid + half, mid - half};
+    p.root = v(root_);
+    const Eigen::Vector3d half = 0.5 * hip_width_ * v(hip_line_).normalized();
+    p.hip = {p.root + half, p.root - half};
     for (std::size_t s = 0; s < 2; ++s) {
       p.knee[s] = p.hip[s] + thigh_[s] * (v(knee_[s]) - p.hip[s]).normalized();
       p.ankle[s] = p.knee[s] + shank_[s] * (v(ankle_[s]) - p.knee[s]).normalized();
@@ -277,17 +471,26 @@ class BvhMotion final : public ExternalMotion {
 
   double frame_time_ = 0.0;
   double duration_ = 0.0;
-  std::array<std::array<Track, 3>, 2> hip_, knee_, ankle_, toe_;
+  std::array<Track, 3> root_, hip_line_;
+  std::array<std::array<Track, 3>, 2> knee_, ankle_, toe_;
   std::array<Track, 3> up_;
   std::array<double, 2> thigh_{}, shank_{}, foot_{}, toe_reach_{};
   double hip_width_ = 0.0;
   std::array<double, 2> foot_drop_{};
-  std::array<double, 2> ankle_height_{};
-  std::vector<std::array<bool, 2>> contact_;
-  std::vector<bool> walking_;
+  std::array<double, 2> ankle_height_{}, ball_height_{};  // flat heights above the clip's floor, m
+  std::vector<Label> labels_;  // per clip frame
+  Label hold_, end_;           // while the first (last) frame is held
 };
 
 }  // namespace
+
+double bvh_clock_rate(double t, double D) {
+  const double t0 = kBvhHold_s, e = kBvhEase_s, t_end = t0 + D + e;
+  if (t <= t0 || t >= t_end) return 0.0;
+  if (t < t0 + e) return smoothstep5((t - t0) / e);
+  if (t > t_end - e) return smoothstep5((t_end - t) / e);
+  return 1.0;
+}
 
 double bvh_clip_time(double t, double D) {
   const double t0 = kBvhHold_s, e = kBvhEase_s;
