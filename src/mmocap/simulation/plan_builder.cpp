@@ -587,11 +587,15 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
       for (const Knot& k : fill_z(kz)) Z.add(k);
     };
     rebuild();
+    // The reach limit depends on the feet and the root's horizontal path and turn only, which the repair leaves
+    // alone: evaluated once on the scan's grid (the dearest part of planning), not once per iteration.
+    std::vector<std::pair<double, double>> grid;  // (t, z_max(t))
+    for (double tt = t_w; tt <= t_end; tt += 0.005) grid.emplace_back(tt, z_max(tt));
     for (int iter = 0; iter < 60; ++iter) {
       std::vector<std::pair<double, double>> fixes;  // (time, violation) of the worst point of each region
       double worst = 0.0, t_worst = 0.0;
-      for (double tt = t_w; tt <= t_end; tt += 0.005) {
-        const double v = Z.value(tt) - dent_sum(tt) - z_max(tt);
+      for (const auto& [tt, z_limit] : grid) {
+        const double v = Z.value(tt) - dent_sum(tt) - z_limit;
         if (v > 0.0) {
           if (v > worst) {
             worst = v;
