@@ -8,6 +8,10 @@
 #include <stdexcept>
 #include <thread>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 #include "mmocap/simulation/bvh_motion.hpp"
 #include "mmocap/simulation/plan_builder.hpp"
 
@@ -29,6 +33,24 @@ enum Stream : std::uint64_t {
   kChannelConstants = 100,  // + 3 * segment + channel
   kChannelNoise = 200,      // + 3 * segment + channel
 };
+
+// An hour's recording and truth are a few hundred megabytes, written once, sample by sample; with 4 KiB pages the
+// first touch of them costs tens of thousands of page faults (a fifth of the generation time on a virtual
+// machine). On Linux, transparent huge pages for their storage make that a few hundred. A hint only: where it is
+// refused or unavailable nothing changes.
+template <class T>
+void advise_huge_pages(const std::vector<T>& v) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(v.data());
+  std::uintptr_t end = begin + v.capacity() * sizeof(T);
+  begin = (begin + kHuge - 1) & ~(kHuge - 1);
+  end &= ~(kHuge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)v;
+#endif
+}
 
 Eigen::Quaterniond from_axes(const Eigen::Vector3d& x, const Eigen::Vector3d& y, const Eigen::Vector3d& z) {
   Eigen::Matrix3d R;
@@ -174,7 +196,11 @@ Simulation simulate(const SimulationConfig& cfg) {
   tr.phase.resize(n);
   tr.support.resize(n);
   for (auto& c : tr.contact) c.resize(n);
-  for (auto& q : tr.q_WB) q.resize(n);
+  for (auto& q : tr.q_WB) {
+    q.resize(n);
+    advise_huge_pages(q);
+  }
+  advise_huge_pages(tr.p_W_root);
   MagneticFieldParams fp = cfg.field;
   fp.floor_disturbance = cfg.mag_disturbance;
   fp.seed = stream_seed(cfg.seed, kField);
@@ -202,6 +228,7 @@ Simulation simulate(const SimulationConfig& cfg) {
   for (Segment seg : kSegments) {
     rec.sensors.push_back({std::string(name(seg)), true, {}});
     rec.sensors.back().samples.reserve(n);
+    advise_huge_pages(rec.sensors.back().samples);
   }
   std::mt19937_64 rj(stream_seed(cfg.seed, kJitter));
   std::mt19937_64 rd(stream_seed(cfg.seed, kDrops));
