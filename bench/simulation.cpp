@@ -1,11 +1,15 @@
 // The simulator must generate a one-hour, 100 Hz compound recording faster than its CSV is written (issue 3),
 // since the displacement stage and `mmocap reproduce` run many seeded trials in-process.
 //   mmocap_bench_simulation --benchmark_filter=OneHour
-// compares BM_SimulateCompound/3600 with BM_WriteRecordingCsv/3600 (both for the same recording).
+// compares BM_SimulateCompound/3600 with BM_WriteRecordingCsv/3600 (both for the same recording), and
+// OneHour/BM_GenerateThenWrite does both in one run, side by side: wall and process CPU time (all threads) of
+// each and their ratios (generation / writing; below 1 means generating is faster).
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <string>
 
@@ -49,6 +53,37 @@ void BM_WriteRecordingCsv(benchmark::State& state) {
   state.counters["samples"] = static_cast<double>(sim.recording.size());
 }
 
+void BM_GenerateThenWrite(benchmark::State& state) {
+  const auto c = compound_config(static_cast<double>(state.range(0)));
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("mmocap_bench_sim_gw_" + std::to_string(state.range(0)) + ".csv"))
+          .string();
+  using Clock = std::chrono::steady_clock;
+  auto seconds = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
+  auto cpu = [] { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; };  // process: every thread
+  double gen_wall = 0.0, gen_cpu = 0.0, write_wall = 0.0, write_cpu = 0.0;
+  for (auto _ : state) {
+    const Clock::time_point t0 = Clock::now();
+    const double c0 = cpu();
+    const mmocap::sim::Simulation sim = mmocap::sim::simulate(c);
+    const Clock::time_point t1 = Clock::now();
+    const double c1 = cpu();
+    mmocap::write_recording_csv(sim.recording, path, mmocap::WriteOptions{true});
+    gen_wall += seconds(t1 - t0);
+    gen_cpu += c1 - c0;
+    write_wall += seconds(Clock::now() - t1);
+    write_cpu += cpu() - c1;
+  }
+  std::filesystem::remove(path);
+  const auto n = static_cast<double>(state.iterations());
+  state.counters["gen_wall_s"] = gen_wall / n;
+  state.counters["write_wall_s"] = write_wall / n;
+  state.counters["gen_cpu_s"] = gen_cpu / n;
+  state.counters["write_cpu_s"] = write_cpu / n;
+  state.counters["wall_ratio"] = gen_wall / write_wall;
+  state.counters["cpu_ratio"] = gen_cpu / write_cpu;
+}
+
 void BM_MotionPlanCompound(benchmark::State& state) {
   // Planning alone (no sampling): the scenario builder with its leg-reach repair.
   mmocap::sim::ScenarioOptions o;
@@ -64,8 +99,10 @@ void BM_MotionPlanCompound(benchmark::State& state) {
 
 BENCHMARK(BM_SimulateCompound)->Name("OneHour/BM_SimulateCompound")->Arg(3600)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_WriteRecordingCsv)->Name("OneHour/BM_WriteRecordingCsv")->Arg(3600)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_GenerateThenWrite)->Name("OneHour/BM_GenerateThenWrite")->Arg(3600)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_SimulateCompound)->Arg(60)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WriteRecordingCsv)->Arg(60)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MotionPlanCompound)->Arg(60)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MotionPlanCompound)->Arg(600)->Arg(3600)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SimulateCompound)->Arg(600)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WriteRecordingCsv)->Arg(600)->Iterations(1)->Unit(benchmark::kMillisecond);
