@@ -30,11 +30,11 @@ const Tables& tables() {
   return t;
 }
 
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0); }
+double uniform01(NoiseEngine& rng) { return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0); }
 
 }  // namespace
 
-double FastNormal::operator()(std::mt19937_64& rng) const {
+double FastNormal::operator()(NoiseEngine& rng) const {
   const Tables& T = tables();
   for (;;) {
     const std::uint64_t bits = rng();

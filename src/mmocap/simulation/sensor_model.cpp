@@ -103,6 +103,7 @@ SensorChannel::SensorChannel(const ChannelErrors& e, std::uint64_t constants_see
   for (int i = 0; i < 3; ++i) s[i] = 1.0 + e.scale_sd * n(rc);
   gain_ = M * s.asDiagonal();
   for (int i = 0; i < 3; ++i) bias_[i] = e.bias_sd * n(rc);
+  inv_resolution_ = e.resolution > 0.0 ? 1.0 / e.resolution : 0.0;
   ideal_ = e.noise_density == 0.0 && e.bias_sd == 0.0 && e.bias_walk == 0.0 && e.scale_sd == 0.0 &&
            e.misalignment_sd == 0.0 && std::isinf(e.range) && e.resolution == 0.0;
 }
@@ -122,7 +123,11 @@ Eigen::Vector3d SensorChannel::read(const Eigen::Vector3d& x, double dt) {
   }
   for (int ax = 0; ax < 3; ++ax) {
     double v = std::clamp(y[ax], -e_.range, e_.range);
-    if (e_.resolution > 0.0) v = std::round(v / e_.resolution) * e_.resolution;
+    if (inv_resolution_ > 0.0) {
+      // Nearest step, halves away from zero (std::round, without its library call: |v| / resolution < 2^53).
+      const double q = v * inv_resolution_;
+      v = static_cast<double>(static_cast<std::int64_t>(q + std::copysign(0.5, q))) * e_.resolution;
+    }
     y[ax] = v;
   }
   return y;

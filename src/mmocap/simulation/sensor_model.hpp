@@ -58,8 +58,9 @@ class SensorChannel {
   Eigen::Vector3d walk_ = Eigen::Vector3d::Zero();
   bool first_ = true;
   bool ideal_ = true;
-  std::mt19937_64 rng_;
+  NoiseEngine rng_;
   FastNormal normal_;
+  double inv_resolution_ = 0.0;  // 1 / e_.resolution, or 0 for none
 };
 
 // A seed for an independent stream: a mix (splitmix64) of the user's seed and a stream number.

@@ -238,14 +238,17 @@ Simulation simulate(const SimulationConfig& cfg) {
 
   // The kinematics are a pure function of time: blocks of samples are evaluated on several threads, then
   // consumed in order (the random streams advance sequentially, so the output does not depend on the threads).
-  struct SampleKinematics {
-    BodyState state;
-    std::array<SensorKinematics, kSegmentCount> sensors;
-    std::array<ImuSample, kSegmentCount> reading;
-  };
+  // Sensor kinematics and readings are kept by segment, then sample: each channel's pass over a block reads and
+  // writes one contiguous run (by sample first, the pass strode 2 KiB a sample and the noise phase took as long
+  // as the poses).
   constexpr std::size_t kBlock = 2048;
   const std::size_t n_threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 8);
-  std::vector<SampleKinematics> block(std::min(kBlock, n));
+  const std::size_t block_size = std::min(kBlock, n);
+  std::vector<BodyState> block_state(block_size);
+  std::array<std::vector<SensorKinematics>, kSegmentCount> block_sensors;
+  std::array<std::vector<ImuSample>, kSegmentCount> block_reading;
+  for (auto& v : block_sensors) v.resize(block_size);
+  for (auto& v : block_reading) v.resize(block_size);
   auto in_parallel = [n_threads](std::size_t count, const auto& work) {
     std::vector<std::thread> pool;
     const std::size_t per = (count + n_threads - 1) / n_threads;
@@ -262,7 +265,8 @@ Simulation simulate(const SimulationConfig& cfg) {
       // whichever thread runs it.
       in_parallel(count, [&](std::size_t first, std::size_t last) {
         for (std::size_t j = first; j < last; ++j) {
-          block[j].sensors = sensor_kinematics(sim.plan, sim.true_body, t_true[i + j], &block[j].state);
+          const auto kin = sensor_kinematics(sim.plan, sim.true_body, t_true[i + j], &block_state[j]);
+          for (std::size_t k = 0; k < kSegmentCount; ++k) block_sensors[k][j] = kin[k];
         }
       });
       in_parallel(channels.size(), [&](std::size_t first, std::size_t last) {
@@ -271,8 +275,8 @@ Simulation simulate(const SimulationConfig& cfg) {
           for (std::size_t j = 0; j < count; ++j) {
             const std::size_t ii = i + j;
             const double dt = ii == 0 ? dt_nominal : t_true[ii] - t_true[ii - 1];
-            const SensorKinematics& kin = block[j].sensors[k];
-            ImuSample& out = block[j].reading[k];
+            const SensorKinematics& kin = block_sensors[k][j];
+            ImuSample& out = block_reading[k][j];
             if (kind == 0) out.acc_S = channels[c].read(kin.f_S, dt);
             if (kind == 1) out.gyr_S = channels[c].read(kin.omega_S, dt);
             if (kind == 2) out.mag_S = channels[c].read(kin.q_WS.conjugate() * field.at(kin.p_W), dt);
@@ -281,7 +285,7 @@ Simulation simulate(const SimulationConfig& cfg) {
       });
     }
     const double t = t_true[i];
-    const BodyState& st = block[i % kBlock].state;
+    const BodyState& st = block_state[i % kBlock];
     tr.p_W_root[i] = st.p_W_root - root0;
     tr.phase[i] = st.phase;
     const bool l = st.contact[0], r = st.contact[1];
@@ -294,7 +298,6 @@ Simulation simulate(const SimulationConfig& cfg) {
       tr.q_WB[k][i] = q;
     }
     // Every channel read every sample (its noise stream advanced), also those that are lost on the way.
-    const std::array<ImuSample, kSegmentCount>& row = block[i % kBlock].reading;
     double stamp = t;
     if (cfg.jitter_s > 0.0) {
       const double e = std::clamp(cfg.jitter_s * nj(rj), -0.45 * dt_nominal, 0.45 * dt_nominal);
@@ -309,7 +312,7 @@ Simulation simulate(const SimulationConfig& cfg) {
     if (row_lost) continue;
     rec.time_s.push_back(stamp);
     for (std::size_t k = 0; k < kSegmentCount; ++k) {
-      rec.sensors[k].samples.push_back(lost[k] ? ImuSample{} : row[k]);
+      rec.sensors[k].samples.push_back(lost[k] ? ImuSample{} : block_reading[k][i % kBlock]);
     }
   }
 
