@@ -60,6 +60,22 @@ TEST(FootContact, RollingContactPointDoesNotSlide) {
   }
 }
 
+TEST(FootContact, FootTurnIsTheRotationProductWithItsAngles) {
+  for (double h : {-2.9, -0.4, 0.0, 0.7, 3.1}) {
+    for (double r : {-0.8, -0.01, 0.0, 0.3}) {
+      const FootTurn f = foot_turn(h, r);
+      const Eigen::Quaterniond q(Eigen::AngleAxisd(h, Eigen::Vector3d::UnitZ()) *
+                                 Eigen::AngleAxisd(-r, Eigen::Vector3d::UnitY()));
+      EXPECT_LT(f.q_W_foot.angularDistance(q), 1e-12) << h << " " << r;
+      EXPECT_NEAR(f.q_W_foot.norm(), 1.0, 1e-15);
+      EXPECT_NEAR(f.forward_W.x(), std::cos(h), 1e-15);
+      EXPECT_NEAR(f.forward_W.y(), std::sin(h), 1e-15);
+      EXPECT_NEAR(f.cos_roll, std::cos(r), 1e-15);
+      EXPECT_NEAR(f.sin_roll, std::sin(r), 1e-15);
+    }
+  }
+}
+
 TEST(LegIk, LengthsExactAndStraightLegIsIdentity) {
   const LegSolution s = solve_leg({0, 0.11, 0.96}, {0, 0.11, 0.08}, {1, 0, 0}, 0.45, 0.43);
   EXPECT_LT(s.q_W_thigh.angularDistance(Eigen::Quaterniond::Identity()), 1e-9);

@@ -16,9 +16,20 @@ SoleProfile make_sole(const FootGeometry& foot) {
   return s;
 }
 
+FootTurn foot_turn(double heading_rad, double roll_rad) {
+  // Rz(h) * Ry(-r) with (ch, sh) and (cr, sr) the half angles' cosines and sines.
+  const double ch = std::cos(0.5 * heading_rad), sh = std::sin(0.5 * heading_rad);
+  const double cr = std::cos(0.5 * roll_rad), sr = std::sin(0.5 * roll_rad);
+  FootTurn out;
+  out.q_W_foot = Eigen::Quaterniond(ch * cr, sh * sr, -ch * sr, sh * cr);
+  out.forward_W = {1.0 - 2.0 * sh * sh, 2.0 * sh * ch};
+  out.cos_roll = 1.0 - 2.0 * sr * sr;
+  out.sin_roll = 2.0 * sr * cr;
+  return out;
+}
+
 Eigen::Quaterniond foot_orientation(double heading_rad, double roll_rad) {
-  return Eigen::Quaterniond(Eigen::AngleAxisd(heading_rad, Eigen::Vector3d::UnitZ()) *
-                            Eigen::AngleAxisd(-roll_rad, Eigen::Vector3d::UnitY()));
+  return foot_turn(heading_rad, roll_rad).q_W_foot;
 }
 
 FootOnGround foot_on_ground(const Footprint& fp, double roll, const SoleProfile& sole) {
@@ -32,16 +43,17 @@ FootOnGround foot_on_ground(const Footprint& fp, double roll, const SoleProfile&
   // The ankle relative to the arc centre in the foot frame, turned toe-up by roll.
   const double ox = -xc;
   const double oz = sole.ankle_height_m - (roll == 0.0 ? 0.0 : r);
-  const double c = std::cos(roll), s = std::sin(roll);
+  const FootTurn turn = foot_turn(fp.heading_rad, roll);
+  const double c = turn.cos_roll, s = turn.sin_roll;
   const double axi = cxi + ox * c - oz * s;
   const double azeta = czeta + ox * s + oz * c;
 
-  const double ch = std::cos(fp.heading_rad), sh = std::sin(fp.heading_rad);
-  const Eigen::Vector2d fwd(ch, sh);
+  const Eigen::Vector2d fwd = turn.forward_W;
   FootOnGround out;
   const Eigen::Vector2d ankle_xy = fp.ground_W + axi * fwd;
   out.p_W_ankle = {ankle_xy.x(), ankle_xy.y(), azeta};
-  out.q_W_foot = foot_orientation(fp.heading_rad, roll);
+  out.q_W_foot = turn.q_W_foot;
+  out.forward_W = fwd;
   const Eigen::Vector2d contact_xy = fp.ground_W + (roll == 0.0 ? 0.0 : cxi) * fwd;
   out.p_W_contact = {contact_xy.x(), contact_xy.y(), 0.0};
   return out;

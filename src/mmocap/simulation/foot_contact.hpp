@@ -40,6 +40,7 @@ SoleProfile make_sole(const FootGeometry& foot);
 struct FootOnGround {
   Eigen::Vector3d p_W_ankle;
   Eigen::Quaterniond q_W_foot;
+  Eigen::Vector2d forward_W;    // the footprint's heading direction
   Eigen::Vector3d p_W_contact;  // the sole's point on the ground (the rolling contact, or the flat foot's
                                 // centre of pressure, which the caller moves heel -> toe)
 };
@@ -51,5 +52,14 @@ FootOnGround foot_on_ground(const Footprint& fp, double roll_rad, const SoleProf
 // Orientation of a foot with a heading (about Z) and a roll/pitch angle with the same sign as above
 // (toe up > 0): q = Rz(heading) * Ry(-roll).
 Eigen::Quaterniond foot_orientation(double heading_rad, double roll_rad);
+
+// The same orientation with the heading's direction and the roll's cosine and sine, all from the two half-angle
+// sine-cosine pairs the quaternion needs (pose evaluation, three times a sample, used to take five or more).
+struct FootTurn {
+  Eigen::Quaterniond q_W_foot;
+  Eigen::Vector2d forward_W;  // (cos heading, sin heading)
+  double cos_roll = 1.0, sin_roll = 0.0;
+};
+FootTurn foot_turn(double heading_rad, double roll_rad);
 
 }  // namespace mmocap::sim

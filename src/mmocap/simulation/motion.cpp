@@ -61,12 +61,12 @@ FootState foot_state(const MotionPlan& plan, const Body& body, Side side, double
     out.contact = true;
     out.p_W_contact = g.p_W_contact;
     out.heading_rad = iv.footprint.heading_rad;
+    out.forward_W = g.forward_W;
     if (roll == 0.0 && iv.flat_end_s > iv.flat_begin_s) {
       // Centre of pressure from the heel arc's tangent point to the ball while the foot is flat.
       const double s = std::clamp((t - iv.flat_begin_s) / (iv.flat_end_s - iv.flat_begin_s), 0.0, 1.0);
       const double x = sole.heel_tangent_x_m + s * (sole.toe_tangent_x_m - sole.heel_tangent_x_m);
-      const Eigen::Vector2d fwd(std::cos(iv.footprint.heading_rad), std::sin(iv.footprint.heading_rad));
-      const Eigen::Vector2d p = iv.footprint.ground_W + x * fwd;
+      const Eigen::Vector2d p = iv.footprint.ground_W + x * g.forward_W;
       out.p_W_contact = {p.x(), p.y(), 0.0};
     }
     return out;
@@ -85,7 +85,9 @@ FootState foot_state(const MotionPlan& plan, const Body& body, Side side, double
   }
   out.p_W_ankle = p;
   out.heading_rad = iv.heading.value(t);
-  out.q_W_foot = foot_orientation(out.heading_rad, iv.pitch.value(t));
+  const FootTurn turn = foot_turn(out.heading_rad, iv.pitch.value(t));
+  out.q_W_foot = turn.q_W_foot;
+  out.forward_W = turn.forward_W;
   out.contact = false;
   return out;
 }
@@ -100,7 +102,7 @@ BodyState evaluate(const MotionPlan& plan, const Body& body, double t) {
   for (Side side : kSides) {
     const FootState f = foot_state(plan, body, side, t);
     const Eigen::Vector3d p_W_hip = st.p_W_root + q_W_pelvis * hip_in_pelvis(body, side);
-    const Eigen::Vector3d knee_forward(std::cos(f.heading_rad), std::sin(f.heading_rad), 0.0);
+    const Eigen::Vector3d knee_forward(f.forward_W.x(), f.forward_W.y(), 0.0);
     const Leg& leg = body.leg(side);
     const LegSolution s = solve_leg(p_W_hip, f.p_W_ankle, knee_forward, leg.thigh_length_m, leg.shank_length_m);
     st.q_WB[index(thigh(side))] = s.q_W_thigh;

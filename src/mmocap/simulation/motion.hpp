@@ -101,6 +101,7 @@ struct FootState {
   bool contact = false;
   Eigen::Vector3d p_W_contact = Eigen::Vector3d::Zero();
   double heading_rad = 0.0;
+  Eigen::Vector2d forward_W = Eigen::Vector2d::UnitX();  // (cos heading, sin heading)
 };
 FootState foot_state(const MotionPlan& plan, const Body& body, Side side, double t_s);
 
