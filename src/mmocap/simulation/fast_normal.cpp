@@ -34,15 +34,10 @@ double uniform01(NoiseEngine& rng) { return static_cast<double>(rng() >> 11) * (
 
 }  // namespace
 
-double FastNormal::operator()(NoiseEngine& rng) const {
-  const Tables& T = tables();
+FastNormal::FastNormal() : x_(tables().x.data()), f_(tables().f.data()) {}
+
+double FastNormal::slow(NoiseEngine& rng, unsigned i, double x, bool negative) const {
   for (;;) {
-    const std::uint64_t bits = rng();
-    const int i = static_cast<int>(bits & 0x7F);                 // layer
-    const bool negative = (bits & 0x80) != 0;                    // sign
-    const double u = static_cast<double>(bits >> 11) * (1.0 / 9007199254740992.0);  // [0, 1)
-    const double x = u * T.x[i];
-    if (x < T.x[i + 1]) return negative ? -x : x;                // inside the layer's rectangle
     if (i == 0) {
       // The tail beyond R (Marsaglia's method).
       double xt = 0.0, y = 0.0;
@@ -53,7 +48,13 @@ double FastNormal::operator()(NoiseEngine& rng) const {
       return negative ? -(kR + xt) : kR + xt;
     }
     // The wedge between the rectangle and the curve.
-    if (T.f[i + 1] + uniform01(rng) * (T.f[i] - T.f[i + 1]) < std::exp(-0.5 * x * x)) return negative ? -x : x;
+    if (f_[i + 1] + uniform01(rng) * (f_[i] - f_[i + 1]) < std::exp(-0.5 * x * x)) return negative ? -x : x;
+    // Rejected: a new draw, as operator() makes it.
+    const std::uint64_t bits = rng();
+    i = static_cast<unsigned>(bits & 0x7F);
+    negative = (bits & 0x80) != 0;
+    x = static_cast<double>(bits >> 11) * (1.0 / 9007199254740992.0) * x_[i];
+    if (x < x_[i + 1]) return negative ? -x : x;
   }
 }
 

@@ -32,7 +32,20 @@ class NoiseEngine {
 
 class FastNormal {
  public:
-  double operator()(NoiseEngine& rng) const;
+  FastNormal();
+  // The common case (a point inside a layer's rectangle, 98.8 % of draws) inline; the rest out of line.
+  double operator()(NoiseEngine& rng) const {
+    const std::uint64_t bits = rng();
+    const auto i = static_cast<unsigned>(bits & 0x7F);  // layer
+    const double x = static_cast<double>(bits >> 11) * (1.0 / 9007199254740992.0) * x_[i];
+    if (x < x_[i + 1]) return (bits & 0x80) != 0 ? -x : x;  // bit 7: the sign
+    return slow(rng, i, x, (bits & 0x80) != 0);
+  }
+
+ private:
+  double slow(NoiseEngine& rng, unsigned layer, double x, bool negative) const;
+  const double* x_;  // layer edges (immutable tables shared by every FastNormal)
+  const double* f_;  // exp(-x^2 / 2) at the edges
 };
 
 }  // namespace mmocap::sim

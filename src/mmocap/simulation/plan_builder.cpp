@@ -5,6 +5,7 @@
 #include <numbers>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include "mmocap/simulation/leg_ik.hpp"
 
@@ -870,7 +871,7 @@ void PlanBuilder::squat(double depth_m, double down_s, double up_s) {
 MotionPlan PlanBuilder::finish(double duration_s) {
   if (duration_s > t_) stand(duration_s - t_);
   plan_.duration_s = std::max(duration_s, t_);
-  return plan_;
+  return std::move(plan_);
 }
 
 }  // namespace mmocap::sim

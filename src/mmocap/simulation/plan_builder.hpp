@@ -73,7 +73,8 @@ class PlanBuilder {
   Eigen::Vector2d root_xy() const { return root_xy_; }
   double heading() const { return heading_; }
   const MotionPlan& plan() const { return plan_; }
-  // Pads with still standing up to duration_s (if longer than now) and returns the plan.
+  // Pads with still standing up to duration_s (if longer than now) and hands the plan over (moved out, not
+  // copied: an hour's plan is tens of megabytes); the builder is spent afterwards.
   MotionPlan finish(double duration_s);
 
  private:

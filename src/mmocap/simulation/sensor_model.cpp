@@ -111,15 +111,18 @@ SensorChannel::SensorChannel(const ChannelErrors& e, std::uint64_t constants_see
 Eigen::Vector3d SensorChannel::read(const Eigen::Vector3d& x, double dt) {
   if (ideal_) return x;
   Eigen::Vector3d y = gain_ * x + bias_;
+  if (dt != last_dt_) {  // the step's standard deviations, recomputed only when the interval changes
+    last_dt_ = dt;
+    walk_sd_ = e_.bias_walk * std::sqrt(dt);
+    noise_sd_ = e_.noise_density / std::sqrt(dt);
+  }
   if (e_.bias_walk > 0.0 && !first_) {
-    const double sd = e_.bias_walk * std::sqrt(dt);
-    for (int ax = 0; ax < 3; ++ax) walk_[ax] += sd * normal_(rng_);
+    for (int ax = 0; ax < 3; ++ax) walk_[ax] += walk_sd_ * normal_(rng_);
   }
   first_ = false;
   y += walk_;
   if (e_.noise_density > 0.0) {
-    const double sd = e_.noise_density / std::sqrt(dt);
-    for (int ax = 0; ax < 3; ++ax) y[ax] += sd * normal_(rng_);
+    for (int ax = 0; ax < 3; ++ax) y[ax] += noise_sd_ * normal_(rng_);
   }
   for (int ax = 0; ax < 3; ++ax) {
     double v = std::clamp(y[ax], -e_.range, e_.range);

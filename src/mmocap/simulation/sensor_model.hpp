@@ -61,6 +61,7 @@ class SensorChannel {
   NoiseEngine rng_;
   FastNormal normal_;
   double inv_resolution_ = 0.0;  // 1 / e_.resolution, or 0 for none
+  double last_dt_ = -1.0, walk_sd_ = 0.0, noise_sd_ = 0.0;  // per-step standard deviations for last_dt_
 };
 
 // A seed for an independent stream: a mix (splitmix64) of the user's seed and a stream number.
