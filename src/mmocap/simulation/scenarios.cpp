@@ -29,6 +29,16 @@ constexpr std::array<ScenarioInfo, 10> kScenarios = {{
 
 constexpr double kPi = std::numbers::pi;
 
+// Backward and sideways walking: short, slow steps with a low swing (people do not see where they step).
+WalkParams careful_walk(WalkDirection direction, double step_length_m, double cadence_steps_per_s) {
+  WalkParams p;
+  p.direction = direction;
+  p.step_length_m = step_length_m;
+  p.cadence_steps_per_s = cadence_steps_per_s;
+  p.clearance_m = 0.04;
+  return p;
+}
+
 void begin(PlanBuilder& b) {
   b.stand(kCalibrationStill_s);
   b.settle(0.6);
@@ -80,21 +90,12 @@ MotionPlan build_scenario(Scenario s, const ScenarioOptions& o, const Body& body
       break;
     }
     case Scenario::walk_backward: {
-      WalkParams p;
-      p.direction = WalkDirection::backward;
-      p.step_length_m = 0.45;
-      p.cadence_steps_per_s = 1.6;
-      p.clearance_m = 0.04;
-      b.walk_straight(5.0, p);
+      b.walk_straight(5.0, careful_walk(WalkDirection::backward, 0.45, 1.6));
       b.stand(1.5);
       break;
     }
     case Scenario::walk_sideways: {
-      WalkParams p;
-      p.direction = WalkDirection::left;
-      p.step_length_m = 0.40;
-      p.cadence_steps_per_s = 1.8;
-      p.clearance_m = 0.04;
+      WalkParams p = careful_walk(WalkDirection::left, 0.40, 1.8);
       p.sway_m = 0.01;
       b.walk_straight(2.0, p);
       b.stand(1.0);
