@@ -87,6 +87,9 @@ TEST(LegIk, LengthsExactAndStraightLegIsIdentity) {
   EXPECT_LT((b.q_W_thigh.conjugate() * (b.p_W_knee - Eigen::Vector3d(0.1, 0.11, 0.9)) -
              Eigen::Vector3d(0, 0, -0.45)).norm(), 1e-12);
   EXPECT_FALSE(b.overstretched);
+  // The frames come from orthonormal axes without a final normalisation: unit all the same.
+  EXPECT_NEAR(b.q_W_thigh.norm(), 1.0, 1e-14);
+  EXPECT_NEAR(b.q_W_shank.norm(), 1.0, 1e-14);
 }
 
 struct Range {

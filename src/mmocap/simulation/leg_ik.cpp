@@ -38,9 +38,9 @@ LegSolution solve_leg(const Eigen::Vector3d& p_W_hip, const Eigen::Vector3d& p_W
     R.col(0) = y.cross(z);
     R.col(1) = y;
     R.col(2) = z;
-    Eigen::Quaterniond q(R);
-    q.coeffs() *= 1.0 / q.coeffs().norm();
-    return q;
+    // R is orthonormal to rounding (y is a unit normal of the leg plane, z a unit vector in it), so its
+    // quaternion is unit to ~1e-16 without normalising it again.
+    return Eigen::Quaterniond(R);
   };
   out.q_W_thigh = frame(z_thigh);
   out.q_W_shank = frame(z_shank);
