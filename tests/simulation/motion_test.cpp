@@ -43,6 +43,20 @@ TEST(Track, ReproducesAParabolaExactly) {
   }
 }
 
+TEST(Track, ValueFindsItsSpanOnEvenAndUnevenKnots) {
+  // value() guesses the span from t (even knots) and searches where the guess is off (clustered knots): both
+  // must give the polynomial of the right span, as state() does with its own search.
+  for (bool clustered : {false, true}) {
+    Track t;
+    double time = 0.0;
+    for (int k = 0; k < 400; ++k) {
+      t.add(time, std::sin(0.1 * k), std::cos(0.3 * k), 0.5 * std::sin(0.7 * k));
+      time += clustered && k % 50 < 45 ? 0.001 : 0.05;
+    }
+    for (double s = 0.0003; s < time; s += 0.0071) EXPECT_EQ(t.value(s), t.state(s).x) << clustered << " t " << s;
+  }
+}
+
 TEST(FootContact, RollingContactPointDoesNotSlide) {
   const SoleProfile sole = make_sole(FootGeometry{});
   Footprint fp;

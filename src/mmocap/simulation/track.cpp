@@ -58,11 +58,32 @@ Knot Track::state(double t) const {
   return {t, x, v, a};
 }
 
+std::size_t Track::span_index(double t) const {
+  // The span i with times_[i] <= t < times_[i + 1], for times_.front() < t < times_.back(). The long tracks
+  // (root and pelvis: a knot every 50 ms, an hour is 72 000 of them) have nearly even knots, so the span is
+  // first guessed from t and looked for a few knots either side; a binary search over the rest otherwise.
+  const std::size_t last = times_.size() - 1;
+  const double front = times_.front(), back = times_.back();
+  const double g = (t - front) / (back - front) * static_cast<double>(last);
+  std::size_t guess = g > 0.0 ? std::min(static_cast<std::size_t>(g), last - 1) : 0;  // (a NaN t: span 0)
+  constexpr std::size_t kReach = 4;
+  for (std::size_t k = 0; k < kReach; ++k) {
+    if (times_[guess] > t) {
+      --guess;  // times_[0] <= t, so guess stays >= 0
+    } else if (times_[guess + 1] <= t) {
+      ++guess;  // times_[last] > t, so guess stays < last
+    } else {
+      return guess;
+    }
+  }
+  return static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin()) - 1;
+}
+
 double Track::value(double t) const {
   // The hot path of every pose evaluation: the value alone, searched on the separate time array.
   if (knots_.empty()) return constant_;
   if (t <= times_.front() || t >= times_.back()) return state(t).x;
-  const auto i = static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin()) - 1;
+  const std::size_t i = span_index(t);
   const double* c = spans_[i].c;
   const double d = t - times_[i];
   return c[0] + d * (c[1] + d * (c[2] + d * (c[3] + d * (c[4] + d * c[5]))));

@@ -7,6 +7,7 @@
 // Outside the knots the track continues as the Taylor polynomial of its end knot (value + v*dt + a*dt^2/2), so
 // that a track whose end knot has v = a = 0 holds still and one that ends mid-motion stays C2.
 
+#include <cstddef>
 #include <vector>
 
 namespace mmocap::sim {
@@ -35,6 +36,7 @@ class Track {
   Knot state(double t_s) const;
 
  private:
+  std::size_t span_index(double t_s) const;  // for t strictly inside the knots' range
   struct Span {
     double c[6];  // x(t) = sum c[i] (t - t0)^i
   };
