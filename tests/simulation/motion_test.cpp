@@ -43,6 +43,20 @@ TEST(Track, ReproducesAParabolaExactly) {
   }
 }
 
+TEST(Track, ValueFindsItsSpanOnEvenAndUnevenKnots) {
+  // value() guesses the span from t (even knots) and searches where the guess is off (clustered knots): both
+  // must give the polynomial of the right span, as state() does with its own search.
+  for (bool clustered : {false, true}) {
+    Track t;
+    double time = 0.0;
+    for (int k = 0; k < 400; ++k) {
+      t.add(time, std::sin(0.1 * k), std::cos(0.3 * k), 0.5 * std::sin(0.7 * k));
+      time += clustered && k % 50 < 45 ? 0.001 : 0.05;
+    }
+    for (double s = 0.0003; s < time; s += 0.0071) EXPECT_EQ(t.value(s), t.state(s).x) << clustered << " t " << s;
+  }
+}
+
 TEST(FootContact, RollingContactPointDoesNotSlide) {
   const SoleProfile sole = make_sole(FootGeometry{});
   Footprint fp;
@@ -60,6 +74,22 @@ TEST(FootContact, RollingContactPointDoesNotSlide) {
   }
 }
 
+TEST(FootContact, FootTurnIsTheRotationProductWithItsAngles) {
+  for (double h : {-2.9, -0.4, 0.0, 0.7, 3.1}) {
+    for (double r : {-0.8, -0.01, 0.0, 0.3}) {
+      const FootTurn f = foot_turn(h, r);
+      const Eigen::Quaterniond q(Eigen::AngleAxisd(h, Eigen::Vector3d::UnitZ()) *
+                                 Eigen::AngleAxisd(-r, Eigen::Vector3d::UnitY()));
+      EXPECT_LT(f.q_W_foot.angularDistance(q), 1e-12) << h << " " << r;
+      EXPECT_NEAR(f.q_W_foot.norm(), 1.0, 1e-15);
+      EXPECT_NEAR(f.forward_W.x(), std::cos(h), 1e-15);
+      EXPECT_NEAR(f.forward_W.y(), std::sin(h), 1e-15);
+      EXPECT_NEAR(f.cos_roll, std::cos(r), 1e-15);
+      EXPECT_NEAR(f.sin_roll, std::sin(r), 1e-15);
+    }
+  }
+}
+
 TEST(LegIk, LengthsExactAndStraightLegIsIdentity) {
   const LegSolution s = solve_leg({0, 0.11, 0.96}, {0, 0.11, 0.08}, {1, 0, 0}, 0.45, 0.43);
   EXPECT_LT(s.q_W_thigh.angularDistance(Eigen::Quaterniond::Identity()), 1e-9);
@@ -71,6 +101,9 @@ TEST(LegIk, LengthsExactAndStraightLegIsIdentity) {
   EXPECT_LT((b.q_W_thigh.conjugate() * (b.p_W_knee - Eigen::Vector3d(0.1, 0.11, 0.9)) -
              Eigen::Vector3d(0, 0, -0.45)).norm(), 1e-12);
   EXPECT_FALSE(b.overstretched);
+  // The frames come from orthonormal axes without a final normalisation: unit all the same.
+  EXPECT_NEAR(b.q_W_thigh.norm(), 1.0, 1e-14);
+  EXPECT_NEAR(b.q_W_shank.norm(), 1.0, 1e-14);
 }
 
 struct Range {

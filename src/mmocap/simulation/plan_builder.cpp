@@ -5,6 +5,7 @@
 #include <numbers>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include "mmocap/simulation/leg_ik.hpp"
 
@@ -587,11 +588,15 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
       for (const Knot& k : fill_z(kz)) Z.add(k);
     };
     rebuild();
+    // The reach limit depends on the feet and the root's horizontal path and turn only, which the repair leaves
+    // alone: evaluated once on the scan's grid (the dearest part of planning), not once per iteration.
+    std::vector<std::pair<double, double>> grid;  // (t, z_max(t))
+    for (double tt = t_w; tt <= t_end; tt += 0.005) grid.emplace_back(tt, z_max(tt));
     for (int iter = 0; iter < 60; ++iter) {
       std::vector<std::pair<double, double>> fixes;  // (time, violation) of the worst point of each region
       double worst = 0.0, t_worst = 0.0;
-      for (double tt = t_w; tt <= t_end; tt += 0.005) {
-        const double v = Z.value(tt) - dent_sum(tt) - z_max(tt);
+      for (const auto& [tt, z_limit] : grid) {
+        const double v = Z.value(tt) - dent_sum(tt) - z_limit;
         if (v > 0.0) {
           if (v > worst) {
             worst = v;
@@ -866,7 +871,7 @@ void PlanBuilder::squat(double depth_m, double down_s, double up_s) {
 MotionPlan PlanBuilder::finish(double duration_s) {
   if (duration_s > t_) stand(duration_s - t_);
   plan_.duration_s = std::max(duration_s, t_);
-  return plan_;
+  return std::move(plan_);
 }
 
 }  // namespace mmocap::sim

@@ -103,6 +103,7 @@ SensorChannel::SensorChannel(const ChannelErrors& e, std::uint64_t constants_see
   for (int i = 0; i < 3; ++i) s[i] = 1.0 + e.scale_sd * n(rc);
   gain_ = M * s.asDiagonal();
   for (int i = 0; i < 3; ++i) bias_[i] = e.bias_sd * n(rc);
+  inv_resolution_ = e.resolution > 0.0 ? 1.0 / e.resolution : 0.0;
   ideal_ = e.noise_density == 0.0 && e.bias_sd == 0.0 && e.bias_walk == 0.0 && e.scale_sd == 0.0 &&
            e.misalignment_sd == 0.0 && std::isinf(e.range) && e.resolution == 0.0;
 }
@@ -110,19 +111,26 @@ SensorChannel::SensorChannel(const ChannelErrors& e, std::uint64_t constants_see
 Eigen::Vector3d SensorChannel::read(const Eigen::Vector3d& x, double dt) {
   if (ideal_) return x;
   Eigen::Vector3d y = gain_ * x + bias_;
+  if (dt != last_dt_) {  // the step's standard deviations, recomputed only when the interval changes
+    last_dt_ = dt;
+    walk_sd_ = e_.bias_walk * std::sqrt(dt);
+    noise_sd_ = e_.noise_density / std::sqrt(dt);
+  }
   if (e_.bias_walk > 0.0 && !first_) {
-    const double sd = e_.bias_walk * std::sqrt(dt);
-    for (int ax = 0; ax < 3; ++ax) walk_[ax] += sd * normal_(rng_);
+    for (int ax = 0; ax < 3; ++ax) walk_[ax] += walk_sd_ * normal_(rng_);
   }
   first_ = false;
   y += walk_;
   if (e_.noise_density > 0.0) {
-    const double sd = e_.noise_density / std::sqrt(dt);
-    for (int ax = 0; ax < 3; ++ax) y[ax] += sd * normal_(rng_);
+    for (int ax = 0; ax < 3; ++ax) y[ax] += noise_sd_ * normal_(rng_);
   }
   for (int ax = 0; ax < 3; ++ax) {
     double v = std::clamp(y[ax], -e_.range, e_.range);
-    if (e_.resolution > 0.0) v = std::round(v / e_.resolution) * e_.resolution;
+    if (inv_resolution_ > 0.0) {
+      // Nearest step, halves away from zero (std::round, without its library call: |v| / resolution < 2^53).
+      const double q = v * inv_resolution_;
+      v = static_cast<double>(static_cast<std::int64_t>(q + std::copysign(0.5, q))) * e_.resolution;
+    }
     y[ax] = v;
   }
   return y;
