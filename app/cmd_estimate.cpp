@@ -90,7 +90,7 @@ void add_estimate_command(CLI::App& app) {
       ->check(CLI::IsMember({"per-sensor", "pelvis"}))
       ->capture_default_str();
   cmd->add_option("--param", c->params,
-                  "Pipeline parameter NAME=VALUE in SI units, repeatable: displacement.*, foot_ins.*, "
+                  "Pipeline parameter NAME=VALUE in SI units, repeatable: sole.*, gait.*, support.*, displacement.*, foot_ins.*, "
                   "foot_anchoring.* (docs/METHOD.md; an unknown name lists them all)");
   cmd->callback([c] { run_estimate(*c); });
 }

@@ -18,7 +18,8 @@ TEST(PipelineParameters, SetByName) {
   EXPECT_EQ(p.foot_ins.max_gyro_rad_s, 0.7);
   EXPECT_EQ(p.displacement.floor_time_constant_s, 0.0);
   EXPECT_EQ(p.foot_anchoring.drift_m_per_sqrt_s, PipelineParams{}.foot_anchoring.drift_m_per_sqrt_s);
-  EXPECT_EQ(parameter_names().size(), 14u);
+  EXPECT_EQ(parameter_names().size(), 53u);
+  EXPECT_EQ(parameters(p).size(), parameter_names().size());
   // Every name reads back what was set.
   for (const auto& n : parameter_names()) {
     set_parameter(p, n, 1.25, "--param");
@@ -29,7 +30,7 @@ TEST(PipelineParameters, SetByName) {
 TEST(PipelineParameters, AnUnknownNameListsTheKnownOnes) {
   PipelineParams p;
   const std::string m = test::input_error_of([&] { set_parameter(p, "foot_anchoring.nope", 1.0, "--param"); });
-  EXPECT_NE(m.find("--param: unknown parameter 'foot_anchoring.nope': expected one of displacement."), std::string::npos) << m;
+  EXPECT_NE(m.find("--param: unknown parameter 'foot_anchoring.nope': expected one of sole.heel_radius_m, "), std::string::npos) << m;
   EXPECT_NE(m.find("foot_anchoring.gate_chi2"), std::string::npos) << m;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// The pipeline's tunable numbers by name, for `estimate --param NAME=VALUE`: "<stage>.<field>", SI units as
-// in the stage's header (displacement/displacement.hpp, foot_ins.hpp, foot_anchoring.hpp).
+// The pipeline's tunable numbers by name, for `estimate --param NAME=VALUE` and the report's settings:
+// "<stage>.<field>", SI units as in the stage's header (kinematics/body_kinematics.hpp for the sole,
+// gait/gait_pattern.hpp, gait/support_leg.hpp, displacement/displacement.hpp, foot_ins.hpp, foot_anchoring.hpp).
 
 #include <string>
 #include <string_view>
@@ -13,7 +14,15 @@ namespace mmocap::pipeline {
 // Sets one parameter; throws InputError naming `where` and listing the names where `name` is unknown.
 void set_parameter(PipelineParams& params, std::string_view name, double value, const std::string& where);
 
-// Every name set_parameter takes, in a stable order.
+// Every parameter with its value and a note on what it is (unit included), in a stable order.
+struct Parameter {
+  std::string name;
+  double value = 0;
+  std::string note;
+};
+std::vector<Parameter> parameters(const PipelineParams& params);
+
+// Every name set_parameter takes, in the same order.
 std::vector<std::string> parameter_names();
 
 // The value of a named parameter; throws InputError (where "parameter") for an unknown name.

@@ -61,49 +61,8 @@ std::vector<KeyValue> settings_rows(const pipeline::EstimateOptions& o) {
   add("orientation.ckf.init_heading_sigma", o.orientation.ckf.init_heading_sigma, "initial heading standard deviation with a magnetometer, rad");
   add("orientation.madgwick.beta", o.orientation.madgwick.beta, "gradient step: the gyroscope error it corrects, rad/s");
   add("orientation.madgwick.max_step", o.orientation.madgwick.max_step, "longest step integrated from one gyroscope sample, s");
-  add("params.sole.heel_radius_m", o.params.sole.heel_radius_m, "radius of the heel arc, m");
-  add("params.sole.heel_flat_offset_m", o.params.sole.heel_flat_offset_m, "the heel arc meets the flat sole this far in front of the heel tip, m");
-  add("params.sole.forefoot_radius_m", o.params.sole.forefoot_radius_m, "radius of the forefoot arc, m");
-  add("params.sole.ball_fraction", o.params.sole.ball_fraction, "the forefoot arc meets the flat sole here, fraction of heel -> toe tip");
-  add("params.sole.heel_arc_max_rad", o.params.sole.heel_arc_max_rad, "the heel arc is sampled up to this roll (toe up), rad");
-  add("params.sole.forefoot_arc_max_rad", o.params.sole.forefoot_arc_max_rad, "the forefoot arc up to this roll (heel up), rad");
-  add("params.sole.step_rad", o.params.sole.step_rad, "sample spacing along both arcs, rad");
-  add("params.gait.gravity_mps2", o.params.gait.gravity_mps2, "g");
-  add("params.gait.arm_acc_mps2", o.params.gait.arm_acc_mps2, "root's vertical specific force that arms the jump search (paper: 15 m/s^2)");
-  add("params.gait.arm_hold_s", o.params.gait.arm_hold_s, "how long an arming stays valid, s");
-  add("params.gait.fall_slope_mps3", o.params.gait.fall_slope_mps3, "falling edge: slope below this (paper: -5 m/s^2 per sample at 100 Hz)");
-  add("params.gait.rise_slope_mps3", o.params.gait.rise_slope_mps3, "rising edge at landing (paper: +7 and +10 m/s^2 per sample at 100 Hz)");
-  add("params.gait.edge_window_s", o.params.gait.edge_window_s, "the slope is the change over this window (two samples at 100 Hz)");
-  add("params.gait.flight_acc_mps2", o.params.gait.flight_acc_mps2, "flight: root's vertical specific force below this (free fall reads 0)");
-  add("params.gait.land_acc_mps2", o.params.gait.land_acc_mps2, "end of flight: root's vertical specific force above this");
-  add("params.gait.foot_band_mps2", o.params.gait.foot_band_mps2, "e of the paper: a foot with | |f| - g | < e may be on the ground");
-  add("params.gait.push_max_s", o.params.gait.push_max_s, "a push-off that does not take off within this is no jump, s");
-  add("params.gait.landing_max_s", o.params.gait.landing_max_s, "the landing phase ends at the latest after this, s");
-  add("params.gait.landing_min_s", o.params.gait.landing_min_s, "and lasts at least this, s");
-  add("params.gait.still_acc_mps2", o.params.gait.still_acc_mps2, "a foot is still when | |f| - g | is below this ...");
-  add("params.gait.still_gyr_radps", o.params.gait.still_gyr_radps, "... and |omega| below this");
-  add("params.gait.walk_hold_s", o.params.gait.walk_hold_s, "walking while a foot moved within this, s");
-  add("params.gait.squat_depth_m", o.params.gait.squat_depth_m, "root this much below its standing height with still feet: squat");
-  add("params.support.gravity_mps2", o.params.support.gravity_mps2, "");
-  add("params.support.sigma_acc_mps2", o.params.support.sigma_acc_mps2, "stillness falls to 0.6 at this | |f| - g |");
-  add("params.support.sigma_gyr_radps", o.params.support.sigma_gyr_radps, "... and at this |omega|");
-  add("params.support.still_min", o.params.support.still_min, "s_l + s_r below this: the inertial vote is neutral (0.5)");
-  add("params.support.height_tie_m", o.params.support.height_tie_m, "contact heights this close are a tie for Sup_b");
-  add("params.support.tie_band", o.params.support.tie_band, "|Sup_all - 0.5| below this keeps the previous leg");
-  add("params.support.planted_window_s", o.params.support.planted_window_s, "window of the relative contact motion, s");
-  add("params.support.planted_move_m", o.params.support.planted_move_m, "the other contact moved less than this relative to the support's: planted");
-  add("params.support.swing_move_m", o.params.support.swing_move_m, "... more than this: it swings");
-  add("params.support.still_switch", o.params.support.still_switch, "stepping off: other foot's stillness above this ...");
-  add("params.support.moving_switch", o.params.support.moving_switch, "... and the support foot's below this");
-  add("params.support.calm_s", o.params.support.calm_s, "both feet planted this long: eqs. 4-7 may choose again, s");
-  add("params.support.double_still", o.params.support.double_still, "double support when both feet are planted and this still");
-  add("params.support.still_window_s", o.params.support.still_window_s, "stillness is the smallest over this trailing window, s");
-  add("params.displacement.floor_time_constant_s", o.params.displacement.floor_time_constant_s, "vertical pull towards the floor; <= 0 turns it off, s");
-  add("params.displacement.velocity_bandwidth_hz", o.params.displacement.velocity_bandwidth_hz, "complementary filter that gives the take-off velocity, Hz");
-  // The feet as anchors (method zupt): the names estimate --param takes, their units in the stages' headers.
-  for (const std::string& n : pipeline::parameter_names()) {
-    if (n.rfind("foot_", 0) == 0) add("params." + n, pipeline::get_parameter(o.params, n), "estimate --param " + n);
-  }
+  // The pipeline's numbers from their one table (pipeline/parameters.hpp): the names estimate --param takes.
+  for (const auto& p : pipeline::parameters(o.params)) add("params." + p.name, p.value, p.note);
   return rows;
 }
 
