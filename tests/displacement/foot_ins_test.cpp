@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 namespace mmocap::displacement {
 namespace {
@@ -22,6 +23,8 @@ Eigen::Vector3d step_acc(double t, double L, double T) {
   return {L * sdd, 0.0, zdd};
 }
 
+// The foot pitches forward and back once in the swing, theta = A sin(2 pi t / T) about y; its sensor reads
+// f_S = R^T (a + g e_z) + bias and omega_S = (0, theta', 0). A bias along y stays along W's y whatever the pitch.
 struct Foot {
   FootIns ins;
   double t = 0.0;
@@ -30,18 +33,22 @@ struct Foot {
       ins.update(t, Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, kG) + bias, Eigen::Vector3d::Zero());
     }
   }
-  void swing(double L, double T, const Eigen::Vector3d& bias) {
-    const double t0 = t;
+  // spin_rad_s adds a steady turn (a foot that never comes to rest).
+  void swing(double L, double T, const Eigen::Vector3d& bias, double spin_rad_s = 0.0) {
+    const double t0 = t, A = 0.5, w = 2 * std::numbers::pi / T;
     for (double end = t + T; t < end - 1e-9; t += 0.01) {
-      const Eigen::Vector3d f = step_acc(t - t0, L, T) + Eigen::Vector3d(0, 0, kG) + bias;
-      ins.update(t, Eigen::Quaterniond::Identity(), f, Eigen::Vector3d(0, 3.0, 0));  // turning: not standing
+      const double u = t - t0;
+      const Eigen::Quaterniond q(Eigen::AngleAxisd(A * std::sin(w * u) + spin_rad_s * u, Eigen::Vector3d::UnitY()));
+      const Eigen::Vector3d f_S = q.conjugate() * (step_acc(u, L, T) + Eigen::Vector3d(0, 0, kG)) + bias;
+      // The filter's orientation in the swing is deliberately wrong: the strapdown must not use it there.
+      ins.update(t, Eigen::Quaterniond::Identity(), f_S, Eigen::Vector3d(0, A * w * std::cos(w * u) + spin_rad_s, 0));
     }
   }
 };
 
 TEST(FootIns, LandsWhereTheStepEndsDespiteABias) {
-  // 0.2 m/s^2 of accelerometer bias along x: integrated plainly it puts the landing b T^2 / 2 = 3.6 cm off.
-  const Eigen::Vector3d bias(0.2, 0.0, 0.0);
+  // 0.2 m/s^2 of accelerometer bias along y: integrated plainly it puts the landing b T^2 / 2 = 3.6 cm off.
+  const Eigen::Vector3d bias(0.0, 0.2, 0.0);
   Foot r;
   r.stand(1.0, bias);
   EXPECT_TRUE(r.ins.standing());
@@ -50,6 +57,7 @@ TEST(FootIns, LandsWhereTheStepEndsDespiteABias) {
   r.stand(0.5, bias);
   ASSERT_TRUE(r.ins.standing());
   EXPECT_NEAR(r.ins.position().x(), 0.7, 0.005);
+  EXPECT_NEAR(r.ins.position().y(), 0.0, 0.005);
   EXPECT_NEAR(r.ins.position().z(), 0.0, 0.005);
   const Eigen::Vector3d landed = r.ins.position();
   r.stand(1.0, bias);
@@ -63,7 +71,7 @@ TEST(FootIns, ASwingTooLongToTrustRestartsFromTheLastStance) {
   r.swing(0.7, 0.6, Eigen::Vector3d::Zero());
   r.stand(0.5, Eigen::Vector3d::Zero());
   const Eigen::Vector3d first = r.ins.position();
-  r.swing(0.7, 2.5, Eigen::Vector3d(0.5, 0, 0));  // longer than max_swing_s
+  r.swing(0.7, 2.5, Eigen::Vector3d(0.5, 0, 0), 3.0);  // longer than max_swing_s, never still
   r.stand(0.5, Eigen::Vector3d::Zero());
   EXPECT_EQ(r.ins.epoch(), 1u);
   EXPECT_EQ(r.ins.position(), first);

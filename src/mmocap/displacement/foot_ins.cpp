@@ -30,7 +30,18 @@ void FootIns::update(double time_s, const Eigen::Quaterniond& q_WS, const Eigen:
     still_since_ = time_s;
   }
   const bool still = still_sample && (standing_ || time_s - still_since_ >= params_.min_still_s - 1e-9);
-  const Eigen::Vector3d a_W = q_WS * f_S - g_ * Eigen::Vector3d::UnitZ();
+  // The orientation the specific force is turned with: the filter's while standing, and in the swing the
+  // gyroscope alone from the last standing one (a filter's accelerometer correction is wrong there: the foot's
+  // own acceleration pulls its "up").
+  if (standing_) {
+    q_swing_ = q_WS;
+  } else {
+    const Eigen::Vector3d dtheta = 0.5 * (omega_S + omega_prev_) * dt;
+    const double angle = dtheta.norm();
+    if (angle > 0) q_swing_ = (q_swing_ * Eigen::Quaterniond(Eigen::AngleAxisd(angle, dtheta / angle))).normalized();
+  }
+  omega_prev_ = omega_S;
+  const Eigen::Vector3d a_W = q_swing_ * f_S - g_ * Eigen::Vector3d::UnitZ();
   if (still) {
     if (!standing_) {
       // Landing: the swing's velocity error, taken as growing linearly in time from t0 to its last sample,

@@ -4,7 +4,9 @@
 // on soft tissue; its stride is what the chain's steps are checked against (foot_anchoring.hpp).
 //
 // Frames and units: W (docs/CONVENTIONS.md), Z up; the sensor's orientation q_WS comes from the orientation
-// filter; specific force f_S in m/s^2 and angular rate in rad/s, in S. Position of the sensor's origin in W, m.
+// filter while the foot stands; in a swing it is carried on from the last standing sample by the gyroscope
+// alone (an orientation filter's accelerometer correction is biased there by the foot's own acceleration).
+// Specific force f_S in m/s^2 and angular rate in rad/s, in S. Position of the sensor's origin in W, m.
 //
 // A sample is still when |omega| < max_gyro_rad_s and ||f| - g| < max_acc_deviation_m_s2; the foot stands
 // once it has been still for min_still_s in a row (a swing passes through still-looking samples: at its
@@ -54,6 +56,8 @@ class FootIns {
   double still_since_ = -1.0;  // time of the first sample of the current run of still samples; < 0: none
   std::uint32_t epoch_ = 0;
   Eigen::Vector3d a_prev_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d omega_prev_ = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond q_swing_ = Eigen::Quaterniond::Identity();  // q_WS used for the integration
   Eigen::Vector3d v_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_stand_ = Eigen::Vector3d::Zero();  // where it last stood
