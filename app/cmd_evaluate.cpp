@@ -6,13 +6,13 @@
 #include <numbers>
 
 #include "commands.hpp"
+#include "trajectory_option.hpp"
 #include "mmocap/core/error.hpp"
 #include "mmocap/evaluation/metrics.hpp"
 #include "mmocap/io/output_file.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
 #include "mmocap/report/figure_files.hpp"
 #include "mmocap/report/plots.hpp"
-#include "mmocap/io/trajectory_input.hpp"
 
 namespace mmocap::cli {
 
@@ -27,16 +27,6 @@ struct EvaluateConfig {
   std::string truth_format = "csv";
   std::string traj_format = "csv";
 };
-
-// TRAJ or TRUTH in its format (csv, vicon-csv, bvh); `option` names the flag for the message.
-Trajectory read_in_format(const std::string& path, const std::string& format, const std::string& option) {
-  const auto f = find_trajectory_format(format);
-  if (!f) throw InputError(option + ": expected csv, vicon-csv or bvh, got '" + format + "'");
-  TrajectoryInput in;
-  in.path = path;
-  in.format = *f;
-  return read_trajectory_input(in);
-}
 
 void print_metrics(const EvaluateConfig& c, const evaluation::Metrics& m) {
   fmt::print("estimate    {}\n", c.estimate_path);
@@ -78,8 +68,8 @@ void add_evaluate_command(CLI::App& app) {
       ->check(CLI::IsMember({"csv", "vicon-csv", "bvh"}))
       ->capture_default_str();
   cmd->callback([c] {
-    const Trajectory est = read_in_format(c->estimate_path, c->traj_format, "--traj-format");
-    const Trajectory truth = read_in_format(c->truth_path, c->truth_format, "--truth-format");
+    const Trajectory est = read_trajectory_option(c->estimate_path, c->traj_format, "--traj-format");
+    const Trajectory truth = read_trajectory_option(c->truth_path, c->truth_format, "--truth-format");
     const auto align = evaluation::find_alignment(c->align);
     if (!align) throw InputError("--align: expected none, start or start+yaw, got '" + c->align + "'");
     if (!c->plot.empty()) check_can_write(c->plot, c->force);  // refuse before the work, not after

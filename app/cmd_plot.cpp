@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "trajectory_option.hpp"
 #include "mmocap/core/error.hpp"
 #include "mmocap/evaluation/metrics.hpp"
 #include "mmocap/io/output_file.hpp"
@@ -70,9 +71,7 @@ void run_plot(const PlotConfig& cfg) {
   in.f_z_mps2 = report::read_vertical_force_column(cfg.trajectory);
   Trajectory truth;
   if (!cfg.truth.empty()) {
-    const auto format = find_trajectory_format(cfg.truth_format);
-    if (!format) throw InputError("--truth-format: expected csv, vicon-csv or bvh, got '" + cfg.truth_format + "'");
-    truth = read_trajectory_input({cfg.truth, *format, {}});
+    truth = read_trajectory_option(cfg.truth, cfg.truth_format, "--truth-format");
     in.truth = report::PlotTrajectory{"truth", &truth};
   }
   // With a truth, every trajectory is laid over it as evaluate does (--align).

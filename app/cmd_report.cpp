@@ -10,13 +10,13 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "trajectory_option.hpp"
 #include "mmocap/core/error.hpp"
 #include "mmocap/calibration/mounting.hpp"
 #include "mmocap/evaluation/metrics.hpp"
 #include "mmocap/io/body_json.hpp"
 #include "mmocap/io/output_file.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
-#include "mmocap/io/trajectory_input.hpp"
 #include "mmocap/pipeline/estimate.hpp"
 #include "mmocap/report/html_report.hpp"
 #include "mmocap/report/plots.hpp"
@@ -104,9 +104,7 @@ void run_report(const ReportConfig& c) {
   (void)pipeline::require_mountings(body, c.body);
   std::optional<Trajectory> truth;
   if (!c.truth.empty()) {
-    const auto format = find_trajectory_format(c.truth_format);
-    if (!format) throw InputError("--truth-format: expected csv, vicon-csv or bvh, got '" + c.truth_format + "'");
-    truth = read_trajectory_input({c.truth, *format, {}});
+    truth = read_trajectory_option(c.truth, c.truth_format, "--truth-format");
   }
 
   pipeline::EstimateOptions opt;
