@@ -20,11 +20,9 @@ TEST(PipelineParameters, SetByName) {
   EXPECT_EQ(p.foot_anchoring.drift_m_per_sqrt_s, PipelineParams{}.foot_anchoring.drift_m_per_sqrt_s);
   EXPECT_EQ(parameter_names().size(), 53u);
   EXPECT_EQ(parameters(p).size(), parameter_names().size());
-  // Every name reads back what was set.
-  for (const auto& n : parameter_names()) {
-    set_parameter(p, n, 1.25, "--param");
-    EXPECT_EQ(get_parameter(p, n), 1.25) << n;
-  }
+  // Every name reads back what was set, in parameters()' listing.
+  for (const auto& n : parameter_names()) set_parameter(p, n, 1.25, "--param");
+  for (const auto& listed : parameters(p)) EXPECT_EQ(listed.value, 1.25) << listed.name;
 }
 
 TEST(PipelineParameters, AnUnknownNameListsTheKnownOnes) {

@@ -137,14 +137,6 @@ void set_parameter(PipelineParams& params, std::string_view name, double value, 
   fail_input(where, 0, "unknown parameter '" + std::string(name) + "': expected one of " + names);
 }
 
-double get_parameter(const PipelineParams& params, std::string_view name) {
-  PipelineParams copy = params;  // the table's accessors take a mutable struct
-  for (const auto& f : kFields) {
-    if (f.name == name) return f.get(copy);
-  }
-  fail_input("parameter", 0, "unknown parameter '" + std::string(name) + "'");
-}
-
 std::vector<Parameter> parameters(const PipelineParams& params) {
   PipelineParams copy = params;
   std::vector<Parameter> out;

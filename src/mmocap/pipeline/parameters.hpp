@@ -25,7 +25,4 @@ std::vector<Parameter> parameters(const PipelineParams& params);
 // Every name set_parameter takes, in the same order.
 std::vector<std::string> parameter_names();
 
-// The value of a named parameter; throws InputError (where "parameter") for an unknown name.
-double get_parameter(const PipelineParams& params, std::string_view name);
-
 }  // namespace mmocap::pipeline
