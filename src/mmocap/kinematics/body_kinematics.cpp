@@ -107,4 +107,16 @@ Eigen::Vector3d calc_sole_point(const KinematicModel& model, const Orientations&
   return leg.ankle + q_WB[index(foot(side))] * model.p_foot_sole[index(side)][point];
 }
 
+Eigen::Vector3d calc_segment_point(const BodyPose& pose, const Orientations& q_WB, Segment seg,
+                                   const Eigen::Vector3d& p_B) {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // the pelvis frame's origin is the root
+  for (Side side : kSides) {
+    const LegPose& leg = pose.leg(side);
+    if (seg == thigh(side)) origin = leg.hip;
+    if (seg == shank(side)) origin = leg.knee;
+    if (seg == foot(side)) origin = leg.ankle;
+  }
+  return origin + q_WB[index(seg)] * p_B;
+}
+
 }  // namespace mmocap::kinematics

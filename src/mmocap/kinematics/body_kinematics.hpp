@@ -102,4 +102,9 @@ BodyPose calc_body_pose(const KinematicModel& model, const Orientations& q_WB);
 Eigen::Vector3d calc_sole_point(const KinematicModel& model, const Orientations& q_WB, const LegPose& leg,
                                 Side side, std::size_t point);
 
+// A point fixed to a segment (p_B in its frame B, origin at the proximal joint; the pelvis' at the root), e.g.
+// its sensor, relative to the root in W, for a computed pose.
+Eigen::Vector3d calc_segment_point(const BodyPose& pose, const Orientations& q_WB, Segment seg,
+                                   const Eigen::Vector3d& p_B);
+
 }  // namespace mmocap::kinematics

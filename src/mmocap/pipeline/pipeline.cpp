@@ -92,7 +92,7 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
     const std::size_t i = index(s);
     const Eigen::Quaterniond& q_WB_foot = q_WB[index(foot(s))];
     const ImuSample& f = *imu[index(foot(s))];
-    feet[i].p_W_chain = out_.p_W_root + out_.pose.leg(s).ankle + q_WB_foot * p_B_foot_sensor_[i];
+    feet[i].p_W_chain = out_.p_W_root + kinematics::calc_segment_point(out_.pose, q_WB, foot(s), p_B_foot_sensor_[i]);
     foot_ins_[i].update(time_s, q_WB_foot * q_BS_[index(foot(s))], f.acc_S, f.gyr_S, feet[i].p_W_chain);
     feet[i].standing = foot_ins_[i].standing();
     feet[i].flew = flew_since_stood_[i] || gait_.airborne();

@@ -42,15 +42,7 @@ void StreamingEstimator::push_sensor_positions(double time_s, const FrameOutput&
   hist_p_[1] = hist_p_[2];
   hist_t_[2] = time_s;
   for (Segment seg : kSegments) {
-    const std::size_t i = index(seg);
-    Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // the pelvis frame's origin is the root
-    for (Side side : kSides) {
-      const kinematics::LegPose& leg = f.pose.leg(side);
-      if (seg == thigh(side)) origin = leg.hip;
-      if (seg == shank(side)) origin = leg.knee;
-      if (seg == foot(side)) origin = leg.ankle;
-    }
-    hist_p_[2][i] = f.p_W_root + origin + q_WB_[i] * p_B_sensor_[i];
+    hist_p_[2][index(seg)] = f.p_W_root + kinematics::calc_segment_point(f.pose, q_WB_, seg, p_B_sensor_[index(seg)]);
   }
   if (hist_n_ < 3) ++hist_n_;
 }
