@@ -11,8 +11,7 @@
 #include "mmocap/io/recording_input.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
 #include "mmocap/pipeline/estimate.hpp"
-#include "mmocap/pipeline/parameters.hpp"
-#include "param_option.hpp"
+#include "estimate_flags.hpp"
 #include "recording_options.hpp"
 
 namespace mmocap::cli {
@@ -26,10 +25,7 @@ struct EstimateConfig {
   std::string method = "paper";
   bool force = false;
   bool orientations = false;
-  bool smooth = false;
-  bool no_mag = false;
-  std::string heading = "per-sensor";
-  std::vector<std::string> params;
+  EstimateFlags flags;
 };
 
 void run_estimate(const EstimateConfig& c) {
@@ -37,18 +33,11 @@ void run_estimate(const EstimateConfig& c) {
     throw InputError(c.output + ": exists; pass --force to overwrite it");
   }
   // The options first: a bad --param is refused before any reading.
-  pipeline::EstimateOptions opt;
+  pipeline::EstimateOptions opt = c.flags.options();
   opt.method = c.method == "int"    ? pipeline::Method::int_baseline
                : c.method == "zupt" ? pipeline::Method::zupt
                                     : pipeline::Method::paper;
   opt.write_orientations = c.orientations;
-  opt.smooth_orientation = c.smooth;
-  opt.orientation.use_mag = !c.no_mag;
-  for (const std::string& p : c.params) {
-    const auto [name, value] = parse_param(p, "--param");
-    pipeline::set_parameter(opt.params, name, value, "--param");
-  }
-  opt.params.heading = c.heading == "pelvis" ? kinematics::HeadingReference::pelvis : kinematics::HeadingReference::per_sensor;
   const Recording rec = read_recording_input(c.recording.input());
   // A body file without some mountings: calibrate them from the recording (its still start and first steps).
   const Body body = complete_mountings(read_body_json(c.body), rec);
@@ -82,16 +71,7 @@ void add_estimate_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--force", c->force, "Overwrite the output if it exists");
   cmd->add_flag("--orientations", c->orientations, "Also write each segment's q_WB");
-  cmd->add_flag("--smooth-orientation", c->smooth, "Offline forward-backward orientation smoother instead of the causal filter");
-  cmd->add_flag("--no-mag", c->no_mag, "Ignore the magnetometers (heading from the gyroscopes alone)");
-  cmd->add_option("--heading", c->heading,
-                  "per-sensor: each sensor's heading from its segment facing forward at the start (the calibration "
-                  "pose; for disturbed or absent magnetometers); pelvis: the pelvis' heading for all (one common field)")
-      ->check(CLI::IsMember({"per-sensor", "pelvis"}))
-      ->capture_default_str();
-  cmd->add_option("--param", c->params,
-                  "Pipeline parameter NAME=VALUE in SI units, repeatable: sole.*, gait.*, support.*, displacement.*, foot_ins.*, "
-                  "foot_anchoring.* (docs/METHOD.md; an unknown name lists them all)");
+  add_estimate_flags(cmd, c->flags);
   cmd->callback([c] { run_estimate(*c); });
 }
 

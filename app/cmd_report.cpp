@@ -21,6 +21,7 @@
 #include "mmocap/report/html_report.hpp"
 #include "mmocap/report/plots.hpp"
 #include "mmocap/report/result_report.hpp"
+#include "estimate_flags.hpp"
 #include "recording_options.hpp"
 #include "terminal_progress.hpp"
 
@@ -35,8 +36,7 @@ struct ReportConfig {
   std::string truth_format = "csv";
   std::string output;
   std::string align = "start";
-  bool smooth = false;
-  bool no_mag = false;
+  EstimateFlags flags;
   bool calibrate = false;
   bool force = false;
 };
@@ -61,8 +61,7 @@ std::string command_line(const ReportConfig& c) {
   if (!c.truth.empty()) cmd += " --truth " + quoted(c.truth);
   if (c.truth_format != "csv") cmd += " --truth-format " + quoted(c.truth_format);
   if (c.align != "start") cmd += " --align " + quoted(c.align);
-  if (c.smooth) cmd += " --smooth-orientation";
-  if (c.no_mag) cmd += " --no-mag";
+  cmd += c.flags.command_line(quoted);
   if (c.calibrate) cmd += " --calibrate";
   return cmd + " -o " + quoted(c.output);
 }
@@ -89,6 +88,8 @@ void run_report(const ReportConfig& c) {
   check_can_write(c.output, c.force);
   const auto align = evaluation::find_alignment(c.align);
   if (!align) throw InputError("--align: expected none, start or start+yaw, got '" + c.align + "'");
+  pipeline::EstimateOptions opt = c.flags.options();  // a bad --param is refused before any reading
+  opt.write_orientations = true;                      // for the measured vertical force of the Fig. 2 panel
   Progress progress = make_terminal_progress();
 
   progress.begin("reading", 0);
@@ -107,10 +108,6 @@ void run_report(const ReportConfig& c) {
     truth = read_trajectory_option(c.truth, c.truth_format, "--truth-format");
   }
 
-  pipeline::EstimateOptions opt;
-  opt.smooth_orientation = c.smooth;
-  opt.orientation.use_mag = !c.no_mag;
-  opt.write_orientations = true;  // for the measured vertical force of the Fig. 2 panel
   progress.begin("estimating", 0);
   const pipeline::EstimatePair both = pipeline::estimate_both(rec, body, opt);
 
@@ -187,8 +184,7 @@ void add_report_command(CLI::App& app) {
   cmd->add_option("--align", c->align, "Alignment of the estimate onto the truth: start, start+yaw or none")
       ->check(CLI::IsMember({"none", "start", "start+yaw"}))
       ->capture_default_str();
-  cmd->add_flag("--smooth-orientation", c->smooth, "Offline forward-backward orientation smoother instead of the causal filter");
-  cmd->add_flag("--no-mag", c->no_mag, "Ignore the magnetometers (heading from the gyroscopes alone)");
+  add_estimate_flags(cmd, c->flags);
   cmd->add_flag("--calibrate", c->calibrate,
                 "Find the sensor mountings from the recording (still stance, first steps) even where the body "
                 "file gives them; without it, only where it does not");

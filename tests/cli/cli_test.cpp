@@ -98,6 +98,10 @@ TEST(Cli, EstimateParamNamesWhatIsWrong) {
   const auto not_number = test::run_cli("estimate " + rec + " --body b.json -o t.csv --param foot_ins.min_still_s=x");
   EXPECT_EQ(not_number.exit_code, 1);
   EXPECT_THAT(not_number.output, ::testing::HasSubstr("expected a number after '='"));
+  // report shares the flags: a bad --param is refused before the (missing) body file is read.
+  const auto report = test::run_cli("report " + rec + " --body b.json -o r.html --param nope=1");
+  EXPECT_EQ(report.exit_code, 1);
+  EXPECT_THAT(report.output, ::testing::HasSubstr("--param: unknown parameter 'nope'"));
 }
 
 }  // namespace

@@ -30,6 +30,8 @@ std::vector<KeyValue> settings_rows(const pipeline::EstimateOptions& o) {
   flag("orientation.use_mag", o.orientation.use_mag, "false: 6-axis, heading from the gyroscope alone");
   flag("orientation.offline", o.orientation.offline, "forward and backward passes, combined by their covariances");
   flag("params.lever_arm", o.params.lever_arm, "move the pelvis sensor's acceleration to the root");
+  rows.push_back({"params.heading", o.params.heading == kinematics::HeadingReference::pelvis ? "pelvis" : "per-sensor",
+                  "each sensor's earth frame turned into W by its own segment's heading at the start, or the pelvis'"});
   // Generated from the parameter structs' declarations (their comments give the units).
   add("orientation.ckf.gyr_noise", o.orientation.ckf.gyr_noise, "white rate noise density, rad/s/sqrt(Hz): angle random walk of the attitude");
   add("orientation.ckf.gyr_scale_noise", o.orientation.ckf.gyr_scale_noise, "relative rate error (scale factor, misalignment), 1: adds (k |omega|)^2 to the rate noise density");

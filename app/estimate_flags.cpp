@@ -1,0 +1,42 @@
+#include "estimate_flags.hpp"
+
+#include "mmocap/pipeline/parameters.hpp"
+#include "param_option.hpp"
+
+namespace mmocap::cli {
+
+pipeline::EstimateOptions EstimateFlags::options() const {
+  pipeline::EstimateOptions opt;
+  opt.smooth_orientation = smooth;
+  opt.orientation.use_mag = !no_mag;
+  for (const std::string& p : params) {
+    const auto [name, value] = parse_param(p, "--param");
+    pipeline::set_parameter(opt.params, name, value, "--param");
+  }
+  opt.params.heading = heading == "pelvis" ? kinematics::HeadingReference::pelvis : kinematics::HeadingReference::per_sensor;
+  return opt;
+}
+
+std::string EstimateFlags::command_line(std::string (*quote)(const std::string&)) const {
+  std::string cmd;
+  if (smooth) cmd += " --smooth-orientation";
+  if (no_mag) cmd += " --no-mag";
+  if (heading != "per-sensor") cmd += " --heading " + quote(heading);
+  for (const std::string& p : params) cmd += " --param " + quote(p);
+  return cmd;
+}
+
+void add_estimate_flags(CLI::App* cmd, EstimateFlags& flags) {
+  cmd->add_flag("--smooth-orientation", flags.smooth, "Offline forward-backward orientation smoother instead of the causal filter");
+  cmd->add_flag("--no-mag", flags.no_mag, "Ignore the magnetometers (heading from the gyroscopes alone)");
+  cmd->add_option("--heading", flags.heading,
+                  "per-sensor: each sensor's heading from its segment facing forward at the start (the calibration "
+                  "pose; for disturbed or absent magnetometers); pelvis: the pelvis' heading for all (one common field)")
+      ->check(CLI::IsMember({"per-sensor", "pelvis"}))
+      ->capture_default_str();
+  cmd->add_option("--param", flags.params,
+                  "Pipeline parameter NAME=VALUE in SI units, repeatable: sole.*, gait.*, support.*, displacement.*, "
+                  "foot_ins.*, foot_anchoring.* (docs/METHOD.md; an unknown name lists them all)");
+}
+
+}  // namespace mmocap::cli

@@ -1,0 +1,26 @@
+#pragma once
+// The pipeline flags that estimate and report share: --smooth-orientation, --no-mag, --heading, --param.
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "mmocap/pipeline/estimate.hpp"
+
+namespace mmocap::cli {
+
+struct EstimateFlags {
+  bool smooth = false;
+  bool no_mag = false;
+  std::string heading = "per-sensor";
+  std::vector<std::string> params;  // NAME=VALUE
+
+  // The pipeline's options with these flags applied; throws InputError naming --param for a bad one.
+  pipeline::EstimateOptions options() const;
+  // The flags that differ from the defaults, as typed (" --no-mag --param a=1"; quoted by `quote`).
+  std::string command_line(std::string (*quote)(const std::string&)) const;
+};
+
+void add_estimate_flags(CLI::App* cmd, EstimateFlags& flags);
+
+}  // namespace mmocap::cli
