@@ -3,10 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include "mmocap/displacement/foot_ins.hpp"
 #include "mmocap/evaluation/jumps.hpp"
 #include "mmocap/evaluation/metrics.hpp"
 #include "mmocap/pipeline/estimate.hpp"
 #include "mmocap/report/reproduce.hpp"
+#include "mmocap/simulation/motion.hpp"
 #include "mmocap/simulation/simulate.hpp"
 
 namespace mmocap::pipeline {
@@ -116,6 +118,56 @@ TEST(Simulated, AccelerationCompensationRemovesTheFiltersWalkingError) {
   EXPECT_LT(m_comp.rmse_horizontal_m, 0.25 * m_plain.rmse_horizontal_m);
   ASSERT_TRUE(m_comp.support_agreement);
   EXPECT_GE(*m_comp.support_agreement, 0.98);
+}
+
+
+// The walking-circle target (X / Y at most the paper's 0.11 / 0.14 m), met by the chain re-anchored on the
+// feet (--method zupt) with the causal filters, the default sensor errors and a 1 cm tape-measure error: two
+// seeds (reproduce's five: 0.035 / 0.025 m). The paper's method alone misses Y (0.16 m; docs/METHOD.md).
+TEST(Simulated, WalkingCircleWithTheFeetAsAnchorsMeetsThePapersNumbers) {
+  for (std::uint64_t seed : {1u, 2u}) {
+    sim::SimulationConfig cfg;
+    cfg.scenario = sim::Scenario::walk_circle;
+    cfg.options.radius_m = 10.0;
+    cfg.seed = seed;
+    cfg.noise = sim::NoisePreset::mems;
+    const sim::Simulation s = sim::simulate(cfg);
+    const evaluation::Metrics m = evaluation::evaluate(estimate_both(s.recording, s.measured_body).zupt, s.truth);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    EXPECT_LT(m.rmse_m.x(), 0.11);
+    EXPECT_LT(m.rmse_m.y(), 0.14);
+    EXPECT_GT(m.distance_m, 55.0);
+  }
+}
+
+// The foot strapdown holds its position while the foot stands, so its stillness test must not pass a foot that
+// still rolls. Fed the simulator's true foot orientation and ideal sensors around the circle, every stance must
+// stay within 5 cm of the true sensor position (with the earlier 1.0 rad/s and 0.8 m/s^2 thresholds: 0.26 m).
+TEST(Simulated, FootStrapdownFollowsTheTrueFootAroundTheCircle) {
+  sim::SimulationConfig cfg;
+  cfg.scenario = sim::Scenario::walk_circle;
+  cfg.options.radius_m = 10.0;
+  cfg.noise = sim::NoisePreset::ideal;
+  const sim::Simulation s = sim::simulate(cfg);
+  const auto series = require_body_sensors(s.recording);
+  const std::size_t k = index(Segment::foot_l);
+  const Eigen::Quaterniond q_BS = *s.true_body.sensor(Segment::foot_l).q_BS;
+  const Eigen::Vector3d p_B = sensor_position(s.true_body, Segment::foot_l);
+  displacement::FootIns ins;
+  double worst = 0.0;
+  std::size_t standing = 0;
+  for (std::size_t i = 0; i < s.recording.size(); ++i) {
+    const double t = s.recording.time_s[i];
+    const sim::BodyState b = sim::evaluate(s.plan, s.true_body, t);
+    const Eigen::Vector3d p_W = b.p_W_origin[k] + b.q_WB[k] * p_B;
+    const ImuSample& x = series[k]->samples[i];
+    ins.update(t, b.q_WB[k] * q_BS, x.acc_S, x.gyr_S, p_W);
+    if (!ins.standing()) continue;
+    ++standing;
+    worst = std::max(worst, (ins.position() - p_W).head<2>().norm());
+  }
+  EXPECT_GT(standing, s.recording.size() / 4);
+  EXPECT_LT(worst, 0.05);
 }
 
 }  // namespace

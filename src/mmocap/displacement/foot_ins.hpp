@@ -10,7 +10,11 @@
 //
 // A sample is still when |omega| < max_gyro_rad_s and ||f| - g| < max_acc_deviation_m_s2; the foot stands
 // once it has been still for min_still_s in a row (a swing passes through still-looking samples: at its
-// turning points the foot's rate crosses zero), and then its velocity is zero. Over a swing (from the last standing sample to the next) the velocity is integrated,
+// turning points the foot's rate crosses zero), and then its velocity is zero and its position is held. So the
+// test must be strict: a foot still rolling onto its sole or off its heel moves the sensor by centimetres, and
+// what moves while "standing" is lost. With 1.0 rad/s and 0.8 m/s^2 the simulated walking circle's strapdowns
+// (ideal sensors, true orientations) were 0.26 m off half way round the lap, with 0.5 and 0.4 0.03 m
+// (docs/METHOD.md, "Feet as anchors"). Over a swing (from the last standing sample to the next) the velocity is integrated,
 // v(t) = sum (q_WS f_S - g e_z) dt, and at landing its end value v_end is the integration's error: taken as
 // growing linearly over the swing, v(t) - v_end (t - t0) / T, it moves the landing position by
 // -v_end / T * sum (t - t0) dt, which update() applies the moment the foot stands again. So the position is
@@ -26,8 +30,8 @@
 namespace mmocap::displacement {
 
 struct FootInsParams {
-  double max_gyro_rad_s = 1.0;          // still: the foot turns slower than this ...
-  double max_acc_deviation_m_s2 = 0.8;  // ... and |f| is this close to g
+  double max_gyro_rad_s = 0.5;          // still: the foot turns slower than this ...
+  double max_acc_deviation_m_s2 = 0.4;  // ... and |f| is this close to g
   double min_still_s = 0.05;            // still this long (consecutively) before it counts as standing
   double max_swing_s = 2.0;             // a longer swing is not integrated (the strapdown's error grows as t^3)
   double gravity_time_constant_s = 2.0; // the exponential mean of |f| while standing

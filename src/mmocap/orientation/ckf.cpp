@@ -22,6 +22,12 @@ double wrap_pi(double a) {
 
 }  // namespace
 
+CkfParams body_worn_ckf_params() {
+  CkfParams p;
+  p.mag_noise = 5.0;
+  return p;
+}
+
 CkfFilter::CkfFilter(const CkfParams& params, EarthFrame frame, bool use_mag)
     : params_(params), q_EN_(q_frame_nwu(frame)), use_mag_(use_mag) {}
 

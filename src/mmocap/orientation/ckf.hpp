@@ -74,6 +74,15 @@ struct CkfParams {
   double init_heading_sigma = 0.2;   // initial heading standard deviation with a magnetometer, rad
 };
 
+// The parameters for sensors strapped to the legs and pelvis in gait: the pipeline's default (`orient` keeps
+// CkfParams{}, tuned on BROAD's hand-held IMU). One change: mag_noise 5 instead of 0.6, so that the heading leans on
+// the gyroscope for minutes and on the magnetometer only beyond that. A swinging leg's accelerometer reference
+// carries a periodic tilt error of a few degrees (the low-passed specific force still holds the leg's velocity
+// change), and at a 60 deg dip the field turns 1.7 times that into heading; a 0.5 uT hard iron alone is 1 deg.
+// Measured (docs/ORIENTATION.md, "Body-worn sensors"): simulated walking circle, Est+ZUPT 0.150 / 0.076 ->
+// 0.035 / 0.025 m; neura-s02 unchanged (0.057 m); BROAD's mean 2.16 -> 3.27 deg, which is why orient keeps 0.6.
+CkfParams body_worn_ckf_params();
+
 struct CkfState {
   Eigen::Quaterniond q_NS = Eigen::Quaterniond::Identity();
   Eigen::Vector3d b_S = Eigen::Vector3d::Zero();    // gyroscope bias, rad/s

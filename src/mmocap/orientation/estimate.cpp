@@ -81,6 +81,12 @@ std::vector<Eigen::Quaterniond> combine(const Pass& fwd, const Pass& bwd) {
 
 }  // namespace
 
+OrientationConfig body_worn_orientation_config() {
+  OrientationConfig c;
+  c.ckf = body_worn_ckf_params();
+  return c;
+}
+
 std::vector<Eigen::Quaterniond> estimate_orientation(const std::vector<double>& time_s,
                                                      const std::vector<ImuSample>& samples,
                                                      const OrientationConfig& config) {

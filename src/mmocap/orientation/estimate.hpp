@@ -25,6 +25,9 @@ struct OrientationConfig {
   bool offline = false;   // forward and backward passes, combined by their covariances
 };
 
+// The CKF with body_worn_ckf_params(): the configuration for sensors on the legs and pelvis in gait.
+OrientationConfig body_worn_orientation_config();
+
 // q_ES for every sample of `samples` (time stamps in `time_s`, s, increasing). Samples before the filter's first
 // usable one are NaN quaternions; a dropped sample holds the last estimate.
 //

@@ -16,8 +16,9 @@ struct EstimateOptions {
   PipelineParams params;
   bool write_orientations = false;  // put each segment's q_WB into the trajectory
   // Orientation filters: the CKF run causally inside the streaming step (the default, as in the paper), or,
-  // with smooth_orientation, the orientation module's offline forward-backward smoother run first.
-  OrientationConfig orientation;
+  // with smooth_orientation, the orientation module's offline forward-backward smoother run first. The CKF's
+  // parameters are those for body-worn sensors (body_worn_ckf_params()).
+  OrientationConfig orientation = body_worn_orientation_config();
   bool smooth_orientation = false;
 };
 

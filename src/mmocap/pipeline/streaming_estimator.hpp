@@ -23,7 +23,8 @@ namespace mmocap::pipeline {
 class StreamingEstimator {
  public:
   StreamingEstimator(const Body& body, const std::array<Eigen::Quaterniond, kSegmentCount>& q_BS,
-                     const PipelineParams& params = {}, const CkfParams& ckf = {}, bool use_mag = true);
+                     const PipelineParams& params = {}, const CkfParams& ckf = body_worn_ckf_params(),
+                     bool use_mag = true);
 
   // One frame of the seven sensors (kSegments order). nullptr until the filters are all initialised.
   const FrameOutput* update(double time_s, const std::array<const ImuSample*, kSegmentCount>& imu);
