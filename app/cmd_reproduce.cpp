@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "commands.hpp"
+#include "estimate_flags.hpp"
 #include "mmocap/core/error.hpp"
 #include "mmocap/report/reproduce.hpp"
 
@@ -25,6 +26,7 @@ struct ReproduceConfig {
   bool smooth = false;
   bool truth_orientations = false;
   bool acc_compensation = false;
+  std::vector<std::string> params;  // NAME=VALUE
 };
 
 void run_reproduce_command(const ReproduceConfig& c) {
@@ -37,6 +39,7 @@ void run_reproduce_command(const ReproduceConfig& c) {
   o.estimate.smooth_orientation = c.smooth;
   o.truth_orientations = c.truth_orientations;
   o.estimate.params.acc_compensation = c.acc_compensation;
+  for (const std::string& p : c.params) apply_param(o.estimate, p, "--param");
   if (!c.no_bvh) {
     const std::string dir = c.bvh_dir.empty() ? std::string(MMOCAP_DEFAULT_BVH_DIR) : c.bvh_dir;
     if (!std::filesystem::is_directory(dir)) {
@@ -75,6 +78,7 @@ void add_reproduce_command(CLI::App& app) {
                 "Use the simulator's true segment orientations (the method's own error, without the filters')");
   cmd->add_flag("--acc-compensation", c->acc_compensation,
                 "Remove each sensor's own acceleration (from the chain) before its orientation filter (docs/METHOD.md)");
+  cmd->add_option("--param", c->params, kParamHelp);
   cmd->callback([c] { run_reproduce_command(*c); });
 }
 

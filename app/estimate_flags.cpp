@@ -1,5 +1,8 @@
 #include "estimate_flags.hpp"
 
+#include <algorithm>
+
+#include "mmocap/core/error.hpp"
 #include "mmocap/pipeline/parameters.hpp"
 #include "param_option.hpp"
 
@@ -9,13 +12,32 @@ pipeline::EstimateOptions EstimateFlags::options() const {
   pipeline::EstimateOptions opt;
   opt.smooth_orientation = smooth;
   opt.orientation.use_mag = !no_mag;
-  for (const std::string& p : params) {
-    const auto [name, value] = parse_param(p, "--param");
-    pipeline::set_parameter(opt.params, name, value, "--param");
-  }
+  for (const std::string& p : params) apply_param(opt, p, "--param");
   opt.params.heading = heading == "pelvis" ? kinematics::HeadingReference::pelvis : kinematics::HeadingReference::per_sensor;
   return opt;
 }
+
+void apply_param(pipeline::EstimateOptions& options, const std::string& text, const std::string& option) {
+  const auto [name, value] = parse_param(text, option);
+  constexpr std::string_view kCkf = "ckf.";
+  if (name.starts_with(kCkf)) {
+    set_parameter(options.orientation, std::string_view(name).substr(kCkf.size()), value, option);
+    return;
+  }
+  const std::vector<std::string> names = pipeline::parameter_names();
+  if (std::find(names.begin(), names.end(), name) == names.end()) {
+    std::string list;
+    for (const auto& n : names) list += ", " + n;
+    fail_input(option, 0, "unknown parameter '" + name + "': expected ckf.NAME (the orientation filters'; an unknown "
+                          "one lists them)" + list);
+  }
+  pipeline::set_parameter(options.params, name, value, option);
+}
+
+const char* const kParamHelp =
+    "Parameter NAME=VALUE in SI units, repeatable: the pipeline's sole.*, gait.*, support.*, displacement.*, "
+    "foot_ins.*, foot_anchoring.* (docs/METHOD.md) and the orientation filters' ckf.* (docs/ORIENTATION.md); an "
+    "unknown name lists them all";
 
 std::string EstimateFlags::command_line(std::string (*quote)(const std::string&)) const {
   std::string cmd;
@@ -34,9 +56,7 @@ void add_estimate_flags(CLI::App* cmd, EstimateFlags& flags) {
                   "pose; for disturbed or absent magnetometers); pelvis: the pelvis' heading for all (one common field)")
       ->check(CLI::IsMember({"per-sensor", "pelvis"}))
       ->capture_default_str();
-  cmd->add_option("--param", flags.params,
-                  "Pipeline parameter NAME=VALUE in SI units, repeatable: sole.*, gait.*, support.*, displacement.*, "
-                  "foot_ins.*, foot_anchoring.* (docs/METHOD.md; an unknown name lists them all)");
+  cmd->add_option("--param", flags.params, kParamHelp);
 }
 
 }  // namespace mmocap::cli

@@ -145,6 +145,20 @@ TEST_F(Cli, EstimateWritesATrajectoryAndEvaluateReadsIt) {
   EXPECT_NE(r.out.find("x 0.000  y 0.000  z 0.000 m"), std::string::npos) << r.out;
 }
 
+// --param takes the orientation filters' parameters as ckf.NAME beside the pipeline's, in estimate and reproduce.
+TEST_F(Cli, ParamReachesTheOrientationFilters) {
+  CliRun r = run("estimate " + rec_ + " --body " + body_ + " -o " + traj_ + " --param ckf.mag_noise=0.6 --param " +
+                 "foot_ins.min_still_s=0.1");
+  EXPECT_EQ(r.rc, 0) << r.out;
+  r = run("estimate " + rec_ + " --body " + body_ + " -o " + traj_ + " --force --param ckf.mag_nois=0.6");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.out.find("--param: unknown ckf parameter 'mag_nois': expected one of gyr_noise,"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("mag_noise"), std::string::npos) << r.out;
+  r = run("reproduce --trials 1 --param nope=1");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.out.find("--param: unknown parameter 'nope': expected ckf.NAME"), std::string::npos) << r.out;
+}
+
 TEST_F(Cli, BadInputNamesTheFile) {
   CliRun r = run("estimate " + (dir_ / "missing.csv").string() + " --body " + body_ + " -o " + traj_);
   EXPECT_EQ(r.rc, 1);
