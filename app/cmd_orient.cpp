@@ -31,6 +31,7 @@ struct OrientArgs {
   std::string sensors_json;
   bool offline = false;
   bool no_mag = false;
+  bool body_worn = false;
   bool broad = false;
   bool force = false;
 };
@@ -41,7 +42,7 @@ bool is_hdf5(const std::string& path) {
 }
 
 OrientationConfig make_config(const OrientArgs& a) {
-  OrientationConfig c;
+  OrientationConfig c = a.body_worn ? body_worn_orientation_config() : OrientationConfig{};
   c.filter = parse_filter_kind(a.filter, "--filter");
   c.earth = parse_earth_frame(a.earth, "--earth");
   c.offline = a.offline;
@@ -54,8 +55,8 @@ OrientationConfig make_config(const OrientArgs& a) {
 }
 
 std::vector<std::string> comments_for(const OrientArgs& a) {
-  return {fmt::format(" orientation q_ES: filter={} earth={} offline={} mag={}", a.filter, a.earth,
-                      a.offline ? "yes" : "no", a.no_mag ? "no" : "yes")};
+  return {fmt::format(" orientation q_ES: filter={} earth={} offline={} mag={} body-worn={}", a.filter, a.earth,
+                      a.offline ? "yes" : "no", a.no_mag ? "no" : "yes", a.body_worn ? "yes" : "no")};
 }
 
 void write_csv(const OrientArgs& a, const Recording& rec, const OrientationConfig& config) {
@@ -127,6 +128,9 @@ void add_orient_command(CLI::App& app) {
       ->check(CLI::IsMember({"enu", "nwu", "ned"}))
       ->capture_default_str();
   cmd->add_flag("--no-mag", args->no_mag, "Ignore magnetometers (heading from the gyroscope alone)");
+  cmd->add_flag("--body-worn", args->body_worn,
+                "The CKF's parameters for sensors on the legs and pelvis in gait, as estimate uses them (the "
+                "magnetometer trusted over minutes, not seconds; docs/ORIENTATION.md)");
   cmd->add_flag("--broad", args->broad, "Inputs are BROAD trials: print total/heading/inclination RMSE (deg) "
                                         "over the movement samples, per trial and the mean");
   cmd->add_option("--param", args->params, "Filter parameter NAME=VALUE in SI units (docs/ORIENTATION.md); "

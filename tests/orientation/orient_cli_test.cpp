@@ -114,6 +114,27 @@ TEST(OrientCli, PrintsTheBroadTable) {
   EXPECT_NE(r.output.find("mean (deg RMSE)"), std::string::npos) << r.output;
 }
 
+// --body-worn runs the filter the pipeline uses (body_worn_ckf_params): another heading weighting, so another
+// score on the same trial, and the output file says which.
+TEST(OrientCli, BodyWornSelectsThePipelinesParameters) {
+  const std::string trial = std::string(MMOCAP_SHARED_DATA) + "/broad/07_undisturbed_fast_rotation_B.hdf5";
+  const auto mean_line = [](const std::string& out) { return out.substr(out.find("mean (deg RMSE)")); };
+  const auto plain = test::run_cli("orient --broad " + trial);
+  const auto body = test::run_cli("orient --broad " + trial + " --body-worn");
+  const auto same = test::run_cli("orient --broad " + trial + " --param mag_noise=5");
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  ASSERT_EQ(body.exit_code, 0) << body.output;
+  EXPECT_NE(mean_line(plain.output), mean_line(body.output));
+  EXPECT_EQ(mean_line(same.output), mean_line(body.output));
+  test::TempDir dir;
+  const auto csv = test::run_cli("orient " + trial + " -o " + dir.file("q.csv") + " --body-worn");
+  ASSERT_EQ(csv.exit_code, 0) << csv.output;
+  std::ifstream in(dir.file("q.csv"));
+  std::string first;
+  std::getline(in, first);
+  EXPECT_NE(first.find("body-worn=yes"), std::string::npos) << first;
+}
+
 TEST(OrientCli, TurnsABroadTrialIntoACsv) {
   test::TempDir dir;
   const std::string trial = std::string(MMOCAP_SHARED_DATA) + "/broad/11_undisturbed_slow_translation_B.hdf5";
