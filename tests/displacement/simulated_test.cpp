@@ -121,6 +121,15 @@ TEST(Simulated, AccelerationCompensationRemovesTheFiltersWalkingError) {
 }
 
 
+// Forward jumps on seeds the table does not use (11-20): the take-off velocity is mostly the integrated
+// acceleration over the push-off (velocity_bandwidth_hz 1), not the chain's, whose legs are as long as the body
+// file's. Mean X RMSE at most the 0.03 m (measured 0.024; with the chain's velocity, 2 Hz, 0.034).
+TEST(Simulated, ForwardJumpsOnHeldOutSeedsMeetTheTarget) {
+  double sum = 0.0;
+  for (std::uint64_t seed = 11; seed <= 20; ++seed) sum += run(sim::Scenario::jump_forward, seed).ours.rmse_m.x();
+  EXPECT_LT(sum / 10.0, 0.03);
+}
+
 // The walking-circle target (X / Y at most the paper's 0.11 / 0.14 m), met by the chain re-anchored on the
 // feet (--method zupt) with the causal filters, the default sensor errors and a 1 cm tape-measure error: two
 // seeds (reproduce's five: 0.035 / 0.025 m). The paper's method alone misses Y (0.16 m; docs/METHOD.md).

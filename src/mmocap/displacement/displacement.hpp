@@ -30,7 +30,12 @@ namespace mmocap::displacement {
 
 struct DisplacementParams {
   double floor_time_constant_s = 0.5;   // vertical pull towards the floor; <= 0 turns it off, s
-  double velocity_bandwidth_hz = 2.0;   // complementary filter that gives the take-off velocity, Hz
+  // Complementary filter that gives the take-off velocity, Hz: below it the chain's velocity, above it the
+  // integrated acceleration. The chain's velocity is as long as the body file's legs (a 1 cm tape-measure error
+  // is 2 % of a 1.5 m/s take-off), the acceleration's error over a 0.5 s push-off is smaller; at 1 Hz the
+  // push-off comes mostly from the accelerometer. Forward jumps, X RMSE (reproduce, seeds 1-5 / 11-20): 2 Hz
+  // 0.022 / 0.034 m, 1 Hz 0.010 / 0.024 m (docs/METHOD.md).
+  double velocity_bandwidth_hz = 1.0;
 };
 
 struct DisplacementInput {
