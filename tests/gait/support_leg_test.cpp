@@ -65,6 +65,33 @@ TEST(SupportLeg, HeelStrikeOfASwungFootHandsOver) {
   EXPECT_EQ(det.output().anchor, Side::right);
 }
 
+// CMU 131_01's kick: the support foot pivots on its ball (turning at 4 rad/s, so it is not inertially still)
+// while the other foot, the anchor, is thrown up and forward. A foot that accelerates at more than a g for the
+// whole stillness window carries no weight: the support passes to the lower foot whose |f| is about g.
+TEST(SupportLeg, AThrownSupportFootHandsOverToTheLowerPivotingFoot) {
+  SupportDetector det;
+  for (int i = 0; i < 40; ++i) det.update(frame(0.01 * i, g, 0.0, -0.96, g, 0.0, -0.965));
+  ASSERT_EQ(det.output().anchor, Side::right);
+  for (int i = 40; i < 45; ++i) det.update(frame(0.01 * i, g + 1.0, 4.0, -0.96, g + 30.0, 8.0, -0.92, 0.03));
+  EXPECT_EQ(det.output().anchor, Side::left);
+}
+
+// A single violent sample of the support foot (an impact) is not a throw, nor is a thrown foot that the chain
+// has lower than the other.
+TEST(SupportLeg, AShortSpikeOrALowerThrownFootKeepsTheSupport) {
+  for (bool spike : {true, false}) {
+    SupportDetector det;
+    for (int i = 0; i < 40; ++i) det.update(frame(0.01 * i, g, 0.0, -0.96, g, 0.0, -0.965));
+    ASSERT_EQ(det.output().anchor, Side::right);
+    for (int i = 40; i < 45; ++i) {
+      const double acc_r = spike ? (i == 42 ? g + 30.0 : g + 2.0) : g + 30.0;
+      const double z_r = spike ? -0.92 : -0.98;  // the spike with the right higher; the throw with it lower
+      det.update(frame(0.01 * i, g + 1.0, 4.0, -0.96, acc_r, 8.0, z_r, 0.03));
+    }
+    EXPECT_EQ(det.output().anchor, Side::right) << (spike ? "spike" : "lower");
+  }
+}
+
 TEST(SupportLeg, StandingStillIsDoubleSupportAndKeepsTheAnchor) {
   SupportDetector det;
   for (int i = 0; i < 20; ++i) det.update(frame(0.01 * i, g, 0.1, -0.96, g + 6, 5.0, -0.91, 0.0));

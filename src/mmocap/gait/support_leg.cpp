@@ -35,8 +35,9 @@ const SupportOutput& SupportDetector::update(const SupportInput& raw) {
   const double t = in.time_s;
 
   // Trailing windows.
-  std::array<double, 2> inst{};
+  std::array<double, 2> inst{}, dev{};
   for (std::size_t s = 0; s < 2; ++s) {
+    dev[s] = std::abs(in.foot_acc_norm_mps2[s] - g);
     const double da = (in.foot_acc_norm_mps2[s] - g) / p_.sigma_acc_mps2;
     const double dw = in.foot_gyr_norm_radps[s] / p_.sigma_gyr_radps;
     inst[s] = std::exp(-0.5 * (da * da + dw * dw));
@@ -44,10 +45,13 @@ const SupportOutput& SupportDetector::update(const SupportInput& raw) {
   ring_t_[head_] = t;
   still_v_[0][head_] = inst[0];
   still_v_[1][head_] = inst[1];
+  dev_v_[0][head_] = dev[0];
+  dev_v_[1][head_] = dev[1];
   rel_d_[head_] = in.d_contact_lr_m;
   head_ = (head_ + 1) % kRing;
   if (n_ < kRing) ++n_;
   std::array<double, 2> still = inst;
+  std::array<double, 2> dev_min = dev;  // the smallest | |f| - g | over still_window_s
   Eigen::Vector3d rel = Eigen::Vector3d::Zero();
   double rel_span = 0.0;
   for (std::size_t k = 0; k < n_; ++k) {
@@ -56,6 +60,8 @@ const SupportOutput& SupportDetector::update(const SupportInput& raw) {
     if (age <= p_.still_window_s + 1e-9) {
       still[0] = std::min(still[0], still_v_[0][i]);
       still[1] = std::min(still[1], still_v_[1][i]);
+      dev_min[0] = std::min(dev_min[0], dev_v_[0][i]);
+      dev_min[1] = std::min(dev_min[1], dev_v_[1][i]);
     }
     if (age > p_.planted_window_s + 1e-9) break;
     if (k > 0) rel_span = age;
@@ -102,7 +108,12 @@ const SupportOutput& SupportDetector::update(const SupportInput& raw) {
     after_flight_ = false;
   } else {
     const double s_anchor = still[index(out_.anchor)];
-    if (still[other_i] > p_.still_switch && s_anchor < p_.moving_switch) switch_to(other_side, t);  // stepping off
+    const bool other_lower = other_side == Side::left ? sup_b > 0.5 : sup_b < 0.5;
+    const bool thrown = dev_min[index(out_.anchor)] > p_.thrown_acc_mps2 && dev[other_i] < p_.foot_band_mps2 &&
+                        other_lower;
+    if ((still[other_i] > p_.still_switch && s_anchor < p_.moving_switch) || thrown) {
+      switch_to(other_side, t);  // stepping off, or the support foot thrown off the ground
+    }
   }
   out_.other_planted = planted && !in.airborne;
   const bool both_still = still[0] > p_.double_still && still[1] > p_.double_still;

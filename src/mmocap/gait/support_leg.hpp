@@ -26,7 +26,12 @@
 //      * a foot that has swung and is planted again has struck the ground: the support passes to it (the
 //        foot it leaves will lift off next). This is the hand-over of walking;
 //      * while the feet move relative to each other, the support passes only if the other foot is inertially
-//        still and the support foot is not (stepping off from standing with the support foot);
+//        still and the support foot is not (stepping off from standing with the support foot), or if the
+//        support foot is thrown: its | |f| - g | stayed above thrown_acc_mps2 (g: eq. 5's alpha is 1, the
+//        paper's own rule hands the decision to the chain) over still_window_s, while the other foot's |f| is
+//        within foot_band_mps2 of g (it can carry the weight) and the chain has it lower (Sup_b). A foot
+//        carrying the body does not accelerate at a g; a support foot that pivots on its ball (a dancer's
+//        turn: CMU 131_01's kick) is not inertially still, so stepping off alone does not see that case;
 //      * eqs. 4-7 choose between two planted feet at the first frame, after a flight, and after
 //        calm_s of standing; they never overturn a heel-strike hand-over.
 //  - Double support is reported (Support::both) while the other foot is planted and both feet are inertially
@@ -56,6 +61,8 @@ struct SupportParams {
   double moving_switch = 0.2;      // ... and the support foot's below this
   double calm_s = 0.5;             // both feet planted this long: eqs. 4-7 may choose again, s
   double double_still = 0.6;       // double support is reported when both feet are planted and this still
+  double thrown_acc_mps2 = 9.81;   // support foot's | |f| - g | above this over still_window_s: it is thrown ...
+  double foot_band_mps2 = 2.5;     // ... and the support passes to a lower other foot with | |f| - g | below this
 };
 
 struct SupportInput {
@@ -98,6 +105,7 @@ class SupportDetector {
   double last_switch_ = -1e300;
   // Trailing windows: stillness per foot, and the relative contact motion.
   std::array<std::array<double, kRing>, 2> still_v_{};
+  std::array<std::array<double, kRing>, 2> dev_v_{};  // | |f| - g | per foot
   std::array<Eigen::Vector3d, kRing> rel_d_{};
   std::array<double, kRing> ring_t_{};
   std::size_t n_ = 0;
