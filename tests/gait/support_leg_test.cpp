@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 namespace mmocap::gait {
 namespace {
@@ -63,6 +64,27 @@ TEST(SupportLeg, HeelStrikeOfASwungFootHandsOver) {
   // The left lifts off: it moves relative to the right, which stays the support.
   for (int i = 45; i < 60; ++i) det.update(frame(0.01 * i, g + 6, 6.0, -0.93, g, 0.1, -0.96, 0.03));
   EXPECT_EQ(det.output().anchor, Side::right);
+}
+
+// An optical clip's feet (CMU 16_15) slide by a few millimetres a frame through a double support of 50 ms:
+// the swung foot's motion relative to the support foot slows to 1.2 cm per 50 ms, never below planted_move_m,
+// and grows again as the other foot lifts off. Its stopping to fall is the heel strike; a swing that only
+// slows down (still above settle_move_m) is not.
+TEST(SupportLeg, ASwungFootThatStopsApproachingHasLanded) {
+  for (double plateau : {0.002, 0.004}) {
+    SupportDetector det;
+    int i = 0;
+    for (; i < 30; ++i) det.update(frame(0.01 * i, g, 0.1, -0.96, g + 6, 5.0, -0.90, -0.03));
+    ASSERT_EQ(det.output().anchor, Side::left);
+    std::vector<double> d = {0.02, 0.01, 0.005, 0.003};
+    for (int k = 0; k < 8; ++k) d.push_back(plateau);
+    for (double step : {0.003, 0.004, 0.006, 0.01}) d.push_back(step);
+    for (double step : d) {
+      det.update(frame(0.01 * i, g + 1, 4.0, -0.96, g + 1, 4.0, -0.95, -step));
+      ++i;
+    }
+    EXPECT_EQ(det.output().anchor, plateau < 0.003 ? Side::right : Side::left) << "plateau " << plateau;
+  }
 }
 
 // CMU 131_01's kick: the support foot pivots on its ball (turning at 4 rad/s, so it is not inertially still)

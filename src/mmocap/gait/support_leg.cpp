@@ -95,9 +95,16 @@ const SupportOutput& SupportDetector::update(const SupportInput& raw) {
     swung_[other_i] = true;
     ever_swung_ = true;
   }
+  // A swung foot that has stopped approaching the support one (the relative motion no longer falls, and is
+  // within settle_move_m) has landed too, on a sole that does not roll exactly as the model's: an optical clip's
+  // feet (CMU 16_15) keep moving by 0.15-0.25 m/s relative to each other through a double support of 50 ms.
+  const bool settled = window_full && rel_move < p_.settle_move_m && rel_move >= last_rel_move_;
+  last_rel_move_ = rel_move;
   if (in.airborne) {
     after_flight_ = true;
     swung_ = {false, false};
+  } else if (settled && !planted && swung_[other_i]) {
+    switch_to(other_side, t);  // heel strike
   } else if (planted) {
     if (!out_.other_planted) planted_since_ = t;
     if (swung_[other_i]) {

@@ -24,7 +24,9 @@
 //      * the other foot is *planted* when its contact moved less than planted_move_m relative to the support
 //        contact over the last planted_window_s, and it has *swung* once it moved more than swing_move_m there;
 //      * a foot that has swung and is planted again has struck the ground: the support passes to it (the
-//        foot it leaves will lift off next). This is the hand-over of walking;
+//        foot it leaves will lift off next). This is the hand-over of walking. It has also struck once its
+//        relative motion stops falling while within settle_move_m: feet whose soles do not roll as the
+//        model's may never come within planted_move_m of each other in a short double support;
 //      * while the feet move relative to each other, the support passes only if the other foot is inertially
 //        still and the support foot is not (stepping off from standing with the support foot), or if the
 //        support foot is thrown: its | |f| - g | stayed above thrown_acc_mps2 (g: eq. 5's alpha is 1, the
@@ -57,6 +59,7 @@ struct SupportParams {
   double planted_window_s = 0.05;  // window of the relative contact motion, s
   double planted_move_m = 0.01;    // the other contact moved less than this relative to the support's: planted
   double swing_move_m = 0.03;      // ... more than this: it swings
+  double settle_move_m = 0.02;     // a swung foot whose relative motion stopped falling below this has landed
   double still_switch = 0.5;       // stepping off: other foot's stillness above this ...
   double moving_switch = 0.2;      // ... and the support foot's below this
   double calm_s = 0.5;             // both feet planted this long: eqs. 4-7 may choose again, s
@@ -103,6 +106,7 @@ class SupportDetector {
   std::array<bool, 2> swung_{};
   double planted_since_ = 0.0;
   double last_switch_ = -1e300;
+  double last_rel_move_ = 0.0;
   // Trailing windows: stillness per foot, and the relative contact motion.
   std::array<std::array<double, kRing>, 2> still_v_{};
   std::array<std::array<double, kRing>, 2> dev_v_{};  // | |f| - g | per foot

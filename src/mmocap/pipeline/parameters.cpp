@@ -83,6 +83,8 @@ constexpr std::array kFields = {
           "the other contact moved less than this relative to the support's: planted"},
     Field{"support.swing_move_m", [](PipelineParams& p) -> double& { return p.support.swing_move_m; },
           "... more than this: it swings"},
+    Field{"support.settle_move_m", [](PipelineParams& p) -> double& { return p.support.settle_move_m; },
+          "a swung foot whose relative motion stopped falling below this has landed, m"},
     Field{"support.still_switch", [](PipelineParams& p) -> double& { return p.support.still_switch; },
           "stepping off: other foot's stillness above this ..."},
     Field{"support.moving_switch", [](PipelineParams& p) -> double& { return p.support.moving_switch; },
