@@ -122,6 +122,43 @@ TEST(GaitPattern, FastSquatWithFeetOnTheGroundIsNoJump) {
   EXPECT_EQ(phases[150], Phase::squat);
 }
 
+// A foot spinning on the floor (CMU 131_01's turns): its sensor reads g + 13 m/s^2 of centripetal force, out of
+// the band, while the root's force dips below 3 m/s^2 for 30 ms. That is no flight, at any rate; the offline
+// pass takes the label back, and the body walks on without a landing phase.
+TEST_P(GaitPatternAtRate, ADipShorterThanAFlightIsNoJump) {
+  const double rate = GetParam();
+  GaitPatternDetector det;
+  auto at = [](double t) {
+    Signals s;
+    s.foot_acc = g + 13.0;
+    s.foot_gyr = 15.0;
+    if (t >= 1.0 && t < 1.03) s.root_z = 2.5;
+    return s;
+  };
+  std::vector<Phase> phases = run(rate, 2.0, at, det);
+  EXPECT_EQ(det.jumps(), 0u);
+  std::vector<double> time(phases.size());
+  for (std::size_t i = 0; i < time.size(); ++i) time[i] = static_cast<double>(i) / rate;
+  label_short_flights(time, phases, GaitPatternParams{}.min_flight_s);
+  for (Phase p : phases) {
+    EXPECT_NE(p, Phase::flight);
+    EXPECT_NE(p, Phase::landing);
+  }
+  // The same dip for 0.1 s with the feet off the ground is a jump.
+  GaitPatternDetector det2;
+  std::vector<Phase> jumped = run(rate, 2.0, [](double t) {
+    Signals s;
+    if (t >= 1.0 && t < 1.1) {
+      s.root_z = 0.0;
+      s.foot_acc = 0.3;
+    }
+    return s;
+  }, det2);
+  EXPECT_EQ(det2.jumps(), 1u);
+  label_short_flights(time, jumped, GaitPatternParams{}.min_flight_s);
+  EXPECT_EQ(jumped[static_cast<std::size_t>(1.05 * rate)], Phase::flight);
+}
+
 TEST(GaitPattern, NaNInputsHoldTheLastValues) {
   GaitPatternDetector det;
   const auto phases = run(100, 3.0, [](double t) {

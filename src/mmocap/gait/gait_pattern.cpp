@@ -92,11 +92,14 @@ Phase GaitPatternDetector::update(const GaitInput& raw) {
         ++jumps_;
       }
       if (a > p_.land_acc_mps2 || slope > p_.rise_slope_mps3) {
-        if (confirmed_) {
+        if (confirmed_ && t - mode_since_ >= p_.min_flight_s - 1e-9) {
           events_.end_of_jump = true;
           enter(Mode::landing);
         } else {
-          enter(Mode::ground);  // the feet never left the ground: a fast squat, no jump
+          // The feet never left the ground (a fast squat), or too briefly to be a flight (a foot spinning on
+          // the floor): no jump. label_short_flights() takes the label back offline.
+          if (confirmed_) --jumps_;
+          enter(Mode::ground);
         }
       }
       break;
@@ -172,6 +175,27 @@ void label_squats(const std::vector<double>& depth_m, std::vector<Phase>& phase,
     while (k < n && phase[k] == Phase::squat) ++k;
     for (; k < n && phase[k] == Phase::stand && low(k); ++k) phase[k] = Phase::squat;
     i = k;
+  }
+}
+
+
+void label_short_flights(const std::vector<double>& time_s, std::vector<Phase>& phase, double min_flight_s) {
+  const std::size_t n = std::min(time_s.size(), phase.size());
+  for (std::size_t i = 0; i < n;) {
+    if (phase[i] != Phase::flight) {
+      ++i;
+      continue;
+    }
+    std::size_t j = i;
+    while (j < n && phase[j] == Phase::flight) ++j;
+    // The airborne stretch ends at the first sample after the run (the detector's landing frame).
+    const double end = j < n ? time_s[j] : time_s[j - 1];
+    const bool landed = j < n && phase[j] == Phase::landing;
+    if (end - time_s[i] < min_flight_s - 1e-9 && !landed) {
+      const Phase before = i > 0 ? phase[i - 1] : Phase::stand;
+      for (std::size_t k = i; k < j; ++k) phase[k] = before;
+    }
+    i = j;
   }
 }
 

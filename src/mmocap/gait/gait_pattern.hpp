@@ -16,7 +16,9 @@
 //    |f| is outside [g-e, g+e] (a foot on the ground carries at least its own weight; a foot in the air reads
 //    only its motion relative to the falling body). Until then it keeps the label it began with (jump after a
 //    push-off, else the ground phase); if the root lands before that, it was a squat's drop (or a hard step)
-//    and is no jump. The feet cannot decide at take-off itself: a
+//    and is no jump; so is a flight that lands within min_flight_s (the root's force dips below flight_acc for
+//    20-30 ms where a foot spins on the floor: CMU 131_01's turns, whose foot sensor at 17 rad/s reads 3 g of
+//    centripetal force, out of the band). The feet cannot decide at take-off itself: a
 //    foot leaving the ground still reads about g for a few samples.
 // Phases: stand and walk on the ground (walk while a foot has moved within walk_hold_s), squat (feet still
 // and the root lower than its standing height by squat_depth_m), jump = push-off from BoJ to take-off, flight,
@@ -42,6 +44,7 @@ struct GaitPatternParams {
   double land_acc_mps2 = 5.0;       // end of flight: root's vertical specific force above this
   double foot_band_mps2 = 2.5;      // e of the paper: a foot with | |f| - g | < e may be on the ground
   double push_max_s = 0.6;          // a push-off that does not take off within this is no jump, s
+  double min_flight_s = 0.05;       // an airborne stretch shorter than this is no flight (a hop of 3 mm), s
   double landing_max_s = 1.5;       // the landing phase ends at the latest after this, s
   double landing_min_s = 0.1;       // and lasts at least this, s
   double stand_tolerance_m = 0.01;  // landing ends once the root is back within this of its standing height, m
@@ -97,6 +100,7 @@ class GaitPatternDetector {
   std::size_t jumps_ = 0;
   bool started_ = false;
   bool confirmed_ = false;
+  bool feet_were_off_ = false;  // every foot was out of the band at one frame of the airborne stretch
   GaitInput last_{};
   double armed_until_ = -1e300;
   double mode_since_ = 0.0;
@@ -121,6 +125,11 @@ class GaitPatternDetector {
 // Likewise a squat: the streaming label needs the root 10 cm down (squat_depth_m), but the squat is the whole
 // way down and up. Each run of `squat` is extended backwards and forwards over `stand` samples while the root
 // is more than tolerance_m below its standing height.
+// Offline: a run of `flight` that the detector did not follow by `landing` and that lasted less than
+// min_flight_s (to the next sample) was no flight: it takes the label of the sample before it. time_s and phase
+// are parallel.
+void label_short_flights(const std::vector<double>& time_s, std::vector<Phase>& phase, double min_flight_s);
+
 void label_squats(const std::vector<double>& depth_m, std::vector<Phase>& phase, double tolerance_m = 0.01);
 
 struct CountermovementParams {

@@ -46,9 +46,11 @@ double depth_below_standing(const FrameOutput& f, const gait::GaitPatternDetecto
   return gait.stand_height_m() + std::min(f.pose.leg(Side::left).contact.z(), f.pose.leg(Side::right).contact.z());
 }
 
-// The offline part of the gait labels: a squat is the whole way down and up (gait::label_squats), each flight's
+// The offline part of the gait labels: a flight too short to be one is taken back (gait::label_short_flights),
+// a squat is the whole way down and up (gait::label_squats), each flight's
 // countermovement is push-off (gait::label_countermovements).
-void relabel_offline(EstimatePair& out, const std::vector<double>& depth_m) {
+void relabel_offline(EstimatePair& out, const std::vector<double>& depth_m, const EstimateOptions& options) {
+  gait::label_short_flights(out.paper.time_s, out.paper.phase, options.params.gait.min_flight_s);
   gait::label_squats(depth_m, out.paper.phase);
   gait::label_countermovements(out.paper.time_s, depth_m, out.paper.phase);
   out.int_baseline.phase = out.zupt.phase = out.paper.phase;
@@ -88,7 +90,7 @@ EstimatePair estimate_both_with_orientations(const Recording& rec, const Body& b
     depth[i] = depth_below_standing(f, pipe->gait_detector());
     put_frame(out, i, f, q_WB[i], options);
   }
-  relabel_offline(out, depth);
+  relabel_offline(out, depth, options);
   return out;
 }
 
@@ -152,7 +154,7 @@ EstimatePair estimate_both(const Recording& rec, const Body& body, const Estimat
     put_frame(out, i, *f, est->q_WB(), options);
   }
   if (first == rec.size()) throw InputError(rec.source + ": no sample gives every sensor an orientation");
-  relabel_offline(out, depth);
+  relabel_offline(out, depth, options);
   if (options.write_orientations) {
     for (Trajectory* t : {&out.paper, &out.int_baseline, &out.zupt}) {
       for (auto& q : t->q_WB) std::fill(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(first), q[first]);

@@ -49,6 +49,8 @@ constexpr std::array kFields = {
           "e of the paper: a foot with | |f| - g | < e may be on the ground"},
     Field{"gait.push_max_s", [](PipelineParams& p) -> double& { return p.gait.push_max_s; },
           "a push-off that does not take off within this is no jump, s"},
+    Field{"gait.min_flight_s", [](PipelineParams& p) -> double& { return p.gait.min_flight_s; },
+          "an airborne stretch shorter than this is no flight, s"},
     Field{"gait.landing_max_s", [](PipelineParams& p) -> double& { return p.gait.landing_max_s; },
           "the landing phase ends at the latest after this, s"},
     Field{"gait.landing_min_s", [](PipelineParams& p) -> double& { return p.gait.landing_min_s; },
