@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "mmocap/core/error.hpp"
 #include "input_error.hpp"
 #include "temp_dir.hpp"
@@ -49,6 +51,22 @@ TEST(BodyJson, ErrorsNameTheKey) {
   EXPECT_THAT(read_error("body_bad_json.json"), HasSubstr("body_bad_json.json: invalid JSON: parse error at line 4"));
 }
 
+TEST(BodyJson, ToeYawIsInDegreesAndBounded) {
+  const std::string seg = R"("pelvis": {"hip_width": 0.2}, "thigh_l": {"length": 0.45}, "shank_l": {"length": 0.43},
+      "thigh_r": {"length": 0.45}, "shank_r": {"length": 0.43}, "foot_r": {"ankle_height": 0.08, "length": 0.25},)";
+  const Body body = parse_body_json(
+      "{\"segments\": {" + seg + R"("foot_l": {"ankle_height": 0.08, "length": 0.25, "toe_yaw_deg": 20}}})", "b.json");
+  EXPECT_NEAR(body.leg(Side::left).foot.toe_yaw_rad, 20.0 * std::numbers::pi / 180.0, 1e-12);
+  EXPECT_EQ(body.leg(Side::right).foot.toe_yaw_rad, 0.0);
+  try {
+    parse_body_json("{\"segments\": {" + seg + R"("foot_l": {"ankle_height": 0.08, "length": 0.25, "toe_yaw_deg": 95}}})",
+                    "b.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("'segments.foot_l.toe_yaw_deg': expected a number of degrees between -90 and 90"));
+  }
+}
+
 TEST(BodyJson, RejectsMissingSegmentAndUnknownTopLevelKey) {
   EXPECT_THAT(
       [] {
@@ -72,6 +90,7 @@ TEST(BodyJson, RoundTrip) {
   test::TempDir dir;
   Body body = read_body_json(fixture("body_valid.json"));
   body.sensor(Segment::foot_r).q_BS = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
+  body.leg(Side::right).foot.toe_yaw_rad = -0.35;
   write_body_json(body, dir.file("b.json"));
   const Body back = read_body_json(dir.file("b.json"));
   EXPECT_DOUBLE_EQ(back.hip_width_m, body.hip_width_m);
@@ -80,6 +99,7 @@ TEST(BodyJson, RoundTrip) {
     EXPECT_DOUBLE_EQ(back.leg(s).shank_length_m, body.leg(s).shank_length_m);
     EXPECT_DOUBLE_EQ(back.leg(s).foot.length_m, body.leg(s).foot.length_m);
     EXPECT_DOUBLE_EQ(back.leg(s).foot.heel_to_ankle_m, body.leg(s).foot.heel_to_ankle_m);
+    EXPECT_NEAR(back.leg(s).foot.toe_yaw_rad, body.leg(s).foot.toe_yaw_rad, 1e-12);
   }
   for (Segment seg : kSegments) {
     ASSERT_EQ(back.sensor(seg).q_BS.has_value(), body.sensor(seg).q_BS.has_value()) << name(seg);

@@ -57,6 +57,23 @@ TEST(BodyKinematics, CornerSoleRollsFromHeelTipToToeTip) {
   EXPECT_TRUE(calc_sole_point(model, q, pose.leg(Side::left), Side::left, 1).isApprox(toe));
 }
 
+// A foot that stood turned out at the calibration pose has its sole turned in B: rolling onto the toe, the
+// contact is the toe tip along the foot's long axis, not along B's x.
+TEST(BodyKinematics, ToeYawTurnsTheSoleInTheFootFrame) {
+  Body body;
+  const double yaw = 20.0 * std::numbers::pi / 180.0;
+  body.leg(Side::left).foot.toe_yaw_rad = yaw;
+  const KinematicModel model = make_kinematic_model(body, corners());
+  Orientations q = upright();
+  const Eigen::Vector3d axis(-std::sin(yaw), std::cos(yaw), 0.0);  // heel up, about the foot's own y
+  q[index(Segment::foot_l)] = Eigen::Quaterniond(Eigen::AngleAxisd(0.2, axis));
+  const BodyPose pose = calc_body_pose(model, q);
+  EXPECT_EQ(pose.leg(Side::left).lowest_sole_point, 1u);
+  const Eigen::Vector3d toe_B(0.1875 * std::cos(yaw), 0.1875 * std::sin(yaw), -0.08);
+  EXPECT_TRUE(pose.leg(Side::left).contact.isApprox(pose.leg(Side::left).ankle + q[index(Segment::foot_l)] * toe_B));
+  EXPECT_GT(pose.leg(Side::left).contact.y() - pose.leg(Side::left).ankle.y(), 0.05);
+}
+
 // On a rounded sole the contact lies straight below the centre of the arc the foot rolls on.
 TEST(BodyKinematics, RoundedSoleContactIsBelowTheArcCentre) {
   Body body;

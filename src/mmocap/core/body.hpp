@@ -20,6 +20,10 @@ struct FootGeometry {
   double ankle_height_m = 0.08;    // ankle joint centre above the sole
   double length_m = 0.25;          // heel to toe tip
   double heel_to_ankle_m = 0.0625; // heel to the point under the ankle, along the foot (default length / 4)
+  // The foot's long axis (heel -> toe) in its frame B, turned about z from B's x by this (+ towards y, left),
+  // rad. B faces forward at the calibration pose; a foot that stood turned out there (toe-out) has its sole at
+  // an angle to it. 0: the foot stood straight.
+  double toe_yaw_rad = 0.0;
 };
 
 struct Leg {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -50,12 +51,19 @@ class BodyParser {
           break;
         case Segment::foot_l:
         case Segment::foot_r: {
-          only_keys(s, key, {"ankle_height", "length", "heel_to_ankle"});
+          only_keys(s, key, {"ankle_height", "length", "heel_to_ankle", "toe_yaw_deg"});
           FootGeometry& f = body.leg(seg == Segment::foot_l ? Side::left : Side::right).foot;
           f.ankle_height_m = length(s, key, "ankle_height");
           f.length_m = length(s, key, "length");
           f.heel_to_ankle_m = s.contains("heel_to_ankle") ? length(s, key, "heel_to_ankle") : 0.25 * f.length_m;
           if (f.heel_to_ankle_m >= f.length_m) fail(key + ".heel_to_ankle", "must be shorter than the foot's length");
+          if (s.contains("toe_yaw_deg")) {
+            const json& v = s["toe_yaw_deg"];
+            if (!v.is_number() || !(std::abs(v.get<double>()) < 90.0)) {
+              fail(key + ".toe_yaw_deg", "expected a number of degrees between -90 and 90");
+            }
+            f.toe_yaw_rad = v.get<double>() * std::numbers::pi / 180.0;
+          }
           break;
         }
       }
@@ -179,6 +187,9 @@ void write_body_json(const Body& body, const std::string& path, const WriteOptio
     segs[std::string(name(foot(side)))] = {{"ankle_height", leg.foot.ankle_height_m},
                                           {"length", leg.foot.length_m},
                                           {"heel_to_ankle", leg.foot.heel_to_ankle_m}};
+    if (leg.foot.toe_yaw_rad != 0.0) {
+      segs[std::string(name(foot(side)))]["toe_yaw_deg"] = leg.foot.toe_yaw_rad * 180.0 / std::numbers::pi;
+    }
   }
   json root = {{"segments", segs}};
   json sensors = json::object();

@@ -45,6 +45,8 @@ KinematicModel make_kinematic_model(const Body& body, const SoleParams& sole) {
     } else if (n < kMaxSolePoints) {
       m.p_foot_sole[i][n++] = {toe_x, 0.0, -f.ankle_height_m};
     }
+    const Eigen::Matrix3d R_toe = Eigen::AngleAxisd(f.toe_yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    for (std::size_t k = 0; k < n; ++k) m.p_foot_sole[i][k] = R_toe * m.p_foot_sole[i][k];
     m.sole_points = n;  // the same for both feet: the count does not depend on the lengths
   }
   return m;

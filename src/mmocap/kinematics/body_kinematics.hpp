@@ -32,7 +32,8 @@ inline constexpr std::size_t kMaxSolePoints = 64;
 // between two circular arcs tangent to it: the heel arc and the forefoot arc. Both arcs are sampled every
 // step_rad of roll; the contact point is the sample lowest in W. The defaults are anatomical round numbers
 // (heel radius 3.5 cm, forefoot radius 5 cm, ball of the foot at 75 % of the length from the heel). A radius of
-// 0 gives a sharp corner there (heel tip or toe tip).
+// 0 gives a sharp corner there (heel tip or toe tip). The sole runs along the foot's long axis, turned from B's x
+// by FootGeometry::toe_yaw_rad.
 struct SoleParams {
   double heel_radius_m = 0.035;        // radius of the heel arc, m
   double heel_flat_offset_m = 0.027;   // the heel arc meets the flat sole this far in front of the heel tip, m
