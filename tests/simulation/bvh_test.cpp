@@ -302,14 +302,39 @@ TEST(BvhMode, ContactPointIsNearlyStillWhileDown) {
 // Thigh and shank frames follow their parents without twist: the knee's rotation has no component about the
 // shank. A frame built from the pelvis' forward direction spun about the shank when the shank pointed along it
 // (131_01's deep crouch, 3.56 s into the clip), which read as 164 m/s^2 at the left shank sensor.
+// The calibration pose (the held first frame): every segment frame faces W's X, as docs/CONVENTIONS.md has it
+// and as the estimator's per-sensor heading assumes; a foot that stands turned out there has its sole turned in
+// its frame instead (131_01 starts with the feet turned out by about 20 degrees), and the sensors are mounted on
+// the same frames that the body file states.
+TEST(BvhMode, SegmentsFaceForwardAtTheCalibrationPoseAndTheFeetKeepTheirToeOut) {
+  const Simulation sim = simulate_clip(kStartWalkStop);
+  for (Segment seg : kSegments) {
+    const Eigen::Vector3d x = sim.truth.q_WB[index(seg)][0] * Eigen::Vector3d::UnitX();
+    EXPECT_NEAR(std::atan2(x.y(), x.x()), 0.0, 1e-9) << name(seg);
+  }
+  EXPECT_GT(sim.true_body.leg(Side::left).foot.toe_yaw_rad, 15.0 * std::numbers::pi / 180.0);
+  EXPECT_LT(sim.true_body.leg(Side::right).foot.toe_yaw_rad, -15.0 * std::numbers::pi / 180.0);
+  EXPECT_EQ(sim.measured_body.leg(Side::left).foot.toe_yaw_rad, sim.true_body.leg(Side::left).foot.toe_yaw_rad);
+  // The foot sensors' orientation is the truth's segment frame times the body file's mounting.
+  for (Side side : kSides) {
+    const Segment seg = foot(side);
+    const Eigen::Quaterniond q_WS = sim.truth.q_WB[index(seg)][0] * *sim.measured_body.sensor(seg).q_BS;
+    const Eigen::Vector3d g_S = q_WS.conjugate() * Eigen::Vector3d(0, 0, 9.81);
+    EXPECT_LT((g_S - sim.recording.sensors[index(seg)].samples[0].acc_S).norm(), 1e-6) << name(seg);
+  }
+}
+
+// The knee's twist (of the shank relative to the thigh, about the shank's z: the twist of a swing-twist
+// decomposition) is the constant that the calibration frames' turns give it at the first frame.
 TEST(BvhMode, KneeHasNoTwistAndTheShanksDoNotSpin) {
   const Simulation sim = simulate_clip(kStartWalkStop);
+  auto twist = [&](Side side, std::size_t i) {
+    const Eigen::Quaterniond knee = sim.truth.q_WB[index(thigh(side))][i].conjugate() *
+                                    sim.truth.q_WB[index(shank(side))][i];
+    return 2.0 * std::atan2(knee.z(), knee.w());
+  };
   for (std::size_t i = 0; i < sim.truth.size(); ++i) {
-    for (Side side : kSides) {
-      const Eigen::AngleAxisd knee(sim.truth.q_WB[index(thigh(side))][i].conjugate() *
-                                   sim.truth.q_WB[index(shank(side))][i]);
-      ASSERT_LT(std::abs(knee.angle() * knee.axis().z()), 1e-6) << "t " << sim.truth.time_s[i];
-    }
+    for (Side side : kSides) ASSERT_NEAR(twist(side, i), twist(side, 0), 1e-6) << "t " << sim.truth.time_s[i];
   }
   double f_max = 0.0, w_max = 0.0;
   for (Segment seg : {Segment::thigh_l, Segment::shank_l, Segment::thigh_r, Segment::shank_r}) {

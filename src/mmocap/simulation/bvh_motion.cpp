@@ -152,6 +152,12 @@ void enforce_min_runs(std::vector<bool>& flags, std::size_t min_on, std::size_t 
 }
 
 // The joints the segment frames are made of, per frame, in the aligned world (Z up, floor at 0).
+std::array<Eigen::Quaterniond, kSegmentCount> identity_turns() {
+  std::array<Eigen::Quaterniond, kSegmentCount> q;
+  q.fill(Eigen::Quaterniond::Identity());
+  return q;
+}
+
 struct Points {
   std::array<Eigen::Vector3d, 2> hip, knee, ankle, toe, toe_end;
   Eigen::Vector3d root = Eigen::Vector3d::Zero();  // hip midpoint
@@ -269,6 +275,14 @@ class BvhMotion final : public ExternalMotion {
       ball_height_[s] = median(&Low::ball_z);
     }
     label_contacts_and_phases(clip);
+    // Each segment frame turned about its own z so that its x faces W's X at the first frame, the calibration
+    // pose (docs/CONVENTIONS.md): a clip's first frame has the feet turned out by up to 23 degrees and the shanks
+    // by up to 6 (131_01), which are no headings of the segments the estimator could know.
+    const BodyState s0 = pose(0.0);
+    for (std::size_t i = 0; i < kSegmentCount; ++i) {
+      const Eigen::Vector3d x = s0.q_WB[i] * Eigen::Vector3d::UnitX(), y = s0.q_WB[i] * Eigen::Vector3d::UnitY();
+      turn_[i] = Eigen::Quaterniond(Eigen::AngleAxisd(std::atan2(-x.y(), y.y()), Eigen::Vector3d::UnitZ()));
+    }
   }
 
   double duration() const { return duration_; }
@@ -279,6 +293,8 @@ class BvhMotion final : public ExternalMotion {
   // The ankle stands above a point a quarter of the foot from the heel (docs/CONVENTIONS.md), so heel to toe
   // tip is the ankle -> toe tip distance along the ground over 3/4.
   double foot_length(std::size_t s) const { return toe_reach_[s] / 0.75; }
+  // q_BaB: the calibration frame B of each segment in the frame built from the joints (Ba), a turn about z.
+  const std::array<Eigen::Quaterniond, kSegmentCount>& frame_turns() const { return turn_; }
 
   BodyState pose(double t) const override {
     const double tc = bvh_clip_time(t, duration_);
@@ -335,6 +351,7 @@ class BvhMotion final : public ExternalMotion {
     st.phase = lab.phase;
     const double rate = bvh_clock_rate(t, duration_);
     if (st.phase == Phase::walk && rate < 1.0 && lab.speed_xy * rate <= kWalkSpeed) st.phase = Phase::stand;
+    for (std::size_t i = 0; i < kSegmentCount; ++i) st.q_WB[i] = (st.q_WB[i] * turn_[i]).normalized();
     return st;
   }
 
@@ -478,6 +495,7 @@ class BvhMotion final : public ExternalMotion {
   double hip_width_ = 0.0;
   std::array<double, 2> foot_drop_{};
   std::array<double, 2> ankle_height_{}, ball_height_{};  // flat heights above the clip's floor, m
+  std::array<Eigen::Quaterniond, kSegmentCount> turn_ = identity_turns();  // q_BaB per segment
   std::vector<Label> labels_;  // per clip frame
   Label hold_, end_;           // while the first (last) frame is held
 };
@@ -549,6 +567,20 @@ MotionPlan bvh_motion_plan(const std::string& path, Body& body, std::optional<do
       const double new_len = seg == thigh(side) ? body.leg(side).thigh_length_m : body.leg(side).shank_length_m;
       p->z() *= new_len / old_len;
     }
+  }
+
+  // The sensors stay where they were strapped on (relative to the joints' frames); their mountings are stated
+  // relative to the calibration frames B, and each foot's sole, along ankle -> ball, is turned in B by the
+  // opposite of its frame's turn (the toe-out at the first frame).
+  for (Side side : kSides) {
+    const Eigen::Quaterniond& q = motion->frame_turns()[index(foot(side))];
+    body.leg(side).foot.toe_yaw_rad = -2.0 * std::atan2(q.z(), q.w());
+  }
+  for (Segment seg : kSegments) {
+    const Eigen::Quaterniond q_BBa = motion->frame_turns()[index(seg)].conjugate();
+    SensorMounting& m = body.sensor(seg);
+    if (m.q_BS) m.q_BS = (q_BBa * *m.q_BS).normalized();
+    if (m.p_B_sensor) m.p_B_sensor = q_BBa * *m.p_B_sensor;
   }
 
   MotionPlan plan;

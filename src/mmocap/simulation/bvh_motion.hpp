@@ -14,7 +14,11 @@
 //   shank    z from ankle to knee, likewise from the thigh (the knee has no twist);
 //   foot     x along ankle -> ball of the foot, turned up by the angle it has when the foot stands flat, y the
 //            shank's y made perpendicular to it.
-// In upright standing these are aligned with W, as docs/CONVENTIONS.md asks. The body's true lengths are the
+// In upright standing these are aligned with W. The clip's first frame is the calibration pose, where
+// docs/CONVENTIONS.md has every B face W's X: each frame is therefore turned about its own z by the constant that
+// makes its x face X at the first frame (131_01 starts with the feet turned out by about 20 degrees). The
+// sensors stay strapped where they were on the joints' frames: `body` receives their mountings relative to the
+// turned frames, and each foot's toe yaw (FootGeometry::toe_yaw_rad) its sole's turn. The body's true lengths are the
 // skeleton's (its hip width, thigh and shank lengths); W is the clip's floor frame turned so that the subject
 // faces X at the first frame, Y up -> Z up, units from the skeleton's size (cm or m); the truth's origin is the
 // root's first position (docs/CONVENTIONS.md).
@@ -46,7 +50,8 @@ double bvh_clip_time(double t_s, double clip_duration_s);
 double bvh_clock_rate(double t_s, double clip_duration_s);
 
 // Reads the BVH file, maps its joints to the seven segments and returns a plan that reproduces it. `body`
-// receives the skeleton's lengths (its sensor mountings are kept). Joint names: CMU ASF (lfemur, ltibia, lfoot,
+// receives the skeleton's lengths and toe yaws; its sensor mountings (drawn on the joints' frames) are restated
+// relative to the calibration frames. Joint names: CMU ASF (lfemur, ltibia, lfoot,
 // ltoes), CMU cgspeed / bvh11 (LeftHip, LeftKnee, LeftAnkle, LeftToe) or Xsens MVN (LeftUpLeg, LeftLeg,
 // LeftFoot, LeftToe). Throws InputError naming the file when it cannot be used.
 MotionPlan bvh_motion_plan(const std::string& path, Body& body, std::optional<double> duration_s);
