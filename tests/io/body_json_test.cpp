@@ -51,6 +51,14 @@ TEST(BodyJson, ErrorsNameTheKey) {
   EXPECT_THAT(read_error("body_bad_json.json"), HasSubstr("body_bad_json.json: invalid JSON: parse error at line 4"));
 }
 
+TEST(BodyJson, ADefaultFootSensorSitsAboveTheMiddleOfATurnedSole) {
+  Body body;
+  body.leg(Side::left).foot.toe_yaw_rad = 0.3;
+  const double mid = 0.5 * 0.25 - 0.0625;  // from the ankle to the middle of the sole, along the foot
+  EXPECT_TRUE(sensor_position(body, Segment::foot_l).isApprox(Eigen::Vector3d(mid * std::cos(0.3), mid * std::sin(0.3), 0)));
+  EXPECT_TRUE(sensor_position(body, Segment::foot_r).isApprox(Eigen::Vector3d(mid, 0, 0)));
+}
+
 TEST(BodyJson, ToeYawIsInDegreesAndBounded) {
   const std::string seg = R"("pelvis": {"hip_width": 0.2}, "thigh_l": {"length": 0.45}, "shank_l": {"length": 0.43},
       "thigh_r": {"length": 0.45}, "shank_r": {"length": 0.43}, "foot_r": {"ankle_height": 0.08, "length": 0.25},)";

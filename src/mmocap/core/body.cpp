@@ -24,7 +24,9 @@ Eigen::Vector3d default_sensor_position(const Body& body, Segment seg) {
     case Segment::foot_l:
     case Segment::foot_r: {
       const FootGeometry& f = body.leg(seg == Segment::foot_l ? Side::left : Side::right).foot;
-      return {0.5 * f.length_m - f.heel_to_ankle_m, 0.0, 0.0};
+      // Above the middle of the sole, which runs along the foot's long axis.
+      return Eigen::AngleAxisd(f.toe_yaw_rad, Eigen::Vector3d::UnitZ()) *
+             Eigen::Vector3d(0.5 * f.length_m - f.heel_to_ankle_m, 0.0, 0.0);
     }
   }
   return Eigen::Vector3d::Zero();

@@ -75,7 +75,10 @@ Eigen::Vector3d offset_B(const Body& body, Segment seg) {
   return Eigen::Vector3d::Zero();
 }
 
-Eigen::Vector3d toe_B(const FootGeometry& f) { return {f.length_m - f.heel_to_ankle_m, 0, -f.ankle_height_m}; }
+Eigen::Vector3d toe_B(const FootGeometry& f) {
+  return Eigen::AngleAxisd(f.toe_yaw_rad, Eigen::Vector3d::UnitZ()) *
+         Eigen::Vector3d(f.length_m - f.heel_to_ankle_m, 0, -f.ankle_height_m);
+}
 
 // Position and orientation samples, NaNs replaced by the last valid value.
 struct Cleaned {
