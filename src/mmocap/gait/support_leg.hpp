@@ -24,9 +24,16 @@
 //      * the other foot is *planted* when its contact moved less than planted_move_m relative to the support
 //        contact over the last planted_window_s, and it has *swung* once it moved more than swing_move_m there;
 //      * a foot that has swung and is planted again has struck the ground: the support passes to it (the
-//        foot it leaves will lift off next). This is the hand-over of walking;
+//        foot it leaves will lift off next). This is the hand-over of walking. It has also struck once its
+//        relative motion stops falling while within settle_move_m: feet whose soles do not roll as the
+//        model's may never come within planted_move_m of each other in a short double support;
 //      * while the feet move relative to each other, the support passes only if the other foot is inertially
-//        still and the support foot is not (stepping off from standing with the support foot);
+//        still and the support foot is not (stepping off from standing with the support foot), or if the
+//        support foot is thrown: its | |f| - g | stayed above thrown_acc_mps2 (g: eq. 5's alpha is 1, the
+//        paper's own rule hands the decision to the chain) over still_window_s, while the other foot's |f| is
+//        within foot_band_mps2 of g (it can carry the weight) and the chain has it lower (Sup_b). A foot
+//        carrying the body does not accelerate at a g; a support foot that pivots on its ball (a dancer's
+//        turn: CMU 131_01's kick) is not inertially still, so stepping off alone does not see that case;
 //      * eqs. 4-7 choose between two planted feet at the first frame, after a flight, and after
 //        calm_s of standing; they never overturn a heel-strike hand-over.
 //  - Double support is reported (Support::both) while the other foot is planted and both feet are inertially
@@ -52,10 +59,13 @@ struct SupportParams {
   double planted_window_s = 0.05;  // window of the relative contact motion, s
   double planted_move_m = 0.01;    // the other contact moved less than this relative to the support's: planted
   double swing_move_m = 0.03;      // ... more than this: it swings
+  double settle_move_m = 0.02;     // a swung foot whose relative motion stopped falling below this has landed
   double still_switch = 0.5;       // stepping off: other foot's stillness above this ...
   double moving_switch = 0.2;      // ... and the support foot's below this
   double calm_s = 0.5;             // both feet planted this long: eqs. 4-7 may choose again, s
   double double_still = 0.6;       // double support is reported when both feet are planted and this still
+  double thrown_acc_mps2 = 9.81;   // support foot's | |f| - g | above this over still_window_s: it is thrown ...
+  double foot_band_mps2 = 2.5;     // ... and the support passes to a lower other foot with | |f| - g | below this
 };
 
 struct SupportInput {
@@ -96,8 +106,10 @@ class SupportDetector {
   std::array<bool, 2> swung_{};
   double planted_since_ = 0.0;
   double last_switch_ = -1e300;
+  double last_rel_move_ = 0.0;
   // Trailing windows: stillness per foot, and the relative contact motion.
   std::array<std::array<double, kRing>, 2> still_v_{};
+  std::array<std::array<double, kRing>, 2> dev_v_{};  // | |f| - g | per foot
   std::array<Eigen::Vector3d, kRing> rel_d_{};
   std::array<double, kRing> ring_t_{};
   std::size_t n_ = 0;
