@@ -178,7 +178,6 @@ void label_squats(const std::vector<double>& depth_m, std::vector<Phase>& phase,
   }
 }
 
-
 void label_short_flights(const std::vector<double>& time_s, std::vector<Phase>& phase, double min_flight_s) {
   const std::size_t n = std::min(time_s.size(), phase.size());
   for (std::size_t i = 0; i < n;) {

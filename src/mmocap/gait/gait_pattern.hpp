@@ -100,7 +100,6 @@ class GaitPatternDetector {
   std::size_t jumps_ = 0;
   bool started_ = false;
   bool confirmed_ = false;
-  bool feet_were_off_ = false;  // every foot was out of the band at one frame of the airborne stretch
   GaitInput last_{};
   double armed_until_ = -1e300;
   double mode_since_ = 0.0;
