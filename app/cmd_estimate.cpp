@@ -22,7 +22,10 @@ struct EstimateConfig {
   RecordingOptions recording;
   std::string body;
   std::string output;
-  std::string method = "paper";
+  // The most accurate on every walk measured but one (docs/METHOD.md, "Feet as anchors"): neura-s02 0.057 m
+  // against the paper's method's 0.170 (Xsens MVN 0.134); the simulated circle 0.035 / 0.025 against 0.101 /
+  // 0.163; jumps the same. Worse only on the BVH clip 16_15 (X 0.105 against 0.072 m).
+  std::string method = "zupt";
   bool force = false;
   bool orientations = false;
   EstimateFlags flags;
@@ -56,7 +59,7 @@ void run_estimate(const EstimateConfig& c) {
 
 void add_estimate_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("estimate", "Estimate the root's displacement from a recording (the paper's "
-                                             "gait pattern-aware method, or plain integration)");
+                                             "gait pattern-aware method, by default re-anchored on the feet)");
   auto c = std::make_shared<EstimateConfig>();
   add_recording_options(cmd, c->recording);
   cmd->add_option("--body", c->body,
@@ -65,8 +68,9 @@ void add_estimate_command(CLI::App& app) {
       ->required();
   cmd->add_option("-o,--output", c->output, "Trajectory to write (*.traj.csv)")->required();
   cmd->add_option("--method", c->method,
-                  "paper: gait pattern-aware; int: double integration of the pelvis; zupt: paper, re-anchored on the "
-                  "feet's zero-velocity strapdowns (not in the paper; docs/METHOD.md)")
+                  "zupt: the paper's method re-anchored on the feet's zero-velocity strapdowns (not in the paper; the "
+                  "most accurate on real walks, docs/METHOD.md); paper: the paper's gait pattern-aware method alone; "
+                  "int: double integration of the pelvis (the paper's baseline)")
       ->check(CLI::IsMember({"paper", "int", "zupt"}))
       ->capture_default_str();
   cmd->add_flag("--force", c->force, "Overwrite the output if it exists");

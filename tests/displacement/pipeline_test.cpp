@@ -128,6 +128,8 @@ class Cli : public ::testing::Test {
 TEST_F(Cli, EstimateWritesATrajectoryAndEvaluateReadsIt) {
   CliRun r = run("estimate " + rec_ + " --body " + body_ + " -o " + traj_);
   ASSERT_EQ(r.rc, 0) << r.out;
+  // The default is the chain re-anchored on the feet, the most accurate on real walks (docs/METHOD.md).
+  EXPECT_NE(r.out.find("method zupt"), std::string::npos) << r.out;
   const Trajectory t = read_trajectory_csv(traj_);
   EXPECT_EQ(t.size(), 300u);
   EXPECT_EQ(t.phase.size(), 300u);
