@@ -1,5 +1,5 @@
 // mmocap report INPUT... --body BODY.json [--truth TRUTH.csv] -o REPORT.html [--force]
-// Runs the whole job (orientation filters, the paper's method and INT) and writes one self-contained HTML page:
+// Runs the whole job (orientation filters, zupt, the paper's method and INT) and writes one self-contained HTML page:
 // the recording's summary, the calibration used, the figures, the evaluation when a truth is given, every
 // setting, the version (docs/REPORTS.md).
 
@@ -90,6 +90,7 @@ void run_report(const ReportConfig& c) {
   if (!align) throw InputError("--align: expected none, start or start+yaw, got '" + c.align + "'");
   pipeline::EstimateOptions opt = c.flags.options();  // a bad --param is refused before any reading
   opt.write_orientations = true;                      // for the measured vertical force of the Fig. 2 panel
+  opt.method = pipeline::Method::zupt;                // the headline, as estimate's default; paper and INT beside
   Progress progress = make_terminal_progress();
 
   progress.begin("reading", 0);
@@ -126,17 +127,17 @@ void run_report(const ReportConfig& c) {
 
   if (truth) {
     progress.begin("evaluating", 0);
-    r.evaluation = report::evaluation_table({{"paper", evaluation::evaluate(both.paper, *truth, *align)},
-                                             {"zupt", evaluation::evaluate(both.zupt, *truth, *align)},
+    r.evaluation = report::evaluation_table({{"zupt", evaluation::evaluate(both.zupt, *truth, *align)},
+                                             {"paper", evaluation::evaluate(both.paper, *truth, *align)},
                                              {"INT", evaluation::evaluate(both.int_baseline, *truth, *align)}});
   }
 
   progress.begin("plotting", 0);
   report::PlotInput in;
-  in.estimate = {"estimate", &both.paper};
+  in.estimate = {"estimate", &both.zupt};
   if (truth) in.truth = report::PlotTrajectory{"truth", &*truth};
   in.compare.push_back({"INT", &both.int_baseline});
-  in.compare.push_back({"zupt", &both.zupt});
+  in.compare.push_back({"paper", &both.paper});
   in.f_z_mps2 = report::calc_pelvis_vertical_force(rec, both.paper, body);
   in.f_z_label = "pelvis sensor, vertical in W";
   report::PlotOptions popt;
@@ -146,9 +147,10 @@ void run_report(const ReportConfig& c) {
   r.figure_captions.push_back(
       "Top: the root's path seen from above (equal axes; x forward and y left at the start). Then the displacement "
       "per axis over time, the root's vertical specific force with the begin (BoJ) and end (EoJ) of each jump, "
-      "and the gait phase and support leg. Dashed vermillion: the paper's method; dotted blue: INT (double "
-      "integration of the pelvis acceleration); the third line: zupt (the paper's chain re-anchored on the feet's "
-      "zero-velocity strapdowns, docs/METHOD.md); solid black: the truth.");
+      "and the gait phase and support leg. Dashed vermillion: the estimate (zupt: the paper's chain re-anchored on "
+      "the feet's zero-velocity strapdowns, docs/METHOD.md, as mmocap estimate gives it); dotted blue: INT "
+      "(double integration of the pelvis acceleration); the third line: the paper's method alone; solid black: "
+      "the truth.");
   r.notes.push_back(in.f_z_mps2.empty()
                         ? "The vertical specific force is derived from the root's height (the truth's where one is "
                           "given): the estimate has no pelvis orientation to turn the measured one into W."

@@ -66,6 +66,11 @@ TEST_F(ReportCommand, WritesOneSelfContainedPage) {
   }
   EXPECT_THAT(page, HasSubstr(std::string("mmocap ") + MMOCAP_VERSION));
   EXPECT_THAT(page, Not(HasSubstr("<script")));
+  // The estimate reported first is estimate's default, zupt; the paper's method and INT follow it.
+  const auto zupt = page.find(">zupt</th>"), paper = page.find(">paper</th>"), integ = page.find(">INT</th>");
+  ASSERT_NE(zupt, std::string::npos);
+  EXPECT_LT(zupt, paper);
+  EXPECT_LT(paper, integ);
 
   const auto again = make_report();
   EXPECT_EQ(again.exit_code, 1);
