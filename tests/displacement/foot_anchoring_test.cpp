@@ -86,5 +86,43 @@ TEST(FootAnchoring, WithoutTheBiasStatesTheTurnLeavesTwiceTheBias) {
   EXPECT_GT(r.worst_after_turn_m, 0.12) << r.worst_after_turn_m;  // |2 b| is 0.2 and 0.17 m
 }
 
+// A walk from a standing start whose feet stand, by their strapdowns, once: briefly, a third of a metre into it,
+// where the strapdown has the foot 3.6 cm behind the chain (the first step off a standing start rolls the foot
+// without lifting it, so its "swing" does not start from rest: cmu_16_15's feet, docs/METHOD.md). The chain's
+// steps are exact. Then no stance until the end, where both strapdowns have restarted. A scale state that learns
+// from that one stance takes 3.6 cm in 0.33 m for steps 10 % long and carries it over the 4.5 m walked.
+double end_error_after_one_short_stance(const FootAnchoringParams& params) {
+  FootAnchoring f(params);
+  const double v = 1.0, dt = 0.01;
+  Eigen::Vector3d out = Eigen::Vector3d::Zero();
+  for (int i = 0; i <= 700; ++i) {
+    const double t = i * dt;
+    const double x = t < 2 ? 0.0 : t < 6.5 ? v * (t - 2) : 4.5;
+    const Eigen::Vector3d root(x, 0.0, 0.9);
+    std::array<FootObservation, 2> feet;
+    for (std::size_t k = 0; k < 2; ++k) {
+      feet[k].p_W_chain = root + Eigen::Vector3d(0.1, k == 0 ? 0.1 : -0.1, -0.9);
+      feet[k].p_W_ins = feet[k].p_W_chain;
+      feet[k].standing = t < 2 || t >= 6.5;
+      feet[k].epoch = t >= 6.5 ? 1 : 0;  // a swing over max_swing_s: the strapdown restarted
+    }
+    if (t >= 2.33 - 1e-9 && t < 2.37) {
+      feet[0].standing = true;
+      feet[0].p_W_ins.x() -= 0.036;
+    }
+    out = f.update(t, root, 0.0, feet);
+  }
+  return (out.head<2>() - Eigen::Vector2d(4.5, 0.0)).norm();
+}
+
+TEST(FootAnchoring, AStanceTooShortToBeEstablishedDoesNotTeachTheStepScale) {
+  const double err = end_error_after_one_short_stance({});
+  EXPECT_LT(err, 0.5 * 0.036) << err;  // d takes a part of the one stance's error, s nothing
+  FootAnchoringParams every_sample;
+  every_sample.min_stance_s = 0.0;
+  const double err_every = end_error_after_one_short_stance(every_sample);
+  EXPECT_GT(err_every, 2 * err) << err_every;  // the scale state would have carried it over the walk
+}
+
 }  // namespace
 }  // namespace mmocap::displacement

@@ -28,6 +28,7 @@ const Eigen::Vector3d& FootAnchoring::update(double time_s, const Eigen::Vector3
       epoch_[k] = feet[k].epoch;
       p_ins0_[k] = feet[k].p_W_ins.head<2>();
       was_standing_[k] = true;  // the start is a stance, not a landing
+      stance_t0_[k] = time_s - params_.min_stance_s;
     }
   } else {
     const double dt = time_s - t_prev_;
@@ -51,6 +52,8 @@ const Eigen::Vector3d& FootAnchoring::update(double time_s, const Eigen::Vector3
     const bool landing = f.standing && !was_standing_[k];
     was_standing_[k] = f.standing;
     if (!f.standing) continue;
+    if (landing) stance_t0_[k] = time_s;
+    const bool young = !landed_rebased_[k] && time_s - stance_t0_[k] < params_.min_stance_s - 1e-9;
     Eigen::Matrix<double, 2, kN> H = Eigen::Matrix<double, 2, kN>::Zero();
     H.leftCols<2>().setIdentity();
     H.middleCols<2>(2 + 2 * k) = dR;
@@ -60,6 +63,9 @@ const Eigen::Vector3d& FootAnchoring::update(double time_s, const Eigen::Vector3
     if (f.epoch != epoch_[k] || (landing && f.flew)) {  // re-base the strapdown on what the filter expects
       epoch_[k] = f.epoch;
       rebase_[k] = H * x_ - z_raw;
+      landed_rebased_[k] = true;
+    } else if (landing) {
+      landed_rebased_[k] = false;
     }
     const Eigen::Vector2d innovation = z_raw + rebase_[k] - H * x_;
     const Eigen::Matrix2d S = H * P_ * H.transpose() + r * Eigen::Matrix2d::Identity();
@@ -68,9 +74,11 @@ const Eigen::Vector3d& FootAnchoring::update(double time_s, const Eigen::Vector3
       if (landing) rebase_[k] -= innovation;
       continue;
     }
-    const Eigen::Matrix<double, kN, 2> K = P_ * H.transpose() * S_inv;
+    Eigen::Matrix<double, kN, 2> K = P_ * H.transpose() * S_inv;
+    if (young) K.row(6).setZero();
     x_ += K * innovation;
-    P_ = (Eigen::Matrix<double, kN, kN>::Identity() - K * H) * P_;
+    const Eigen::Matrix<double, kN, kN> IKH = Eigen::Matrix<double, kN, kN>::Identity() - K * H;
+    P_ = IKH * P_ * IKH.transpose() + r * K * K.transpose();  // Joseph form: K is not the optimal gain when young
     P_ = 0.5 * (P_ + P_.transpose()).eval();
   }
   pos_ = p_W_root_chain;

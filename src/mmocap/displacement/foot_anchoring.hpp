@@ -30,6 +30,14 @@
 // that it has no innovation there, as it is after a restart (FootIns::epoch) and after a flight (a jump's
 // landing is too hard a test for the strapdown; in the simulator's jumps its landings are off by centimetres
 // where the chain's are not).
+// The step scale s learns only from a stance that has lasted min_stance_s: a foot that stands for a few samples
+// and moves on was rolling or sliding, not at rest, so the swing that ended there did not end (or start) at zero
+// velocity and its stride is off by centimetres. Early in a walk one such stride, a third of a metre from the
+// start, reads as steps 10 % long, and s carries that over every metre after it (cmu_16_15: its feet stand by
+// the strapdown's test once, for 40 ms, in 4.3 m; zupt X 0.105 m against the paper's method's 0.072 m before,
+// 0.076 m after). d and b_k still read those samples (131_01 needs them: skipping them costs it 1 cm). A stance
+// whose strapdown was re-based at its start carries no stride and is exempt (the simulated forward jumps'
+// landings). The gain's s row is zeroed there, so P is updated in Joseph form.
 
 #include <Eigen/Core>
 #include <array>
@@ -48,6 +56,8 @@ struct FootAnchoringParams {
   double foot_heading_prior_rad = 0.0;
   double observation_m = 0.10;       // std of one standing sample's disagreement, m (a stance gives dozens)
   double gate_chi2 = 13.8;           // normalised innovation squared above this (2 dof, 99.9 %) is not believed
+  // A stance younger than this (s, from the strapdown's first standing sample) moves d and b_k but not s.
+  double min_stance_s = 0.05;
 };
 
 // What one foot says at this frame.
@@ -84,6 +94,8 @@ class FootAnchoring {
   Eigen::Vector2d p_chain_prev_ = Eigen::Vector2d::Zero();
   std::array<std::uint32_t, 2> epoch_{};
   std::array<bool, 2> was_standing_{};
+  std::array<double, 2> stance_t0_{};  // when each foot's current stance began, s
+  std::array<bool, 2> landed_rebased_{};  // ... and whether its strapdown was re-based at its start
   std::array<Eigen::Vector2d, 2> rebase_{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
   Eigen::Vector3d pos_ = Eigen::Vector3d::Zero();
 };

@@ -129,6 +129,8 @@ constexpr std::array kFields = {
           "std of one standing sample's disagreement, m"},
     Field{"foot_anchoring.gate_chi2", [](PipelineParams& p) -> double& { return p.foot_anchoring.gate_chi2; },
           "normalised innovation squared above this is not believed (2 dof)"},
+    Field{"foot_anchoring.min_stance_s", [](PipelineParams& p) -> double& { return p.foot_anchoring.min_stance_s; },
+          "a stance younger than this does not teach the step scale, s"},
 };
 
 }  // namespace
