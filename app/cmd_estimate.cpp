@@ -22,9 +22,9 @@ struct EstimateConfig {
   RecordingOptions recording;
   std::string body;
   std::string output;
-  // The most accurate on every walk measured but one (docs/METHOD.md, "Feet as anchors"): neura-s02 0.057 m
-  // against the paper's method's 0.170 (Xsens MVN 0.134); the simulated circle 0.035 / 0.025 against 0.101 /
-  // 0.163; jumps the same. Worse only on the BVH clip 16_15 (X 0.105 against 0.072 m).
+  // The most accurate on the walks measured (docs/METHOD.md, "Feet as anchors"): neura-s02 0.059 m against the
+  // paper's method's 0.170 (Xsens MVN 0.134); the simulated circle 0.035 / 0.025 against 0.101 / 0.163; jumps the
+  // same; level on the BVH clip 16_15 (X 0.076 against 0.072 m).
   std::string method = "zupt";
   bool force = false;
   bool orientations = false;
