@@ -1,8 +1,5 @@
 #include "estimate_flags.hpp"
 
-#include <algorithm>
-
-#include "mmocap/core/error.hpp"
 #include "mmocap/pipeline/parameters.hpp"
 #include "param_option.hpp"
 
@@ -19,19 +16,7 @@ pipeline::EstimateOptions EstimateFlags::options() const {
 
 void apply_param(pipeline::EstimateOptions& options, const std::string& text, const std::string& option) {
   const auto [name, value] = parse_param(text, option);
-  constexpr std::string_view kCkf = "ckf.";
-  if (name.starts_with(kCkf)) {
-    set_parameter(options.orientation, std::string_view(name).substr(kCkf.size()), value, option);
-    return;
-  }
-  const std::vector<std::string> names = pipeline::parameter_names();
-  if (std::find(names.begin(), names.end(), name) == names.end()) {
-    std::string list;
-    for (const auto& n : names) list += ", " + n;
-    fail_input(option, 0, "unknown parameter '" + name + "': expected ckf.NAME (the orientation filters'; an unknown "
-                          "one lists them)" + list);
-  }
-  pipeline::set_parameter(options.params, name, value, option);
+  pipeline::set_parameter(options, name, value, option);
 }
 
 const char* const kParamHelp =

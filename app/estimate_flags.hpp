@@ -23,8 +23,8 @@ struct EstimateFlags {
 
 void add_estimate_flags(CLI::App* cmd, EstimateFlags& flags);
 
-// One --param NAME=VALUE: "ckf.NAME" sets the orientation filters' parameter NAME (orientation/ckf.hpp),
-// any other name the pipeline's (pipeline/parameters.hpp). Throws InputError naming `option`.
+// One --param NAME=VALUE, split and set by pipeline::set_parameter (ckf.NAME or a pipeline name). Throws
+// InputError naming `option`.
 void apply_param(pipeline::EstimateOptions& options, const std::string& text, const std::string& option);
 
 // The help text of --param, shared by the commands that take it.

@@ -25,6 +25,17 @@ TEST(PipelineParameters, SetByName) {
   for (const auto& listed : parameters(p)) EXPECT_EQ(listed.value, 1.25) << listed.name;
 }
 
+TEST(PipelineParameters, EstimateOptionsTakeTheFiltersParametersAsCkfNames) {
+  EstimateOptions o;
+  set_parameter(o, "ckf.mag_noise", 0.6, "--param");
+  set_parameter(o, "foot_ins.min_still_s", 0.1, "--param");
+  EXPECT_EQ(o.orientation.ckf.mag_noise, 0.6);
+  EXPECT_EQ(o.params.foot_ins.min_still_s, 0.1);
+  const std::string m = test::input_error_of([&] { set_parameter(o, "nope", 1.0, "--param"); });
+  EXPECT_NE(m.find("--param: unknown parameter 'nope': expected ckf.NAME"), std::string::npos) << m;
+  EXPECT_NE(m.find("foot_anchoring.gate_chi2"), std::string::npos) << m;
+}
+
 TEST(PipelineParameters, AnUnknownNameListsTheKnownOnes) {
   PipelineParams p;
   const std::string m = test::input_error_of([&] { set_parameter(p, "foot_anchoring.nope", 1.0, "--param"); });

@@ -133,18 +133,39 @@ constexpr std::array kFields = {
           "a stance younger than this does not teach the step scale, s"},
 };
 
+const Field* find_field(std::string_view name) {
+  for (const auto& f : kFields) {
+    if (f.name == name) return &f;
+  }
+  return nullptr;
+}
+
+std::string names_list() {
+  std::string names;
+  for (const auto& f : kFields) names += (names.empty() ? "" : ", ") + std::string(f.name);
+  return names;
+}
+
 }  // namespace
 
 void set_parameter(PipelineParams& params, std::string_view name, double value, const std::string& where) {
-  for (const auto& f : kFields) {
-    if (f.name == name) {
-      f.get(params) = value;
-      return;
-    }
+  const Field* f = find_field(name);
+  if (!f) fail_input(where, 0, "unknown parameter '" + std::string(name) + "': expected one of " + names_list());
+  f->get(params) = value;
+}
+
+void set_parameter(EstimateOptions& options, std::string_view name, double value, const std::string& where) {
+  constexpr std::string_view kCkf = "ckf.";
+  if (name.starts_with(kCkf)) {
+    mmocap::set_parameter(options.orientation, name.substr(kCkf.size()), value, where);
+    return;
   }
-  std::string names;
-  for (const auto& n : parameter_names()) names += (names.empty() ? "" : ", ") + n;
-  fail_input(where, 0, "unknown parameter '" + std::string(name) + "': expected one of " + names);
+  const Field* f = find_field(name);
+  if (!f) {
+    fail_input(where, 0, "unknown parameter '" + std::string(name) + "': expected ckf.NAME (the orientation "
+                         "filters'; an unknown one lists them), " + names_list());
+  }
+  f->get(options.params) = value;
 }
 
 std::vector<Parameter> parameters(const PipelineParams& params) {

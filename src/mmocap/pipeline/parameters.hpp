@@ -7,12 +7,17 @@
 #include <string_view>
 #include <vector>
 
+#include "mmocap/pipeline/estimate.hpp"
 #include "mmocap/pipeline/pipeline.hpp"
 
 namespace mmocap::pipeline {
 
 // Sets one parameter; throws InputError naming `where` and listing the names where `name` is unknown.
 void set_parameter(PipelineParams& params, std::string_view name, double value, const std::string& where);
+
+// The same for everything an estimate runs with, as `--param` takes it: "ckf.NAME" sets the orientation
+// filters' parameter NAME (orientation/ckf.hpp), any other name the pipeline's. An unknown name lists both kinds.
+void set_parameter(EstimateOptions& options, std::string_view name, double value, const std::string& where);
 
 // Every parameter with its value and a note on what it is (unit included), in a stable order.
 struct Parameter {
