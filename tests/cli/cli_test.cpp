@@ -46,12 +46,6 @@ TEST(Cli, InfoDescribesARecording) {
   EXPECT_THAT(r.output, HasSubstr("still start none"));
 }
 
-}  // namespace
-}  // namespace mmocap
-
-namespace mmocap {
-namespace {
-
 TEST(Cli, InfoReadsXsensMtExportsWithASensorMap) {
   const std::string dir = test::shared_data("neura-s02/rawimu-mt");
   const std::string sensors = std::string(MMOCAP_TEST_FIXTURES) + "/../../examples/neura-s02/SENSORS.json";
@@ -67,12 +61,6 @@ TEST(Cli, InfoReadsXsensMtExportsWithASensorMap) {
   EXPECT_THAT(no_map.output, ::testing::HasSubstr("--format xsens-mt needs --sensors SENSORS.json"));
 }
 
-}  // namespace
-}  // namespace mmocap
-
-namespace mmocap {
-namespace {
-
 TEST(Cli, EvaluateTakesAPeersBvhAsTheEstimate) {
   // Xsens MVN's export of neura-s02 against the Vicon root, as the issue aligns them: 0.134 m horizontal.
   const auto r = test::run_cli("evaluate " + test::shared_data("neura-s02/xsens/S02-Trial-Walk-1.bvh") + " " +
@@ -83,12 +71,6 @@ TEST(Cli, EvaluateTakesAPeersBvhAsTheEstimate) {
   const auto bad = test::run_cli("evaluate a.bvh b.csv --traj-format c3d");
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
 }
-
-}  // namespace
-}  // namespace mmocap
-
-namespace mmocap {
-namespace {
 
 TEST(Cli, EstimateParamNamesWhatIsWrong) {
   const std::string rec = std::string(MMOCAP_TEST_FIXTURES) + "/rec_valid.csv";
