@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "mmocap/core/error.hpp"
+#include "mmocap/orientation/rotation_math.hpp"
 
 namespace mmocap {
 
@@ -69,9 +70,7 @@ Strapdown run_strapdown(const Recording& rec, const SensorSeries& s, const Stanc
     // A dropped sample: carry the last rate over the gap (the next valid sample integrates it).
     const Eigen::Vector3d w_S = x.has_inertial() ? Eigen::Vector3d(x.gyr_S - st.gyro_bias_S) : prev_w_S;
     if (dt > 0 && have_prev) {
-      const Eigen::Vector3d dtheta = 0.5 * (w_S + prev_w_S) * dt;
-      const double angle = dtheta.norm();
-      if (angle > 0) q_ES = (q_ES * Eigen::Quaterniond(Eigen::AngleAxisd(angle, dtheta / angle))).normalized();
+      q_ES = (q_ES * rotation::exp_map(0.5 * (w_S + prev_w_S) * dt)).normalized();
     }
     r.w_S.push_back(x.has_inertial() ? w_S : Eigen::Vector3d::Constant(kNaN));
     if (!x.has_inertial()) continue;

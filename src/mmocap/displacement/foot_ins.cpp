@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mmocap/orientation/rotation_math.hpp"
+
 namespace mmocap::displacement {
 
 void FootIns::update(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,
@@ -36,9 +38,7 @@ void FootIns::update(double time_s, const Eigen::Quaterniond& q_WS, const Eigen:
   if (standing_) {
     q_swing_ = q_WS;
   } else {
-    const Eigen::Vector3d dtheta = 0.5 * (omega_S + omega_prev_) * dt;
-    const double angle = dtheta.norm();
-    if (angle > 0) q_swing_ = (q_swing_ * Eigen::Quaterniond(Eigen::AngleAxisd(angle, dtheta / angle))).normalized();
+    q_swing_ = (q_swing_ * rotation::exp_map(0.5 * (omega_S + omega_prev_) * dt)).normalized();
   }
   omega_prev_ = omega_S;
   const Eigen::Vector3d a_W = q_swing_ * f_S - g_ * Eigen::Vector3d::UnitZ();
