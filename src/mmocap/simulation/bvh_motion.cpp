@@ -151,13 +151,14 @@ void enforce_min_runs(std::vector<bool>& flags, std::size_t min_on, std::size_t 
   pass(true, min_on, false);
 }
 
-// The joints the segment frames are made of, per frame, in the aligned world (Z up, floor at 0).
+// No turn for any segment: BvhMotion's frames before it has measured the first frame (pose(0) does so).
 std::array<Eigen::Quaterniond, kSegmentCount> identity_turns() {
   std::array<Eigen::Quaterniond, kSegmentCount> q;
   q.fill(Eigen::Quaterniond::Identity());
   return q;
 }
 
+// The joints the segment frames are made of, per frame, in the aligned world (Z up, floor at 0).
 struct Points {
   std::array<Eigen::Vector3d, 2> hip, knee, ankle, toe, toe_end;
   Eigen::Vector3d root = Eigen::Vector3d::Zero();  // hip midpoint
