@@ -3,7 +3,8 @@
 namespace mmocap {
 
 namespace {
-constexpr std::array<std::string_view, 6> kPhaseNames = {"stand", "walk", "squat", "jump", "flight", "landing"};
+constexpr std::array<std::string_view, kPhaseCount> kPhaseNames = {"stand", "walk",   "squat", "jump",
+                                                                 "flight", "landing", "run"};
 constexpr std::array<std::string_view, 4> kSupportNames = {"none", "left", "right", "double"};
 }  // namespace
 

@@ -26,7 +26,9 @@ enum class Phase : std::uint8_t {
   jump,     // push-off: from the begin of jump (BoJ) to take-off
   flight,   // no foot on the ground
   landing,  // from touch-down until the body is back to standing or walking
+  run,      // running: single supports alternating with short flights (not a jump: no push-off from both feet)
 };
+inline constexpr std::size_t kPhaseCount = 7;
 
 // Which leg carries the body (paper II.B.2). "double" in files.
 enum class Support : std::uint8_t { none, left, right, both };

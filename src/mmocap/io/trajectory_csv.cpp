@@ -17,7 +17,7 @@ constexpr double kUnitTolerance = 1e-3;
 
 std::string allowed_phases() {
   std::string s;
-  for (std::size_t i = 0; i <= static_cast<std::size_t>(Phase::landing); ++i) {
+  for (std::size_t i = 0; i < kPhaseCount; ++i) {
     s += (s.empty() ? "" : ", ") + std::string(name(static_cast<Phase>(i)));
   }
   return s;
