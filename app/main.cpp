@@ -2,7 +2,9 @@
 // Exit codes: 0 done, 1 bad input or a failed job, 2 usage error.
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 
 #include "commands.hpp"
@@ -35,6 +37,12 @@ int main(int argc, char** argv) {
     return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mmocap: error: %s\n", e.what());
+    return 1;
+  }
+  // What a command printed is its result: output lost on the way (a full disk, /dev/full, a closed pipe) is a
+  // failed job, not a success.
+  if (std::fflush(stdout) != 0 || std::ferror(stdout) != 0) {
+    std::fprintf(stderr, "mmocap: error: cannot write the results to standard output: %s\n", std::strerror(errno));
     return 1;
   }
   return 0;

@@ -147,7 +147,9 @@ TEST(RecordingCsv, WriterRefusesToOverwriteAndLeavesNoPartialFile) {
   EXPECT_EQ(content, "precious");
   write_recording_csv(rec, path, WriteOptions{.overwrite = true});
   EXPECT_EQ(read_recording_csv(path).size(), 1u);
-  EXPECT_FALSE(std::filesystem::exists(path + ".partial"));
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(path).parent_path())) {
+    EXPECT_FALSE(e.path().filename().string().starts_with(".mmocap-")) << "temporary left behind: " << e.path();
+  }
 }
 
 TEST(RecordingCsv, LongFileIsReadAcrossBufferBlocks) {

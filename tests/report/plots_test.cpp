@@ -190,7 +190,9 @@ TEST_F(PlotCommand, WritesTheFigureAndRefusesToOverwrite) {
   EXPECT_EQ(again.exit_code, 1);
   EXPECT_THAT(again.output, HasSubstr("exists already; pass --force"));
   EXPECT_EQ(test::run_cli("plot " + traj + " -o " + out + " --force").exit_code, 0);
-  EXPECT_FALSE(std::filesystem::exists(out + ".partial"));
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(out).parent_path())) {
+    EXPECT_FALSE(e.path().filename().string().starts_with(".mmocap-")) << "temporary left behind: " << e.path();
+  }
 }
 
 TEST_F(PlotCommand, DrawsAPeersBvhOverARealTruth) {

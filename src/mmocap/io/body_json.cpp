@@ -1,12 +1,13 @@
 #include "mmocap/io/body_json.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "mmocap/core/error.hpp"
+#include "mmocap/io/input_limits.hpp"
 #include "mmocap/io/output_file.hpp"
 
 namespace mmocap {
@@ -17,9 +18,21 @@ using nlohmann::json;
 
 constexpr double kUnitTolerance = 1e-3;
 
+// Lengths an adult's or a child's lower body can have, metres: generous (a 1.2 m child to a 2.2 m adult, anthropometric
+// tables scaled), to catch wrong units (a length in cm) and typing errors, not to judge anyone.
+struct HumanRange {
+  double min_m, max_m;
+};
+constexpr HumanRange kHumanHipWidth{0.08, 0.50};
+constexpr HumanRange kHumanThigh{0.20, 0.75};
+constexpr HumanRange kHumanShank{0.20, 0.70};
+constexpr HumanRange kHumanAnkleHeight{0.02, 0.20};
+constexpr HumanRange kHumanFoot{0.01, 0.40};  // foot length and heel_to_ankle
+constexpr double kHumanSensorReach_m = 1.0;   // a sensor's position from its segment's origin
+
 class BodyParser {
  public:
-  explicit BodyParser(std::string source) : source_(std::move(source)) {}
+  BodyParser(std::string source, const BodyReadOptions& options) : source_(std::move(source)), options_(options) {}
 
   Body parse(const json& root) {
     expect_object(root, "");
@@ -37,25 +50,26 @@ class BodyParser {
       switch (seg) {
         case Segment::pelvis:
           only_keys(s, key, {"hip_width"});
-          body.hip_width_m = length(s, key, "hip_width");
+          body.hip_width_m = length(s, key, "hip_width", kHumanHipWidth);
           break;
         case Segment::thigh_l:
         case Segment::thigh_r:
           only_keys(s, key, {"length"});
-          body.leg(seg == Segment::thigh_l ? Side::left : Side::right).thigh_length_m = length(s, key, "length");
+          body.leg(seg == Segment::thigh_l ? Side::left : Side::right).thigh_length_m = length(s, key, "length", kHumanThigh);
           break;
         case Segment::shank_l:
         case Segment::shank_r:
           only_keys(s, key, {"length"});
-          body.leg(seg == Segment::shank_l ? Side::left : Side::right).shank_length_m = length(s, key, "length");
+          body.leg(seg == Segment::shank_l ? Side::left : Side::right).shank_length_m = length(s, key, "length", kHumanShank);
           break;
         case Segment::foot_l:
         case Segment::foot_r: {
           only_keys(s, key, {"ankle_height", "length", "heel_to_ankle", "toe_yaw_deg"});
           FootGeometry& f = body.leg(seg == Segment::foot_l ? Side::left : Side::right).foot;
-          f.ankle_height_m = length(s, key, "ankle_height");
-          f.length_m = length(s, key, "length");
-          f.heel_to_ankle_m = s.contains("heel_to_ankle") ? length(s, key, "heel_to_ankle") : 0.25 * f.length_m;
+          f.ankle_height_m = length(s, key, "ankle_height", kHumanAnkleHeight);
+          f.length_m = length(s, key, "length", kHumanFoot);
+          f.heel_to_ankle_m =
+              s.contains("heel_to_ankle") ? length(s, key, "heel_to_ankle", kHumanFoot) : 0.25 * f.length_m;
           if (f.heel_to_ankle_m >= f.length_m) fail(key + ".heel_to_ankle", "must be shorter than the foot's length");
           if (s.contains("toe_yaw_deg")) {
             const json& v = s["toe_yaw_deg"];
@@ -95,6 +109,12 @@ class BodyParser {
         if (it.value().contains("position")) {
           const auto v = numbers(it.value()["position"], key + ".position", 3);
           m.p_B_sensor = Eigen::Vector3d(v[0], v[1], v[2]);
+          if (!options_.allow_any_lengths && !(m.p_B_sensor->norm() <= kHumanSensorReach_m)) {
+            fail(key + ".position",
+                 fmt::format("{:.4g} m from the segment's origin, more than {:g} m: not on a human segment (metres "
+                             "expected; --allow-any-body accepts it)",
+                             m.p_B_sensor->norm(), kHumanSensorReach_m));
+          }
         }
       }
     }
@@ -122,13 +142,17 @@ class BodyParser {
     }
   }
 
-  double length(const json& j, const std::string& key, const char* field) const {
+  double length(const json& j, const std::string& key, const char* field, const HumanRange& human) const {
     const std::string full = key + "." + field;
     if (!j.contains(field)) fail(full, "missing (a length in metres)");
     const json& v = j[field];
     if (!v.is_number()) fail(full, std::string("expected a length in metres, found ") + v.type_name());
     const double x = v.get<double>();
-    if (!(x > 0.0) || !std::isfinite(x)) fail(full, "expected a positive length in metres, found " + v.dump());
+    if (!(x > 0.0) || !std::isfinite(x)) fail(full, "expected a positive length in metres, found " + brief_json(v));
+    if (!options_.allow_any_lengths && !(x >= human.min_m && x <= human.max_m)) {
+      fail(full, fmt::format("{:g} m is outside a human's {:g} to {:g} m (metres expected; --allow-any-body "
+                             "accepts it)", x, human.min_m, human.max_m));
+    }
     return x;
   }
 
@@ -149,32 +173,21 @@ class BodyParser {
   }
 
   std::string source_;
+  BodyReadOptions options_;
 };
 
 json vector_json(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
 }  // namespace
 
-Body parse_body_json(const std::string& text, const std::string& source) {
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    // nlohmann's message already says "at line L, column C".
-    std::string what = e.what();
-    const auto pos = what.find("parse error");
-    throw InputError(source + ": invalid JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
-  }
-  return BodyParser(source).parse(root);
+Body parse_body_json(const std::string& text, const std::string& source, const BodyReadOptions& options) {
+  return BodyParser(source, options).parse(parse_json_limited(text, source));
 }
 
-Body read_body_json(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail_input(path, 0, "cannot open");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (text.str().empty()) fail_input(path, 0, "empty file: expected a JSON body description");
-  return parse_body_json(text.str(), path);
+Body read_body_json(const std::string& path, const BodyReadOptions& options) {
+  const std::string text = read_text_file(path, kMaxJsonBytes);
+  if (text.empty()) fail_input(path, 0, "empty file: expected a JSON body description");
+  return parse_body_json(text, path, options);
 }
 
 void write_body_json(const Body& body, const std::string& path, const WriteOptions& options) {

@@ -2,10 +2,17 @@
 
 #include <hdf5.h>
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <utility>
 
 #include "mmocap/core/error.hpp"
+#include "mmocap/io/input_limits.hpp"
+#include "mmocap/io/output_file.hpp"
 
 namespace mmocap {
 
@@ -45,21 +52,35 @@ struct Shape {
   std::size_t rows = 0, cols = 0;
 };
 
-Shape dataset_shape(const std::string& path, const std::string& name, hid_t dset) {
+// A dataset may be compressed, so its shape can promise more values than its bytes in the file; more than this
+// many times more is not sensor data but an allocation bomb (the shared BROAD trials store about 1:1).
+constexpr double kMaxExpansion = 64.0;
+
+// The dataset's shape, checked before anything is allocated for it: the values it declares (as doubles) may
+// not exceed kMaxExpansion times the bytes it really stores, and those bytes not the file's size.
+Shape dataset_shape(const std::string& path, const std::string& name, hid_t dset, std::uint64_t file_bytes) {
   Handle space(H5Dget_space(dset), H5Sclose);
   const int rank = space.ok() ? H5Sget_simple_extent_ndims(space.get()) : -1;
   if (rank < 1 || rank > 2) fail_input(path, 0, "dataset '" + name + "': expected a 1- or 2-dimensional array");
   hsize_t dims[2] = {0, 1};
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  const double declared = static_cast<double>(dims[0]) * static_cast<double>(dims[1]) * sizeof(double);
+  const auto stored = static_cast<double>(H5Dget_storage_size(dset));
+  if (declared > kMaxExpansion * std::min(stored, static_cast<double>(file_bytes))) {
+    fail_input(path, 0,
+               fmt::format("dataset '{}': its shape {} x {} declares {:.0f} bytes of values, but the file stores "
+                           "{:.0f} bytes of it ({} bytes in all): not a real trial",
+                           name, dims[0], dims[1], declared, stored, file_bytes));
+  }
   return {static_cast<std::size_t>(dims[0]), rank == 2 ? static_cast<std::size_t>(dims[1]) : 1};
 }
 
-std::vector<double> read_doubles(const std::string& path, hid_t file, const std::string& name, std::size_t cols,
-                                 std::size_t& rows) {
+std::vector<double> read_doubles(const std::string& path, hid_t file, std::uint64_t file_bytes, const std::string& name,
+                                 std::size_t cols, std::size_t& rows) {
   Handle dset(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose);
   if (!dset.ok()) fail_input(path, 0, "no dataset '" + name + "' (a BROAD trial has imu_gyr, imu_acc, imu_mag, "
                                      "opt_quat and movement)");
-  const Shape shape = dataset_shape(path, name, dset.get());
+  const Shape shape = dataset_shape(path, name, dset.get(), file_bytes);
   if (shape.cols != cols) {
     fail_input(path, 0, "dataset '" + name + "': expected " + std::to_string(cols) + " columns, found " +
                             std::to_string(shape.cols));
@@ -76,11 +97,11 @@ std::vector<double> read_doubles(const std::string& path, hid_t file, const std:
   return values;
 }
 
-std::vector<std::uint8_t> read_flags(const std::string& path, hid_t file, const std::string& name,
-                                     std::size_t& rows) {
+std::vector<std::uint8_t> read_flags(const std::string& path, hid_t file, std::uint64_t file_bytes,
+                                     const std::string& name, std::size_t& rows) {
   Handle dset(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose);
   if (!dset.ok()) fail_input(path, 0, "no dataset '" + name + "'");
-  const Shape shape = dataset_shape(path, name, dset.get());
+  const Shape shape = dataset_shape(path, name, dset.get(), file_bytes);
   if (shape.cols != 1) fail_input(path, 0, "dataset '" + name + "': expected one column");
   rows = shape.rows;
   Handle type(H5Dget_type(dset.get()), H5Tclose);
@@ -122,9 +143,10 @@ double read_rate(const std::string& path, hid_t file) {
     fail_input(path, 0, "attribute 'sampling_rate': expected one number (Hz)");
   }
   double rate = kNaN;
-  if (H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &rate) < 0 || !(rate > 0) || !std::isfinite(rate)) {
-    fail_input(path, 0, "attribute 'sampling_rate': expected a positive number (Hz)");
+  if (H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &rate) < 0) {
+    fail_input(path, 0, "attribute 'sampling_rate': expected a number (Hz)");
   }
+  check_rate_hz(rate, path, 0, "attribute 'sampling_rate'");
   return rate;
 }
 
@@ -132,7 +154,10 @@ double read_rate(const std::string& path, hid_t file) {
 
 BroadTrial read_broad_hdf5(const std::string& path) {
   QuietHdf5 quiet;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) fail_input(path, 0, "not a regular file (expected a BROAD trial)");
   if (H5Fis_hdf5(path.c_str()) <= 0) fail_input(path, 0, "not an HDF5 file (expected a BROAD trial)");
+  const std::uint64_t file_bytes = std::filesystem::file_size(path, ec);
   Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!file.ok()) fail_input(path, 0, "cannot open the HDF5 file");
 
@@ -140,8 +165,8 @@ BroadTrial read_broad_hdf5(const std::string& path) {
   trial.source = path;
   trial.rate_hz = read_rate(path, file.get());
   std::size_t n = 0, rows = 0;
-  const std::vector<double> gyr = read_doubles(path, file.get(), "imu_gyr", 3, n);
-  const std::vector<double> acc = read_doubles(path, file.get(), "imu_acc", 3, rows);
+  const std::vector<double> gyr = read_doubles(path, file.get(), file_bytes, "imu_gyr", 3, n);
+  const std::vector<double> acc = read_doubles(path, file.get(), file_bytes, "imu_acc", 3, rows);
   const auto require_rows = [&](const char* name, std::size_t r) {
     if (r != n) {
       fail_input(path, 0, std::string("dataset '") + name + "': expected " + std::to_string(n) +
@@ -149,11 +174,11 @@ BroadTrial read_broad_hdf5(const std::string& path) {
     }
   };
   require_rows("imu_acc", rows);
-  const std::vector<double> mag = read_doubles(path, file.get(), "imu_mag", 3, rows);
+  const std::vector<double> mag = read_doubles(path, file.get(), file_bytes, "imu_mag", 3, rows);
   require_rows("imu_mag", rows);
-  const std::vector<double> quat = read_doubles(path, file.get(), "opt_quat", 4, rows);
+  const std::vector<double> quat = read_doubles(path, file.get(), file_bytes, "opt_quat", 4, rows);
   require_rows("opt_quat", rows);
-  trial.movement = read_flags(path, file.get(), "movement", rows);
+  trial.movement = read_flags(path, file.get(), file_bytes, "movement", rows);
   require_rows("movement", rows);
 
   trial.time_s.resize(n);
@@ -170,6 +195,76 @@ BroadTrial read_broad_hdf5(const std::string& path) {
     trial.q_ES_opt[i] = q;
   }
   return trial;
+}
+
+namespace {
+
+void write_dataset(const std::string& path, hid_t file, const char* name, hid_t mem_type, std::size_t rows,
+                   std::size_t cols, const void* data) {
+  const hsize_t dims[2] = {rows, cols};
+  Handle space(H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), H5Sclose);
+  Handle dset(H5Dcreate2(file, name, mem_type == H5T_NATIVE_UINT8 ? H5T_STD_U8LE : H5T_IEEE_F64LE, space.get(),
+                         H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+              H5Dclose);
+  if (!dset.ok() || (rows > 0 && H5Dwrite(dset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)) {
+    fail_input(path, 0, std::string("cannot write dataset '") + name + "'");
+  }
+}
+
+}  // namespace
+
+void write_broad_hdf5(const BroadTrial& trial, const std::string& path, bool overwrite) {
+  check_can_write(path, overwrite);
+  const std::size_t n = trial.samples.size();
+  std::vector<double> gyr(3 * n), acc(3 * n), mag(3 * n), quat(4 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const ImuSample& s = trial.samples[i];
+    for (int k = 0; k < 3; ++k) {
+      gyr[3 * i + k] = s.gyr_S[k];
+      acc[3 * i + k] = s.acc_S[k];
+      mag[3 * i + k] = s.mag_S[k];
+    }
+    const Eigen::Quaterniond q = i < trial.q_ES_opt.size() ? trial.q_ES_opt[i] : Eigen::Quaterniond::Identity();
+    quat[4 * i] = q.w();
+    quat[4 * i + 1] = q.x();
+    quat[4 * i + 2] = q.y();
+    quat[4 * i + 3] = q.z();
+  }
+  std::vector<std::uint8_t> movement(n, 0);
+  for (std::size_t i = 0; i < n && i < trial.movement.size(); ++i) movement[i] = trial.movement[i];
+
+  QuietHdf5 quiet;
+  const std::string temp = create_temporary_beside(path);
+  {
+    Handle file(H5Fcreate(temp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+    bool ok = file.ok();
+    if (ok) {
+      Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+      Handle attr(H5Acreate2(file.get(), "sampling_rate", H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                  H5Aclose);
+      ok = attr.ok() && H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &trial.rate_hz) >= 0;
+    }
+    if (!ok) {
+      std::remove(temp.c_str());
+      fail_input(path, 0, "cannot create the HDF5 file");
+    }
+    try {
+      write_dataset(path, file.get(), "imu_gyr", H5T_NATIVE_DOUBLE, n, 3, gyr.data());
+      write_dataset(path, file.get(), "imu_acc", H5T_NATIVE_DOUBLE, n, 3, acc.data());
+      write_dataset(path, file.get(), "imu_mag", H5T_NATIVE_DOUBLE, n, 3, mag.data());
+      write_dataset(path, file.get(), "opt_quat", H5T_NATIVE_DOUBLE, n, 4, quat.data());
+      write_dataset(path, file.get(), "movement", H5T_NATIVE_UINT8, n, 1, movement.data());
+    } catch (const InputError&) {
+      std::remove(temp.c_str());
+      throw;
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp, path, ec);
+  if (ec) {
+    std::remove(temp.c_str());
+    fail_input(path, 0, "cannot move the finished file into place: " + ec.message());
+  }
 }
 
 Recording to_recording(const BroadTrial& trial, const std::string& sensor_name) {

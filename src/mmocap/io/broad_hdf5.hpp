@@ -25,6 +25,11 @@ struct BroadTrial {
 // Throws InputError naming the file and the dataset or attribute that is missing or malformed.
 BroadTrial read_broad_hdf5(const std::string& path);
 
+// Writes a trial in the same layout (contiguous float64 datasets, movement as uint8, sampling_rate attribute), for
+// short test trials and fuzzing seeds cut from real ones. Throws InputError naming the file when it exists
+// (unless overwrite) or cannot be written.
+void write_broad_hdf5(const BroadTrial& trial, const std::string& path, bool overwrite = false);
+
 // The trial as a recording with one sensor (named `sensor_name`), for the orientation command.
 Recording to_recording(const BroadTrial& trial, const std::string& sensor_name = "imu");
 

@@ -1,15 +1,15 @@
 #include "mmocap/io/bvh.hpp"
 
 #include <fast_float/fast_float.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 
 #include "mmocap/core/error.hpp"
+#include "mmocap/io/input_limits.hpp"
 
 namespace mmocap {
 
@@ -95,6 +95,7 @@ class Lexer {
   }
 
   std::size_t line() const { return line_; }
+  std::size_t remaining_bytes() const { return text_.size() - pos_; }
 
  private:
   void skip_space() {
@@ -256,11 +257,21 @@ class Parser {
     if (frame_kw.text != "Frame" || time_kw.text != "Time:") fail(frame_kw, "'Frame Time:' after the frame count");
     auto time_tok = lex_.next();
     auto frame_time = to_double(time_tok.text);
-    if (!frame_time || *frame_time <= 0) fail(time_tok, "the frame time in seconds (> 0) after 'Frame Time:'");
+    if (!frame_time || !(*frame_time >= 1.0 / kMaxRateHz && *frame_time <= 1.0 / kMinRateHz)) {
+      fail(time_tok, fmt::format("the frame time in seconds after 'Frame Time:', from {:g} to {:g} s ({:g} Hz to "
+                                 "{:g} kHz)", 1.0 / kMaxRateHz, 1.0 / kMinRateHz, kMinRateHz, kMaxRateHz / 1000.0));
+    }
     clip.frame_time_s = *frame_time;
 
     const auto n_frames = static_cast<std::size_t>(*frames);
     const std::size_t n = clip.channel_count;
+    // Every value takes at least two characters ("0 "), every frame a line: a count the rest of the file cannot
+    // hold is refused before anything is reserved for it.
+    const std::size_t rest = lex_.remaining_bytes();
+    if (n_frames > rest / (2 * std::max<std::size_t>(n, 1)) + 1) {
+      fail(frames_tok, fmt::format("a frame count that the file can hold ({} bytes remain, {} values a frame)", rest,
+                                   n));
+    }
     clip.values.reserve(n_frames * n);
     for (std::size_t f = 0; f < n_frames; ++f) {
       auto line = lex_.next_line();
@@ -372,12 +383,7 @@ std::size_t BvhClip::require_joint(std::string_view joint_name) const {
 BvhClip parse_bvh(std::string_view text, const std::string& source) { return Parser(text, source).parse(); }
 
 BvhClip read_bvh(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail_input(path, 0, "cannot open the file for reading");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  if (in.bad()) fail_input(path, 0, "read error");
-  return parse_bvh(buf.str(), path);
+  return parse_bvh(read_text_file(path, kMaxTextFileBytes), path);
 }
 
 Eigen::Quaterniond calc_local_rotation(const BvhClip& clip, std::size_t joint, std::size_t frame) {

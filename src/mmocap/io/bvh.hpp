@@ -48,7 +48,7 @@ struct BvhClip {
   std::string source;                 // the file, for messages
   std::vector<BvhJoint> joints;       // in file order: every parent comes before its children; [0] is the root
   std::size_t channel_count = 0;      // values per frame
-  double frame_time_s = 0;            // the file's "Frame Time", seconds (> 0)
+  double frame_time_s = 0;            // the file's "Frame Time", seconds (1e-4 to 1: 1 Hz to 10 kHz)
   std::vector<double> values;         // frame_count() x channel_count, row-major, as written (degrees, file units)
 
   std::size_t frame_count() const { return channel_count == 0 ? 0 : values.size() / channel_count; }
@@ -64,7 +64,8 @@ struct BvhClip {
 
 // Reads a BVH file. Throws InputError "FILE:LINE: what was expected" for anything it cannot read: a missing or
 // misplaced keyword or brace, an unknown channel name, a wrong number of values, a value that is not a finite
-// number, a frame count that does not match "Frames:", a non-positive frame time, duplicate joint names.
+// number, a frame count that does not match "Frames:" or that the file's size cannot hold, a frame time outside
+// 0.1 ms to 1 s, duplicate joint names, a file that is not a regular file or is over 1 GiB (io/input_limits.hpp).
 BvhClip read_bvh(const std::string& path);
 // Same, from text; `source` names it in messages.
 BvhClip parse_bvh(std::string_view text, const std::string& source);

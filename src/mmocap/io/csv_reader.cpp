@@ -9,12 +9,13 @@
 #include <limits>
 
 #include "mmocap/core/error.hpp"
+#include "mmocap/io/input_limits.hpp"
 
 namespace mmocap {
 
 namespace {
 
-constexpr std::size_t kBlockSize = 1 << 20;
+constexpr std::size_t kBlockSize = std::size_t{1} << 20;
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -111,7 +112,13 @@ bool CsvReader::read_line(std::string_view& line) {
     if (begin_ > 0) std::memmove(buffer_.data(), start, partial);
     begin_ = 0;
     end_ = partial;
-    if (end_ == buffer_.size()) buffer_.resize(2 * buffer_.size());
+    if (end_ == buffer_.size()) {
+      if (buffer_.size() >= kMaxLineBytes) {
+        fail_input(path_, line_ + 1,
+                   "a line longer than " + std::to_string(kMaxLineBytes) + " bytes (not a CSV file of this kind?)");
+      }
+      buffer_.resize(2 * buffer_.size());
+    }
     const std::size_t got = std::fread(buffer_.data() + end_, 1, buffer_.size() - end_, file_);
     if (got == 0) {
       if (std::ferror(file_)) fail_input(path_, line_, "read error");

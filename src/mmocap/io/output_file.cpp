@@ -3,6 +3,10 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <random>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include "mmocap/core/error.hpp"
 
@@ -10,16 +14,42 @@ namespace mmocap {
 
 void check_can_write(const std::string& path, bool overwrite) {
   std::error_code ec;
-  if (!overwrite && std::filesystem::exists(path, ec)) {
-    fail_input(path, 0, "exists already; pass --force to replace it");
+  const auto status = std::filesystem::symlink_status(path, ec);
+  if (!std::filesystem::exists(status)) return;
+  if (!std::filesystem::is_regular_file(status)) {
+    fail_input(path, 0, "exists and is not a regular file (a device, folder, link or pipe): it is never replaced");
   }
+  if (!overwrite) fail_input(path, 0, "exists already; pass --force to replace it");
+}
+
+std::string create_temporary_beside(const std::string& path) {
+  // Same folder, so that the final rename stays on one file system; a short name, so that any target name the
+  // file system allows also works for its temporary. Mode 0666 (less the umask), as fopen would create it.
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  const std::string prefix = (dir.empty() ? std::string() : dir.string() + "/") + ".mmocap-" +
+                             std::to_string(::getpid()) + "-";
+  std::random_device random;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const std::string candidate = fmt::format("{}{:08x}", prefix, random());
+    const int fd = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0) {
+      ::close(fd);
+      return candidate;
+    }
+    if (errno != EEXIST) break;
+  }
+  fail_input(path, 0, std::string("cannot create a temporary file beside it: ") + std::strerror(errno));
 }
 
 OutputFile::OutputFile(std::string path, bool overwrite) : path_(std::move(path)) {
   check_can_write(path_, overwrite);
-  temp_path_ = path_ + ".partial";
+  temp_path_ = create_temporary_beside(path_);
   file_ = std::fopen(temp_path_.c_str(), "wb");
-  if (file_ == nullptr) fail_input(path_, 0, std::string("cannot create: ") + std::strerror(errno));
+  if (file_ == nullptr) {
+    const int error = errno;
+    std::remove(temp_path_.c_str());
+    fail_input(path_, 0, std::string("cannot create: ") + std::strerror(error));
+  }
 }
 
 OutputFile::~OutputFile() {

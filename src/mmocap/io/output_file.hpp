@@ -1,6 +1,6 @@
 #pragma once
-// An output file that appears complete or not at all: text goes to a temporary file beside the target, which
-// replaces the target only on commit(). An existing target is an error unless overwriting was asked for, so
+// An output file that appears complete or not at all: text goes to a temporary file beside the target
+// (create_temporary_beside), which replaces the target only on commit(). An existing target is an error unless overwriting was asked for, so
 // that no data is lost without being asked. Text is buffered and written in large blocks.
 
 #include <fmt/format.h>
@@ -38,8 +38,14 @@ class OutputFile {
   bool committed_ = false;
 };
 
-// Throws InputError when `path` exists and overwriting was not asked for. Used by commands that write several
-// files, to refuse before any of them is written.
+// Throws InputError when `path` exists and overwriting was not asked for, and whenever it exists as anything but a
+// regular file (a device such as /dev/null, a folder, a symbolic link, a pipe: never replaced, even with --force).
+// Used by commands that write several files, to refuse before any of them is written.
 void check_can_write(const std::string& path, bool overwrite);
+
+// Creates an empty file with a short unique hidden name (".mmocap-PID-RANDOM") in the folder of `path` and returns
+// its name: the temporary that becomes `path` by a rename, so a legal target name never fails for its temporary's
+// length. Throws InputError naming `path` when it cannot be created.
+std::string create_temporary_beside(const std::string& path);
 
 }  // namespace mmocap

@@ -6,6 +6,7 @@
 
 #include "mmocap/core/error.hpp"
 #include "mmocap/io/csv_reader.hpp"
+#include "mmocap/io/input_limits.hpp"
 #include "mmocap/io/output_file.hpp"
 
 namespace mmocap {
@@ -116,6 +117,7 @@ Recording read_recording_csv(const std::string& path) {
     for (std::size_t e = 0; e < extra_cols.size(); ++e) rec.extra[e].values.push_back(csv.number(extra_cols[e]));
   }
   if (rec.time_s.empty()) fail_input(path, csv.line(), "no samples after the header");
+  if (rec.size() >= 2) check_rate_hz(1.0 / median_time_step(rec.time_s), path, 0, "column 'time' (median step)");
 
   // A sample with any NaN in acc or gyr is a dropped sample as a whole: no filter sees half a sample.
   for (auto& s : rec.sensors) {

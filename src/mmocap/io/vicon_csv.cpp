@@ -8,6 +8,7 @@
 #include "mmocap/core/error.hpp"
 #include "mmocap/core/recording.hpp"
 #include "mmocap/io/csv_reader.hpp"
+#include "mmocap/io/input_limits.hpp"
 
 namespace mmocap {
 
@@ -76,9 +77,9 @@ ViconCsv read_vicon_csv(const std::string& path) {
       try {
         v.rate_hz = std::stod(*fs);
       } catch (const std::exception&) {
-        v.rate_hz = 0;
+        v.rate_hz = kNaN;
       }
-      if (!(v.rate_hz > 0)) fail_input(path, 0, "comment 'fs=" + *fs + "': expected a sample rate in Hz (> 0)");
+      check_rate_hz(v.rate_hz, path, 0, "comment 'fs=" + *fs + "'");
     }
     if (auto u = comment_value(c, "posUnit")) {
       if (*u == "m") {

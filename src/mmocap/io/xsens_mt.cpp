@@ -1,5 +1,6 @@
 #include "mmocap/io/xsens_mt.hpp"
 
+#include <fast_float/fast_float.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -7,11 +8,11 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <limits>
 
 #include "mmocap/core/error.hpp"
 #include "mmocap/io/csv_reader.hpp"
+#include "mmocap/io/input_limits.hpp"
 
 namespace mmocap {
 
@@ -65,7 +66,8 @@ struct FileData {
   std::vector<Eigen::Quaterniond> quat;
 };
 
-// "Update Rate: 100.0Hz" -> 100.
+// "Update Rate: 100.0Hz" -> 100, as written (0, or inf for a number beyond double's range): read_xsens_mt checks
+// it against the rate bounds where it is the rate used.
 std::optional<double> parse_update_rate(const std::string& comment) {
   const std::string u = upper(comment);
   const auto pos = u.find("UPDATE RATE");
@@ -77,12 +79,11 @@ std::optional<double> parse_update_rate(const std::string& comment) {
   std::size_t j = i;
   while (j < u.size() && (std::isdigit(static_cast<unsigned char>(u[j])) || u[j] == '.')) ++j;
   if (j == i) return std::nullopt;
-  try {
-    const double r = std::stod(u.substr(i, j - i));
-    return r > 0 ? std::optional<double>(r) : std::nullopt;
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
+  double r = 0;
+  const auto result = fast_float::from_chars(u.data() + i, u.data() + j, r);
+  if (result.ec == std::errc::result_out_of_range) return std::numeric_limits<double>::infinity();
+  if (result.ec != std::errc()) return std::nullopt;
+  return r;
 }
 
 // A group of columns that is either all there or all absent (Mag_X..Z, Quat_q0..q3).
@@ -216,24 +217,6 @@ FileData read_file(const std::string& path, Segment segment) {
   return d;
 }
 
-json parse_json_text(const std::string& text, const std::string& source) {
-  try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    const auto pos = what.find("parse error");
-    throw InputError(source + ": invalid JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
-  }
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail_input(path, 0, "cannot open");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 std::string segment_list() {
   std::string s;
   for (Segment seg : kSegments) s += (s.empty() ? "" : ", ") + std::string(name(seg));
@@ -261,7 +244,7 @@ std::string describe_map(const SensorMap& map) {
 }  // namespace
 
 SensorMap parse_sensor_map_json(const std::string& text, const std::string& source) {
-  const json root = parse_json_text(text, source);
+  const json root = parse_json_limited(text, source);
   if (!root.is_object()) fail_input(source, 0, "expected a JSON object with \"format\" and \"sensors\"");
   SensorMap map;
   map.source = source;
@@ -269,24 +252,23 @@ SensorMap parse_sensor_map_json(const std::string& text, const std::string& sour
   for (const auto& [key, value] : root.items()) {
     if (key == "format") {
       if (!value.is_string() || value.get<std::string>() != "xsens-mt") {
-        fail_input(source, 0, "key 'format': expected \"xsens-mt\", found " + value.dump());
+        fail_input(source, 0, "key 'format': expected \"xsens-mt\", found " + brief_json(value));
       }
       map.format = value.get<std::string>();
     } else if (key == "rate_hz") {
-      if (!value.is_number() || !(value.get<double>() > 0)) {
-        fail_input(source, 0, "key 'rate_hz': expected a rate in Hz (> 0), found " + value.dump());
-      }
+      if (!value.is_number()) fail_input(source, 0, "key 'rate_hz': expected a rate in Hz, found " + brief_json(value));
+      check_rate_hz(value.get<double>(), source, 0, "key 'rate_hz'");
       map.rate_hz = value.get<double>();
     } else if (key == "sensors") {
       if (!value.is_object() || value.empty()) {
         fail_input(source, 0,
                    "key 'sensors': expected an object mapping device IDs or file names to segments, found " +
-                       value.dump());
+                       brief_json(value));
       }
       have_sensors = true;
       for (const auto& [sensor_key, seg_value] : value.items()) {
         const std::string where_key = "key 'sensors." + sensor_key + "'";
-        if (!seg_value.is_string()) fail_input(source, 0, where_key + ": expected a segment name, found " + seg_value.dump());
+        if (!seg_value.is_string()) fail_input(source, 0, where_key + ": expected a segment name, found " + brief_json(seg_value));
         const auto seg = find_segment(seg_value.get<std::string>());
         if (!seg) {
           fail_input(source, 0,
@@ -312,7 +294,7 @@ SensorMap parse_sensor_map_json(const std::string& text, const std::string& sour
   return map;
 }
 
-SensorMap read_sensor_map_json(const std::string& path) { return parse_sensor_map_json(read_text(path), path); }
+SensorMap read_sensor_map_json(const std::string& path) { return parse_sensor_map_json(read_text_file(path, kMaxJsonBytes), path); }
 
 std::optional<std::string> xsens_device_id_from_filename(const std::string& path) {
   const std::string stem = stem_name(path);
@@ -355,6 +337,7 @@ XsensMtRecording read_xsens_mt(const std::vector<std::string>& paths, const Sens
   } else {
     source = paths[0];
     for (const auto& p : paths) {
+      if (!fs::exists(p, ec)) fail_input(p, 0, "no such file or folder (expected Xsens MT exports)");
       const auto* e = find_entry(map, p);
       if (e == nullptr) {
         const auto id = xsens_device_id_from_filename(p);
@@ -423,6 +406,7 @@ XsensMtRecording read_xsens_mt(const std::vector<std::string>& paths, const Sens
   if (!rate) {
     for (const auto& d : data) {
       if (!d.rate_hz) continue;
+      check_rate_hz(*d.rate_hz, d.path, 0, "comment 'Update Rate'");
       if (rate && std::abs(*rate - *d.rate_hz) > 1e-9 * *rate) {
         fail_input(d.path, 0,
                    "update rate " + std::to_string(*d.rate_hz) + " Hz differs from " + data[0].path + "'s " +

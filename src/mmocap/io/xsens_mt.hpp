@@ -46,7 +46,8 @@ struct SensorMap {
 };
 
 // Throws InputError naming the file and the JSON key for: an unknown key, a format other than "xsens-mt", a
-// segment name that is not one of the seven, one segment given twice, a key given twice, a rate <= 0.
+// segment name that is not one of the seven, one segment given twice, a key given twice, a rate outside 1 Hz to
+// 10 kHz, JSON nested deeper than kMaxJsonDepth (io/input_limits.hpp).
 SensorMap read_sensor_map_json(const std::string& path);
 SensorMap parse_sensor_map_json(const std::string& text, const std::string& source);
 

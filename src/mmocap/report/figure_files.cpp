@@ -46,7 +46,7 @@ std::string png_path_for(const std::string& svg_path) {
 void convert_svg_to_png(const std::string& converter, const std::string& svg_path, const std::string& png_path,
                         bool overwrite, int dpi) {
   check_can_write(png_path, overwrite);
-  const std::string partial = png_path + ".partial";
+  const std::string partial = create_temporary_beside(png_path);
   const std::string dpi_text = std::to_string(dpi);
   std::vector<std::string> args = {converter, "-f", "png", "-d", dpi_text, "-p", dpi_text, "-b", "white",
                                    "-o", partial, svg_path};
@@ -54,13 +54,14 @@ void convert_svg_to_png(const std::string& converter, const std::string& svg_pat
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
+  std::error_code ec;
   if (::posix_spawn(&pid, converter.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
+    std::filesystem::remove(partial, ec);
     fail_input(png_path, 0, "cannot run " + converter);
   }
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0) {
   }
-  std::error_code ec;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::filesystem::remove(partial, ec);
     fail_input(png_path, 0, converter + " failed to convert " + svg_path);

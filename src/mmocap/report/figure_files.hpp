@@ -20,7 +20,7 @@ std::optional<std::string> find_png_converter();
 std::string png_path_for(const std::string& svg_path);
 
 // Converts an SVG file to a PNG at `dpi` (the figure's nominal size at that resolution) with `converter`,
-// through PNG.partial renamed onto the target. Throws InputError when the target exists (and !overwrite) or
+// through a temporary beside it (create_temporary_beside) renamed onto the target. Throws InputError when the target exists (and !overwrite) or
 // the converter fails.
 void convert_svg_to_png(const std::string& converter, const std::string& svg_path, const std::string& png_path,
                         bool overwrite, int dpi = 300);
