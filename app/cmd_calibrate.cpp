@@ -5,6 +5,7 @@
 
 #include <numbers>
 
+#include "body_option.hpp"
 #include "commands.hpp"
 #include "mmocap/calibration/mounting.hpp"
 #include "mmocap/io/body_json.hpp"
@@ -18,6 +19,7 @@ namespace {
 struct CalibrateConfig {
   RecordingOptions recording;
   std::string body_path;
+  bool allow_any_body = false;  // --allow-any-body
   std::string out_path;
   bool force = false;
   MountingCalibrationParams params;
@@ -28,7 +30,7 @@ struct CalibrateConfig {
 
 void run(const CalibrateConfig& c) {
   check_can_write(c.out_path, c.force);  // refuse before the work, not after
-  const Body body = read_body_json(c.body_path);
+  const Body body = read_body_json(c.body_path, {.allow_any_lengths = c.allow_any_body});
   const Recording rec = c.recording.load();
   MountingCalibrationParams params = c.params;
   params.thigh_stance_pitch_rad = c.thigh_pitch_deg * std::numbers::pi / 180.0;
@@ -60,6 +62,7 @@ void add_calibrate_command(CLI::App& app) {
   auto c = std::make_shared<CalibrateConfig>();
   add_recording_options(cmd, c->recording);
   cmd->add_option("--body", c->body_path, "Body file with the segment lengths (docs/FORMATS.md)")->required();
+  add_allow_any_body_flag(cmd, c->allow_any_body);
   cmd->add_option("-o,--output", c->out_path, "Body file to write: the input's with the mountings")->required();
   cmd->add_flag("--force", c->force, "Replace OUT if it exists");
   cmd->add_option("--walk-window", c->params.walk_window_s,

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "body_option.hpp"
 #include "commands.hpp"
 #include "mmocap/calibration/mounting.hpp"
 #include "mmocap/core/error.hpp"
@@ -11,6 +12,7 @@
 #include "mmocap/io/recording_input.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
 #include "mmocap/pipeline/estimate.hpp"
+#include "mmocap/pipeline/heading_fallback.hpp"
 #include "estimate_flags.hpp"
 #include "recording_options.hpp"
 
@@ -21,6 +23,7 @@ namespace {
 struct EstimateConfig {
   RecordingOptions recording;
   std::string body;
+  bool allow_any_body = false;  // --allow-any-body
   std::string output;
   // The most accurate on the walks measured (docs/METHOD.md, "Feet as anchors"): neura-s02 0.059 m against the
   // paper's method's 0.170 (Xsens MVN 0.134); the simulated circle 0.035 / 0.025 against 0.101 / 0.163; jumps the
@@ -41,9 +44,12 @@ void run_estimate(const EstimateConfig& c) {
                : c.method == "zupt" ? pipeline::Method::zupt
                                     : pipeline::Method::paper;
   opt.write_orientations = c.orientations;
-  const Recording rec = read_recording_input(c.recording.input());
+  const Recording rec = c.recording.load();
   // A body file without some mountings: calibrate them from the recording (its still start and first steps).
-  const Body body = complete_mountings(read_body_json(c.body), rec);
+  const Body body = complete_mountings(read_body_json(c.body, {.allow_any_lengths = c.allow_any_body}), rec);
+  std::string heading_warning;
+  opt = pipeline::resolve_heading(rec, opt, &heading_warning);
+  if (!heading_warning.empty()) fmt::print(stderr, "mmocap: warning: {}\n", heading_warning);
   const Trajectory traj = pipeline::estimate(rec, body, opt);
   write_trajectory_csv(traj, c.output, WriteOptions{c.force});
   std::size_t flights = 0;
@@ -66,6 +72,7 @@ void add_estimate_command(CLI::App& app) {
                   "Body file with lengths and sensor mountings (*.body.json); mountings it lacks are calibrated "
                   "from the recording")
       ->required();
+  add_allow_any_body_flag(cmd, c->allow_any_body);
   cmd->add_option("-o,--output", c->output, "Trajectory to write (*.traj.csv)")->required();
   cmd->add_option("--method", c->method,
                   "zupt: the paper's method re-anchored on the feet's zero-velocity strapdowns (not in the paper; the "

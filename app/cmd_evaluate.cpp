@@ -35,6 +35,12 @@ void print_metrics(const EvaluateConfig& c, const evaluation::Metrics& m) {
              m.alignment.offset_m.x(), m.alignment.offset_m.y(), m.alignment.offset_m.z(),
              m.alignment.yaw_rad * 180.0 / std::numbers::pi);
   fmt::print("samples     {}\n", m.samples);
+  if (m.skipped_truth + m.skipped_estimate > 0) {
+    fmt::print("skipped     {} samples with a non-finite truth position, {} with a non-finite estimate\n",
+               m.skipped_truth, m.skipped_estimate);
+    fmt::print(stderr, "mmocap: warning: {} samples left out of every metric (non-finite truth {}, estimate {})\n",
+               m.skipped_truth + m.skipped_estimate, m.skipped_truth, m.skipped_estimate);
+  }
   fmt::print("rmse        x {:.3f}  y {:.3f}  z {:.3f} m\n", m.rmse_m.x(), m.rmse_m.y(), m.rmse_m.z());
   fmt::print("rmse        horizontal {:.3f} m, 3d {:.3f} m\n", m.rmse_horizontal_m, m.rmse_3d_m);
   fmt::print("end error   {:.3f} m (horizontal {:.3f} m) over {:.2f} m travelled: {:.2f} %\n", m.end_error_m,

@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "body_option.hpp"
 #include "commands.hpp"
 #include "mmocap/io/body_json.hpp"
 #include "mmocap/io/bvh_export.hpp"
@@ -19,6 +20,7 @@ namespace {
 struct ExportBvhConfig {
   std::string trajectory;
   std::string body;
+  bool allow_any_body = false;  // --allow-any-body
   std::string output;
   std::string unit = "m";
   double fps = 0;
@@ -31,7 +33,7 @@ void run_export_bvh(const ExportBvhConfig& c) {
   Progress progress = make_terminal_progress();  // from the start: reading counts towards the first second
   progress.begin("reading", 0);
   const Trajectory traj = read_trajectory_csv(c.trajectory);
-  const Body body = read_body_json(c.body);
+  const Body body = read_body_json(c.body, {.allow_any_lengths = c.allow_any_body});
   BvhExportOptions opt;
   opt.unit = c.unit == "cm" ? BvhExportUnit::centimetre : BvhExportUnit::metre;
   opt.frame_rate_hz = c.fps;
@@ -50,6 +52,7 @@ void add_export_bvh_command(CLI::App& app) {
   cmd->add_option("TRAJ", c->trajectory, "Trajectory with segment orientations (*.traj.csv from estimate --orientations)")
       ->required();
   cmd->add_option("--body", c->body, "Body file with the segment lengths (*.body.json)")->required();
+  add_allow_any_body_flag(cmd, c->allow_any_body);
   cmd->add_option("-o,--output", c->output, "BVH file to write")->required();
   cmd->add_option("--unit", c->unit, "Length unit of the file: m (Blender's default scale) or cm")
       ->check(CLI::IsMember({"m", "cm"}))

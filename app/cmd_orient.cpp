@@ -29,6 +29,7 @@ struct OrientArgs {
   std::vector<std::string> params;
   std::string format = "auto";
   std::string sensors_json;
+  std::vector<std::string> plausible;  // --plausible CHANNEL=MAX
   bool offline = false;
   bool no_mag = false;
   bool body_worn = false;
@@ -103,7 +104,7 @@ void run(const OrientArgs& a) {
     write_csv(a, to_recording(read_broad_hdf5(a.inputs.front())), config);
     return;
   }
-  write_csv(a, read_recording_input(RecordingOptions{a.inputs, a.format, a.sensors_json}.input()), config);
+  write_csv(a, RecordingOptions{a.inputs, a.format, a.sensors_json, a.plausible}.load(), config);
 }
 
 }  // namespace
@@ -119,6 +120,7 @@ void add_orient_command(CLI::App& app) {
   cmd->add_option("--format", args->format, "auto (a folder or .txt files: xsens-mt), csv or xsens-mt")
       ->capture_default_str();
   cmd->add_option("--sensors", args->sensors_json, "SENSORS.json: which Xsens sensor ID sits on which segment");
+  add_plausible_option(cmd, args->plausible);
   cmd->add_option("-o,--output", args->output, "Output CSV: time, <sensor>_q{w,x,y,z}");
   cmd->add_option("--filter", args->filter, "ckf (complementary Kalman filter) or madgwick")
       ->check(CLI::IsMember({"ckf", "madgwick"}))

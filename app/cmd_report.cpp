@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "body_option.hpp"
 #include "commands.hpp"
 #include "trajectory_option.hpp"
 #include "mmocap/core/error.hpp"
@@ -18,6 +19,7 @@
 #include "mmocap/io/output_file.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
 #include "mmocap/pipeline/estimate.hpp"
+#include "mmocap/pipeline/heading_fallback.hpp"
 #include "mmocap/report/html_report.hpp"
 #include "mmocap/report/plots.hpp"
 #include "mmocap/report/result_report.hpp"
@@ -32,6 +34,7 @@ namespace {
 struct ReportConfig {
   RecordingOptions recording;
   std::string body;
+  bool allow_any_body = false;  // --allow-any-body
   std::string truth;
   std::string truth_format = "csv";
   std::string output;
@@ -57,7 +60,9 @@ std::string command_line(const ReportConfig& c) {
   for (const auto& p : c.recording.paths) cmd += " " + quoted(p);
   if (c.recording.format != "auto") cmd += " --format " + quoted(c.recording.format);
   if (!c.recording.sensors_json.empty()) cmd += " --sensors " + quoted(c.recording.sensors_json);
+  for (const auto& p : c.recording.plausible) cmd += " --plausible " + quoted(p);
   cmd += " --body " + quoted(c.body);
+  if (c.allow_any_body) cmd += " --allow-any-body";
   if (!c.truth.empty()) cmd += " --truth " + quoted(c.truth);
   if (c.truth_format != "csv") cmd += " --truth-format " + quoted(c.truth_format);
   if (c.align != "start") cmd += " --align " + quoted(c.align);
@@ -94,8 +99,8 @@ void run_report(const ReportConfig& c) {
   Progress progress = make_terminal_progress();
 
   progress.begin("reading", 0);
-  const Recording rec = read_recording_input(c.recording.input());
-  const Body body_file = read_body_json(c.body);
+  const Recording rec = c.recording.load();
+  const Body body_file = read_body_json(c.body, {.allow_any_lengths = c.allow_any_body});
   // The mountings from the body file where it has all of them, else (or with --calibrate) from the recording.
   std::optional<MountingCalibration> calibration;
   if (c.calibrate || !body_file.has_all_mountings()) {
@@ -110,6 +115,8 @@ void run_report(const ReportConfig& c) {
   }
 
   progress.begin("estimating", 0);
+  std::string heading_warning;
+  opt = pipeline::resolve_heading(rec, opt, &heading_warning);
   const pipeline::EstimatePair both = pipeline::estimate_both(rec, body, opt);
 
   report::ResultReport r;
@@ -160,6 +167,8 @@ void run_report(const ReportConfig& c) {
   if (!r.recording->still) {
     r.notes.push_back("The recording does not begin with a still stance: the filters start from a moving body.");
   }
+  for (const std::string& w : rec.warnings) r.notes.push_back("Degraded data: " + w + ".");
+  if (!heading_warning.empty()) r.notes.push_back(heading_warning + ".");
 
   progress.begin("writing", 0);
   OutputFile out(c.output, c.force);
@@ -178,6 +187,7 @@ void add_report_command(CLI::App& app) {
   add_recording_options(cmd, c->recording);
   cmd->add_option("--body", c->body, "Body file with the lengths, and the sensor mountings unless they are calibrated (*.body.json)")
       ->required();
+  add_allow_any_body_flag(cmd, c->allow_any_body);
   cmd->add_option("--truth", c->truth, "Truth to evaluate against and draw (*.truth.csv, or see --truth-format)");
   cmd->add_option("--truth-format", c->truth_format, "csv (docs/FORMATS.md), vicon-csv or bvh (docs/FORMATS-REAL.md)")
       ->check(CLI::IsMember({"csv", "vicon-csv", "bvh"}))

@@ -3,6 +3,7 @@
 // [--sensors SENSORS.json]. Parsed into a RecordingInput; the library reads it.
 
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -15,6 +16,7 @@ struct RecordingOptions {
   std::vector<std::string> paths;
   std::string format = "auto";
   std::string sensors_json;
+  std::vector<std::string> plausible;  // --plausible CHANNEL=MAX
 
   RecordingInput input() const {
     RecordingInput in;
@@ -23,10 +25,22 @@ struct RecordingOptions {
     if (!f) throw InputError("--format " + format + ": expected auto, csv or xsens-mt");
     in.format = *f;
     in.sensors_json = sensors_json;
+    for (const std::string& p : plausible) set_plausible_range(in.ranges, p, "--plausible");
     return in;
   }
-  Recording load() const { return read_recording_input(input()); }
+  // The recording, its warnings (degraded data) printed to stderr.
+  Recording load() const {
+    Recording rec = read_recording_input(input());
+    for (const std::string& w : rec.warnings) std::fprintf(stderr, "mmocap: warning: %s\n", w.c_str());
+    return rec;
+  }
 };
+
+inline void add_plausible_option(CLI::App* cmd, std::vector<std::string>& plausible) {
+  cmd->add_option("--plausible", plausible,
+                  "CHANNEL=MAX, repeatable: the largest plausible |value| of an axis, beyond which a sample is dropped "
+                  "and counted (acc=160 m/s^2, gyr=35 rad/s, mag=1e6 by default; docs/RELIABILITY.md)");
+}
 
 inline void add_recording_options(CLI::App* cmd, RecordingOptions& o) {
   cmd->add_option("REC", o.paths,
@@ -39,6 +53,7 @@ inline void add_recording_options(CLI::App* cmd, RecordingOptions& o) {
       ->capture_default_str();
   cmd->add_option("--sensors", o.sensors_json,
                   "SENSORS.json mapping sensor IDs or file names to segments (xsens-mt; docs/FORMATS-REAL.md)");
+  add_plausible_option(cmd, o.plausible);
 }
 
 }  // namespace mmocap::cli

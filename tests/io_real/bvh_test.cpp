@@ -168,7 +168,8 @@ TEST(BvhBad, Messages) {
   EXPECT_EQ(bad(kHead + "MOTION\nFrames: 1\nFrame Time: 0.01\n1 2 3\n4 5 6\n"),
             "bad.bvh:11: more frames than the 1 that 'Frames:' announces");
   EXPECT_EQ(bad(kHead + "MOTION\nFrames: 1\nFrame Time: 0\n1 2 3\n"),
-            "bad.bvh:9: expected the frame time in seconds (> 0) after 'Frame Time:', found '0'");
+            "bad.bvh:9: expected the frame time in seconds after 'Frame Time:', from 0.0001 to 1 s (1 Hz to 10 kHz), "
+            "found '0'");
   EXPECT_EQ(bad(kHead + "MOTION\nFrames: -1\nFrame Time: 0.01\n"),
             "bad.bvh:8: expected the number of frames (a whole number >= 0) after 'Frames:', found '-1'");
   EXPECT_EQ(bad("HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n JOINT a\n {\n  OFFSET 0 0 0\n }\n}\n"),
@@ -182,7 +183,7 @@ TEST(BvhBad, MissingFileAndJoint) {
     read_bvh("/nonexistent/x.bvh");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/x.bvh: cannot open the file for reading");
+    EXPECT_STREQ(e.what(), "/nonexistent/x.bvh: cannot open: no such file");
   }
   const auto clip = parse_bvh(kHead + "MOTION\nFrames: 0\nFrame Time: 0.01\n", "ok.bvh");
   EXPECT_EQ(clip.frame_count(), 0u);

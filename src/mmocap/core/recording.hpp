@@ -49,6 +49,9 @@ struct Recording {
   std::vector<double> time_s;          // strictly increasing, seconds
   std::vector<SensorSeries> sensors;   // in the order they first appear in the file
   std::vector<ExtraColumn> extra;
+  // Degraded data found on reading (io/data_quality.hpp: out-of-range samples, gaps, a silent magnetometer), one
+  // line each naming the sensor, how much and where; commands print them and the results carry them.
+  std::vector<std::string> warnings;
 
   std::size_t size() const { return time_s.size(); }
   const SensorSeries* find(std::string_view sensor_name) const;

@@ -45,6 +45,9 @@ struct Trajectory {
   std::vector<Support> support;           // empty when absent
   std::array<std::vector<std::uint8_t>, 2> contact;  // contact_l, contact_r (0/1), indexed by Side; empty when absent
   std::array<std::vector<Eigen::Quaterniond>, kSegmentCount> q_WB;  // per segment; empty when absent
+  // An estimate's degraded input: how many of the seven sensors had no valid sample at each sample (0 to 7,
+  // docs/RELIABILITY.md); empty when absent.
+  std::vector<std::uint8_t> sensors_missing;
 
   std::size_t size() const { return time_s.size(); }
   bool has_orientations() const;  // every segment has q_WB

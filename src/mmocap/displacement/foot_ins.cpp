@@ -7,17 +7,29 @@
 
 namespace mmocap::displacement {
 
+namespace {
+// A gap in the foot sensor's data (no valid sample) longer than this is not integrated through: the strapdown
+// restarts at the position the chain gives (p_W_start) and epoch() counts up, so the anchoring bridges the gap with
+// the other sensors instead of trusting one acceleration over the whole gap (docs/RELIABILITY.md), s.
+constexpr double kMaxGap_s = 0.1;
+}  // namespace
+
 void FootIns::update(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,
                      const Eigen::Vector3d& omega_S, const Eigen::Vector3d& p_W_start) {
   if (!f_S.allFinite() || !omega_S.allFinite() || !q_WS.coeffs().allFinite()) return;
   const double f_norm = f_S.norm();
-  if (!started_) {
+  const bool after_gap = started_ && time_s - t_prev_ > kMaxGap_s;
+  if (after_gap) ++epoch_;
+  if (!started_ || after_gap) {
+    if (!started_) g_ = f_norm;  // after a gap the foot's own g is still the one it had
     started_ = true;
     t_prev_ = time_s;
-    g_ = f_norm;
     p_W_ = p_stand_ = p_W_start;
     standing_ = true;
     swing_t0_ = time_s;
+    swing_moment_ = 0.0;
+    still_since_ = -1.0;
+    v_.setZero();
     a_prev_.setZero();
     return;
   }

@@ -14,6 +14,8 @@ namespace mmocap::evaluation {
 namespace {
 
 constexpr std::array<std::string_view, 3> kAlignmentNames = {"none", "start", "start+yaw"};
+// Fewer compared samples than this is no measurement: one sample aligned at the start scores 0 whatever it is.
+constexpr std::size_t kMinSamples = 2;
 
 // Index of the last truth sample at or before t (t inside the truth's span).
 std::size_t lower_index(const std::vector<double>& time_s, double t) {
@@ -64,6 +66,7 @@ Metrics evaluate(const Trajectory& estimate, const Trajectory& truth, Alignment 
   const double t1 = truth.time_s.back();
   std::vector<Pair> pairs;
   pairs.reserve(estimate.size());
+  std::size_t skipped_truth = 0, skipped_estimate = 0;
   for (std::size_t k = 0; k < estimate.size(); ++k) {
     const double t = estimate.time_s[k];
     if (t < t0 - 1e-9 || t > t1 + 1e-9) continue;
@@ -72,20 +75,39 @@ Metrics evaluate(const Trajectory& estimate, const Trajectory& truth, Alignment 
     if (i + 1 < truth.size()) {
       const double span = truth.time_s[i + 1] - truth.time_s[i];
       const double u = span > 0 ? std::clamp((t - truth.time_s[i]) / span, 0.0, 1.0) : 0.0;
-      p.p_true = (1.0 - u) * truth.p_W_root[i] + u * truth.p_W_root[i + 1];
+      // A sample with no weight is left out of the sum (a NaN there must not spoil its neighbour: 0 * NaN = NaN).
+      if (u > 0.0) p.p_true = u < 1.0 ? Eigen::Vector3d((1.0 - u) * truth.p_W_root[i] + u * truth.p_W_root[i + 1])
+                                      : truth.p_W_root[i + 1];
       p.near = u > 0.5 ? i + 1 : i;
+    }
+    if (!p.p_true.allFinite()) {
+      ++skipped_truth;
+      continue;
+    }
+    if (!estimate.p_W_root[k].allFinite()) {
+      ++skipped_estimate;
+      continue;
     }
     pairs.push_back(p);
   }
-  if (pairs.empty()) {
+  if (pairs.empty() && skipped_truth + skipped_estimate == 0) {
     throw InputError("evaluate: the estimate (" + std::to_string(estimate.time_s.front()) + " .. " +
                      std::to_string(estimate.time_s.back()) + " s) and the truth (" + std::to_string(t0) + " .. " +
                      std::to_string(t1) + " s) do not overlap in time");
   }
 
+  if (pairs.size() < kMinSamples) {
+    throw InputError("evaluate: only " + std::to_string(pairs.size()) + " samples to compare (at least " +
+                     std::to_string(kMinSamples) + " needed); " + std::to_string(skipped_truth) +
+                     " left out for a non-finite truth position, " + std::to_string(skipped_estimate) +
+                     " for a non-finite estimate");
+  }
+
   Metrics m;
   m.alignment.kind = alignment;
   m.samples = pairs.size();
+  m.skipped_truth = skipped_truth;
+  m.skipped_estimate = skipped_estimate;
   const Eigen::Vector3d e0 = estimate.p_W_root[pairs.front().est];
   const Eigen::Vector3d g0 = pairs.front().p_true;
   if (alignment == Alignment::start_yaw) {

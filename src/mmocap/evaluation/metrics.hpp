@@ -30,7 +30,9 @@ struct AlignmentUsed {
 
 struct Metrics {
   AlignmentUsed alignment;
-  std::size_t samples = 0;                                 // estimate samples compared
+  std::size_t samples = 0;                                 // estimate samples compared (every metric is over these)
+  std::size_t skipped_truth = 0;     // estimate samples inside the truth's span left out: truth position not finite
+  std::size_t skipped_estimate = 0;  // ... left out: the estimate's own position not finite
   Eigen::Vector3d rmse_m = Eigen::Vector3d::Zero();        // per axis x, y, z
   double rmse_horizontal_m = 0.0;                          // sqrt(mean(dx^2 + dy^2))
   double rmse_3d_m = 0.0;
@@ -48,7 +50,8 @@ struct Metrics {
   std::size_t support_samples = 0;
 };
 
-// Throws InputError where the two do not overlap in time or a trajectory is empty.
+// Samples where the (interpolated) truth or the estimate is not finite are left out and counted, never averaged in.
+// Throws InputError where the two do not overlap in time, a trajectory is empty, or fewer than 2 samples remain.
 Metrics evaluate(const Trajectory& estimate, const Trajectory& truth, Alignment alignment = Alignment::start);
 
 // The trajectory as evaluate laid it over the truth: every root position turned and shifted by `a`

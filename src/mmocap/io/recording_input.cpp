@@ -24,7 +24,9 @@ RecordingFormat guess_recording_format(const std::vector<std::string>& paths) {
   return RecordingFormat::csv;
 }
 
-Recording read_recording_input(const RecordingInput& input) {
+namespace {
+
+Recording read_unscreened(const RecordingInput& input) {
   if (input.paths.empty()) throw InputError("no recording given");
   switch (input.format) {
     case RecordingFormat::csv:
@@ -49,6 +51,14 @@ Recording read_recording_input(const RecordingInput& input) {
       return read_xsens_mt(input.paths, read_sensor_map_json(input.sensors_json)).recording;
   }
   throw InputError("unknown recording format");
+}
+
+}  // namespace
+
+Recording read_recording_input(const RecordingInput& input) {
+  Recording rec = read_unscreened(input);
+  for (std::string& w : quality_warnings(screen_recording(rec, input.ranges))) rec.warnings.push_back(std::move(w));
+  return rec;
 }
 
 }  // namespace mmocap

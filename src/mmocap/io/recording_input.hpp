@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mmocap/core/recording.hpp"
+#include "mmocap/io/data_quality.hpp"
 
 namespace mmocap {
 
@@ -21,6 +22,7 @@ struct RecordingInput {
   std::vector<std::string> paths;   // csv: exactly one file; xsens-mt: a folder or the export files
   RecordingFormat format = RecordingFormat::csv;
   std::string sensors_json;         // xsens-mt: the sensor map (required there, refused for csv)
+  PlausibleRanges ranges;           // samples beyond these are dropped and counted (io/data_quality.hpp)
 };
 
 // "csv", "xsens-mt"; none for anything else.
@@ -30,7 +32,8 @@ std::optional<RecordingFormat> find_recording_format(std::string_view text);
 RecordingFormat guess_recording_format(const std::vector<std::string>& paths);
 
 // Throws InputError for a wrong combination (csv with several paths or a sensor map, xsens-mt without one) and
-// for anything the format's reader refuses.
+// for anything the format's reader refuses. The recording is screened (screen_recording with input.ranges) and
+// its warnings say what is degraded.
 Recording read_recording_input(const RecordingInput& input);
 
 }  // namespace mmocap

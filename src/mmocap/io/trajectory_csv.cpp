@@ -4,7 +4,9 @@
 #include <iterator>
 
 #include "mmocap/core/error.hpp"
+#include "mmocap/core/recording.hpp"
 #include "mmocap/io/csv_reader.hpp"
+#include "mmocap/io/input_limits.hpp"
 #include "mmocap/io/output_file.hpp"
 
 namespace mmocap {
@@ -33,6 +35,7 @@ Trajectory read_trajectory_csv(const std::string& path) {
                                                csv.require_column("pelvis_pz")};
   const std::size_t phase_col = csv.find_column("phase");
   const std::size_t support_col = csv.find_column("support");
+  const std::size_t missing_col = csv.find_column("sensors_missing");
   std::array<std::size_t, 2> contact_cols{};
   for (Side side : kSides) contact_cols[index(side)] = csv.find_column(kContactNames[index(side)]);
 
@@ -76,6 +79,14 @@ Trajectory read_trajectory_csv(const std::string& path) {
       }
       traj.support.push_back(*s);
     }
+    if (missing_col != CsvReader::npos) {
+      const double m = csv.required_number(missing_col);
+      if (!(m >= 0 && m <= static_cast<double>(kSegmentCount)) || std::floor(m) != m) {
+        csv.fail("column 'sensors_missing': expected a whole number from 0 to 7, found '" +
+                 std::string(csv.field(missing_col)) + "'");
+      }
+      traj.sensors_missing.push_back(static_cast<std::uint8_t>(m));
+    }
     for (Side side : kSides) {
       if (contact_cols[index(side)] == CsvReader::npos) continue;
       const double c = csv.required_number(contact_cols[index(side)]);
@@ -101,6 +112,7 @@ Trajectory read_trajectory_csv(const std::string& path) {
     }
   }
   if (traj.time_s.empty()) fail_input(path, csv.line(), "no samples after the header");
+  if (traj.size() >= 2) check_rate_hz(1.0 / median_time_step(traj.time_s), path, 0, "column 'time' (median step)");
   return traj;
 }
 
@@ -108,6 +120,14 @@ void write_trajectory_csv(const Trajectory& traj, const std::string& path, const
   const std::size_t n = traj.size();
   const bool has_phase = traj.phase.size() == n && n > 0;
   const bool has_support = traj.support.size() == n && n > 0;
+  const bool has_missing = traj.sensors_missing.size() == n && n > 0;
+  // A NaN or inf in a result is never written as if it were one (docs/RELIABILITY.md).
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!traj.p_W_root[i].allFinite()) {
+      fail_input(path, 0, fmt::format("not written: the root position at t = {:.3f} s is not finite (the estimate "
+                                      "failed there)", traj.time_s[i]));
+    }
+  }
   std::array<bool, 2> has_contact{};
   for (Side side : kSides) has_contact[index(side)] = traj.contact[index(side)].size() == n && n > 0;
   std::array<bool, kSegmentCount> has_quat{};
@@ -118,6 +138,7 @@ void write_trajectory_csv(const Trajectory& traj, const std::string& path, const
   out.write("time,pelvis_px,pelvis_py,pelvis_pz");
   if (has_phase) out.write(",phase");
   if (has_support) out.write(",support");
+  if (has_missing) out.write(",sensors_missing");
   for (Side side : kSides) {
     if (has_contact[index(side)]) fmt::format_to(it, ",{}", kContactNames[index(side)]);
   }
@@ -132,6 +153,7 @@ void write_trajectory_csv(const Trajectory& traj, const std::string& path, const
     fmt::format_to(it, "{:.9f},{:.6f},{:.6f},{:.6f}", traj.time_s[i], p.x(), p.y(), p.z());
     if (has_phase) fmt::format_to(it, ",{}", name(traj.phase[i]));
     if (has_support) fmt::format_to(it, ",{}", name(traj.support[i]));
+    if (has_missing) fmt::format_to(it, ",{}", int{traj.sensors_missing[i]});
     for (Side side : kSides) {
       if (has_contact[index(side)]) fmt::format_to(it, ",{}", int{traj.contact[index(side)][i]});
     }

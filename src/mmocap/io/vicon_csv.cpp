@@ -116,7 +116,8 @@ ViconCsv read_vicon_csv(const std::string& path) {
     if (k == 0) continue;
     const bool rot = is_rotation_name(base);
     if (k > (rot ? 4 : 3)) fail_input(path, 0, "column '" + r.header()[i] + "': a component number above " + (rot ? "4" : "3"));
-    auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& g) { return g.name == base; });
+    // (clang 14, Debian's for the fuzzers, cannot capture a structured binding)
+    auto it = std::find_if(groups.begin(), groups.end(), [&wanted = base](const Group& g) { return g.name == wanted; });
     if (it == groups.end()) {
       groups.push_back({base, rot, {}});
       groups.back().col.fill(CsvReader::npos);

@@ -1,20 +1,30 @@
 #include "mmocap/pipeline/estimate.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <memory>
 #include <string>
 
 #include "mmocap/core/error.hpp"
+#include "mmocap/pipeline/heading_fallback.hpp"
 #include "mmocap/pipeline/streaming_estimator.hpp"
 
 namespace mmocap::pipeline {
 
 namespace {
 
-// Three trajectories on the recording's time axis, holding the start (displacement 0, phase stand) until filled.
-EstimatePair make_pair_for(const Recording& rec, const EstimateOptions& options) {
+// Three trajectories on the recording's time axis, holding the start (displacement 0, phase stand) until filled,
+// each saying at every sample how many sensors had no valid sample there.
+EstimatePair make_pair_for(const Recording& rec, const std::array<const SensorSeries*, kSegmentCount>& series,
+                           const EstimateOptions& options) {
+  std::vector<std::uint8_t> missing(rec.size(), 0);
+  for (const SensorSeries* s : series) {
+    for (std::size_t i = 0; i < rec.size(); ++i) if (!s->samples[i].has_inertial()) ++missing[i];
+  }
   EstimatePair out;
   for (Trajectory* t : {&out.paper, &out.int_baseline, &out.zupt}) {
+    t->sensors_missing = missing;
     t->time_s = rec.time_s;
     t->p_W_root.assign(rec.size(), Eigen::Vector3d::Zero());
     t->phase.assign(rec.size(), Phase::stand);
@@ -56,6 +66,18 @@ void relabel_offline(EstimatePair& out, const std::vector<double>& depth_m, cons
   out.int_baseline.phase = out.zupt.phase = out.paper.phase;
 }
 
+// A result is finite or it is an error: no NaN or inf leaves the estimator as if it were a position.
+void require_finite(const EstimatePair& out, const Recording& rec) {
+  for (const Trajectory* t : {&out.paper, &out.int_baseline, &out.zupt}) {
+    for (std::size_t i = 0; i < t->size(); ++i) {
+      if (!t->p_W_root[i].allFinite()) {
+        throw InputError(fmt::format("{}: the estimate is not finite from t = {:.3f} s (an input the screening let "
+                                     "through; docs/RELIABILITY.md)", rec.source, t->time_s[i]));
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::array<Eigen::Quaterniond, kSegmentCount> require_mountings(const Body& body, const std::string& source) {
@@ -81,7 +103,7 @@ EstimatePair estimate_both_with_orientations(const Recording& rec, const Body& b
   }
   const auto q_BS = require_mountings(body, "body");
   auto pipe = std::make_unique<Pipeline>(body, q_BS, options.params);
-  EstimatePair out = make_pair_for(rec, options);
+  EstimatePair out = make_pair_for(rec, series, options);
   std::array<const ImuSample*, kSegmentCount> imu{};
   std::vector<double> depth(rec.size(), kNaN);
   for (std::size_t i = 0; i < rec.size(); ++i) {
@@ -91,6 +113,7 @@ EstimatePair estimate_both_with_orientations(const Recording& rec, const Body& b
     put_frame(out, i, f, q_WB[i], options);
   }
   relabel_offline(out, depth, options);
+  require_finite(out, rec);
   return out;
 }
 
@@ -127,7 +150,25 @@ std::vector<kinematics::Orientations> calc_orientations_W(
   return out;
 }
 
-EstimatePair estimate_both(const Recording& rec, const Body& body, const EstimateOptions& options) {
+EstimateOptions resolve_heading(const Recording& rec, const EstimateOptions& options, std::string* warning) {
+  if (options.params.heading != kinematics::HeadingReference::pelvis || !options.orientation.use_mag) return options;
+  std::string silent;
+  for (const SensorSeries* s : require_body_sensors(rec)) {
+    const bool any = std::any_of(s->samples.begin(), s->samples.end(), [](const ImuSample& x) { return x.has_mag(); });
+    if (!any) silent += (silent.empty() ? "" : ", ") + s->name;
+  }
+  if (silent.empty()) return options;
+  EstimateOptions out = options;
+  out.params.heading = kinematics::HeadingReference::per_sensor;
+  if (warning != nullptr) {
+    *warning = "--heading pelvis needs every magnetometer, and " + silent +
+               " gives no value: each sensor's own heading is used instead (--heading per-sensor)";
+  }
+  return out;
+}
+
+EstimatePair estimate_both(const Recording& rec, const Body& body, const EstimateOptions& requested) {
+  const EstimateOptions options = resolve_heading(rec, requested);
   const auto series = require_body_sensors(rec);
   const auto q_BS = require_mountings(body, "body");
   if (options.smooth_orientation || options.orientation.filter != FilterKind::ckf) {
@@ -141,7 +182,7 @@ EstimatePair estimate_both(const Recording& rec, const Body& body, const Estimat
   }
   auto est = std::make_unique<StreamingEstimator>(body, q_BS, options.params, options.orientation.ckf,
                                                   options.orientation.use_mag);
-  EstimatePair out = make_pair_for(rec, options);
+  EstimatePair out = make_pair_for(rec, series, options);
   std::array<const ImuSample*, kSegmentCount> imu{};
   std::vector<double> depth(rec.size(), kNaN);
   std::size_t first = rec.size();
@@ -160,6 +201,7 @@ EstimatePair estimate_both(const Recording& rec, const Body& body, const Estimat
       for (auto& q : t->q_WB) std::fill(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(first), q[first]);
     }
   }
+  require_finite(out, rec);
   return out;
 }
 

@@ -1,0 +1,11 @@
+#pragma once
+// --allow-any-body, for every command that reads a body file: lengths outside a human's range are refused
+// unless it is given (io/body_json.hpp, BodyReadOptions).
+
+#include <CLI/CLI.hpp>
+
+namespace mmocap::cli {
+
+void add_allow_any_body_flag(CLI::App* cmd, bool& allow_any_body);
+
+}  // namespace mmocap::cli

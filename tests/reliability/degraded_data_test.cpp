@@ -1,0 +1,106 @@
+// Degraded and hostile data through the whole method (issue 14): a spike no gyroscope can measure, a value of
+// 1e308, a foot sensor lost for two seconds, a silent magnetometer. Each is found, counted and said, and the
+// estimate stays near the one from clean data instead of following the corrupt samples. Simulated walks (MEMS
+// noise, seeded): the clean estimate of the same seed is the reference, the truth the yardstick.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "mmocap/evaluation/metrics.hpp"
+#include "mmocap/io/data_quality.hpp"
+#include "mmocap/pipeline/estimate.hpp"
+#include "mmocap/pipeline/heading_fallback.hpp"
+#include "mmocap/simulation/simulate.hpp"
+
+namespace mmocap {
+namespace {
+
+sim::Simulation walk(std::uint64_t seed) {
+  sim::SimulationConfig cfg;
+  cfg.scenario = sim::Scenario::walk_line;
+  cfg.seed = seed;
+  cfg.noise = sim::NoisePreset::mems;
+  return sim::simulate(cfg);
+}
+
+SensorSeries& series(Recording& rec, Segment seg) { return *rec.find(name(seg)); }
+
+double end_error(const Trajectory& est, const Trajectory& truth) {
+  return evaluation::evaluate(est, truth).end_error_horizontal_m;
+}
+
+// The sample index nearest to time t.
+std::size_t at(const Recording& rec, double t) {
+  std::size_t i = 0;
+  while (i + 1 < rec.size() && rec.time_s[i] < t) ++i;
+  return i;
+}
+
+TEST(DegradedData, AGyroscopeSpikeIsDroppedAndTheWalkStaysOnCourse) {
+  const sim::Simulation s = walk(1);
+  const double clean = end_error(pipeline::estimate(s.recording, s.measured_body), s.truth);
+  Recording rec = s.recording;
+  series(rec, Segment::pelvis).samples[at(rec, 5.0)].gyr_S.z() = 1000.0;  // rad/s
+  const RecordingQuality q = screen_recording(rec);
+  EXPECT_EQ(q.sensors[0].out_of_range, 1u);
+  const double spiked = end_error(pipeline::estimate(rec, s.measured_body), s.truth);
+  std::printf("gyro spike: end error clean %.3f m, with the spike dropped %.3f m\n", clean, spiked);
+  EXPECT_LT(std::abs(spiked - clean), 0.02);
+}
+
+TEST(DegradedData, AValueOf1e308NeverReachesTheResult) {
+  const sim::Simulation s = walk(2);
+  Recording rec = s.recording;
+  series(rec, Segment::thigh_l).samples[at(rec, 4.0)].acc_S.x() = 1e308;
+  screen_recording(rec);
+  const Trajectory t = pipeline::estimate(rec, s.measured_body);
+  for (const auto& p : t.p_W_root) ASSERT_TRUE(p.allFinite());
+  EXPECT_LT(end_error(t, s.truth), 0.3);
+}
+
+TEST(DegradedData, ATwoSecondGapInOneFootIsReportedAndBridged) {
+  for (std::uint64_t seed : {3u, 4u, 5u}) {
+    const sim::Simulation s = walk(seed);
+    const double clean = end_error(pipeline::estimate(s.recording, s.measured_body), s.truth);
+    Recording rec = s.recording;
+    auto& foot = series(rec, Segment::foot_r).samples;
+    for (std::size_t i = at(rec, 5.0); i < at(rec, 7.0); ++i) foot[i] = ImuSample{};
+    const auto w = quality_warnings(screen_recording(rec));
+    EXPECT_THAT(w, ::testing::Contains(::testing::HasSubstr("foot_r: no data for 2.00 s from t = 4.99 s")));
+    const Trajectory t = pipeline::estimate(rec, s.measured_body);
+    const double gap = end_error(t, s.truth);
+    std::printf("seed %llu: end error clean %.3f m, 2 s foot gap %.3f m\n", static_cast<unsigned long long>(seed),
+                clean, gap);
+    // Not integrated through: the issue's 2.6 m came from one foot's strapdown carried over the gap.
+    EXPECT_LT(gap, clean + 0.25);
+    EXPECT_EQ(t.sensors_missing[at(rec, 6.0)], 1);
+    EXPECT_EQ(t.sensors_missing[at(rec, 8.0)], 0);
+  }
+}
+
+TEST(DegradedData, ASilentPelvisMagnetometerWithPelvisHeading) {
+  for (std::uint64_t seed : {6u, 7u}) {
+    const sim::Simulation s = walk(seed);
+    pipeline::EstimateOptions opt;
+    opt.params.heading = kinematics::HeadingReference::pelvis;
+    const double clean = end_error(pipeline::estimate(s.recording, s.measured_body, opt), s.truth);
+    Recording rec = s.recording;
+    for (auto& x : series(rec, Segment::pelvis).samples) x.mag_S.setConstant(kNaN);
+    const auto w = quality_warnings(screen_recording(rec));
+    EXPECT_THAT(w, ::testing::Contains("pelvis: the magnetometer gives no value at all"));
+    std::string warning;
+    EXPECT_EQ(pipeline::resolve_heading(rec, opt, &warning).params.heading, kinematics::HeadingReference::per_sensor);
+    EXPECT_THAT(warning, ::testing::HasSubstr("--heading pelvis needs every magnetometer, and pelvis gives no value"));
+    const double silent = end_error(pipeline::estimate(rec, s.measured_body, opt), s.truth);
+    pipeline::EstimateOptions per_sensor;
+    const double own = end_error(pipeline::estimate(rec, s.measured_body, per_sensor), s.truth);
+    std::printf("seed %llu: --heading pelvis end error clean %.3f m, pelvis magnetometer silent %.3f m\n",
+                static_cast<unsigned long long>(seed), clean, silent);
+    EXPECT_DOUBLE_EQ(silent, own) << "the per-sensor headings, not a common frame the pelvis cannot give";
+  }
+}
+
+}  // namespace
+}  // namespace mmocap
