@@ -4,7 +4,7 @@
 // ten times a second (the library's Progress throttles), cleared when the job is done. The environment variable
 // MMOCAP_PROGRESS_AFTER_S sets that second (tests set 0 to see the line on a short job).
 
-#include "mmocap/report/progress.hpp"
+#include "mmocap/core/progress.hpp"
 
 namespace mmocap::cli {
 

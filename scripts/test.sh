@@ -10,6 +10,9 @@ echo "== build (warnings are errors) and test"
 bash scripts/build.sh build-test -DMMOCAP_WERROR=ON
 ctest --test-dir build-test --output-on-failure --parallel "$(nproc)"
 
+echo "== install, and build a project that uses the installed package (examples/consumer)"
+bash scripts/consumer.sh build-test
+
 echo "== build with ASan + UBSan and test"
 bash scripts/build.sh build-sanitize -DMMOCAP_WERROR=ON -DMMOCAP_SANITIZE=ON -DMMOCAP_BUILD_BENCHMARKS=OFF
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

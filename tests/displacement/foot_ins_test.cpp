@@ -1,6 +1,7 @@
 // The foot sensor's zero-velocity strapdown (displacement/foot_ins.hpp) on a synthetic step: stand, one swing
 // of a known path, stand again.
 
+#include "mmocap/core/physics.hpp"
 #include "mmocap/displacement/foot_ins.hpp"
 
 #include <gtest/gtest.h>
@@ -11,7 +12,7 @@
 namespace mmocap::displacement {
 namespace {
 
-constexpr double kG = 9.81;
+constexpr double kG = mmocap::kGravity_mps2;
 
 // A minimum-jerk step of length L (x) and height 0 at both ends, over T seconds; its acceleration at t.
 Eigen::Vector3d step_acc(double t, double L, double T) {

@@ -6,13 +6,14 @@
 #include <cmath>
 #include <vector>
 
+#include "mmocap/core/physics.hpp"
 #include "mmocap/core/recording.hpp"
-#include "mmocap/orientation/rotation_math.hpp"
+#include "mmocap/core/rotation_math.hpp"
 
 namespace mmocap::test {
 
 inline constexpr double kDeg = 3.14159265358979323846 / 180.0;
-inline constexpr double kG = 9.81;
+inline constexpr double kG = mmocap::kGravity_mps2;
 
 // The earth field in NWU: 50 uT, dip 60 degrees (pointing down and north).
 inline Eigen::Vector3d field_N() { return 50.0 * Eigen::Vector3d(std::cos(60 * kDeg), 0.0, -std::sin(60 * kDeg)); }

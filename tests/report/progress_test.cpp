@@ -1,6 +1,6 @@
 // Progress: throttled callbacks, a clock read only every so many units, silent by default.
 
-#include "mmocap/report/progress.hpp"
+#include "mmocap/core/progress.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 
 #include "mmocap/core/error.hpp"
-#include "mmocap/orientation/rotation_math.hpp"
+#include "mmocap/core/rotation_math.hpp"
 
 namespace mmocap {
 

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <optional>
 
+#include "mmocap/core/physics.hpp"
 #include "mmocap/core/recording.hpp"
 
 namespace mmocap {
@@ -16,7 +17,7 @@ struct StillPeriodParams {
   double max_acc_deviation_m_s2 = 0.6; // windowed mean ||f| - gravity| above this is motion
   double window_s = 0.1;               // averaging window that keeps sensor noise from ending the period
   double min_duration_s = 0.5;         // a shorter still start is not a usable calibration pose
-  double gravity_m_s2 = 9.81;
+  double gravity_m_s2 = kGravity_mps2;
 };
 
 struct StillPeriod {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mmocap/orientation/rotation_math.hpp"
+#include "mmocap/core/rotation_math.hpp"
 
 namespace mmocap::displacement {
 

@@ -29,12 +29,13 @@
 #include <array>
 #include <vector>
 
+#include "mmocap/core/physics.hpp"
 #include "mmocap/core/trajectory.hpp"
 
 namespace mmocap::gait {
 
 struct GaitPatternParams {
-  double gravity_mps2 = 9.81;       // g
+  double gravity_mps2 = kGravity_mps2;  // g
   double arm_acc_mps2 = 15.0;       // root's vertical specific force that arms the jump search (paper: 15 m/s^2)
   double arm_hold_s = 0.6;          // how long an arming stays valid, s
   double fall_slope_mps3 = -500.0;  // falling edge: slope below this (paper: -5 m/s^2 per sample at 100 Hz)

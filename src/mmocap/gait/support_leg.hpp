@@ -43,13 +43,14 @@
 #include <Eigen/Core>
 #include <array>
 
+#include "mmocap/core/physics.hpp"
 #include "mmocap/core/segment.hpp"
 #include "mmocap/core/trajectory.hpp"
 
 namespace mmocap::gait {
 
 struct SupportParams {
-  double gravity_mps2 = 9.81;
+  double gravity_mps2 = kGravity_mps2;
   double sigma_acc_mps2 = 1.0;     // stillness falls to 0.6 at this | |f| - g |
   double sigma_gyr_radps = 1.5;    // ... and at this |omega|
   double still_min = 0.1;          // s_l + s_r below this: the inertial vote is neutral (0.5)

@@ -25,7 +25,7 @@
 
 #include "mmocap/core/body.hpp"
 #include "mmocap/core/trajectory.hpp"
-#include "mmocap/report/progress.hpp"
+#include "mmocap/core/progress.hpp"
 
 namespace mmocap {
 

@@ -23,6 +23,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "mmocap/core/physics.hpp"
 #include "mmocap/core/recording.hpp"
 #include "mmocap/orientation/earth_frame.hpp"
 
@@ -46,7 +47,7 @@ struct CkfParams {
                                  // acceleration that the low-pass does not average out (runs, turns)
   double acc_gate = 3.0;         // innovation test: beyond acc_gate standard deviations the noise is raised so
                                  // that the innovation sits at the gate (outlier down-weighting), 1
-  double gravity = 9.81;         // magnitude of gravity, m/s^2
+  double gravity = kGravity_mps2; // magnitude of gravity, m/s^2
 
   // --- heading (magnetometer) ---
   double mag_noise = 0.6;               // noise density of the heading measurement, rad*sqrt(s)

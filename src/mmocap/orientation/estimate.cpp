@@ -5,7 +5,7 @@
 #include <utility>
 
 #include "mmocap/core/error.hpp"
-#include "mmocap/orientation/rotation_math.hpp"
+#include "mmocap/core/rotation_math.hpp"
 
 namespace mmocap {
 

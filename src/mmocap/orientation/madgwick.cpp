@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "mmocap/orientation/rotation_math.hpp"
+#include "mmocap/core/rotation_math.hpp"
 
 namespace mmocap {
 

@@ -7,6 +7,7 @@
 #include <array>
 
 #include "mmocap/core/body.hpp"
+#include "mmocap/core/physics.hpp"
 #include "mmocap/core/recording.hpp"
 #include "mmocap/core/trajectory.hpp"
 #include "mmocap/displacement/displacement.hpp"
@@ -86,8 +87,5 @@ class Pipeline {
   Phase prev_phase_ = Phase::stand;
   kinematics::BodyPose prev_pose_;
 };
-
-// Gravity in W (docs/CONVENTIONS.md).
-inline const Eigen::Vector3d kGravity_W{0.0, 0.0, -9.81};
 
 }  // namespace mmocap::pipeline

@@ -7,14 +7,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mmocap/core/physics.hpp"
 #include "mmocap/core/recording.hpp"
 #include "mmocap/io/csv_reader.hpp"
 
 namespace mmocap::report {
 
 namespace {
-
-constexpr double kGravity_mps2 = 9.81;  // |g_W| (docs/CONVENTIONS.md)
 
 struct Styled {
   const PlotTrajectory* t;

@@ -425,7 +425,7 @@ class BvhMotion final : public ExternalMotion {
       }
       std::size_t j = i;
       std::vector<double> dev;
-      for (; j < nf && !on[0][j] && !on[1][j]; ++j) dev.push_back(std::abs(a_z[j] + kGravity));
+      for (; j < nf && !on[0][j] && !on[1][j]; ++j) dev.push_back(std::abs(a_z[j] + kGravity_mps2));
       std::nth_element(dev.begin(), dev.begin() + static_cast<long>(dev.size() / 2), dev.end());
       const bool ballistic = static_cast<double>(j - i) * dt >= kMinFlight_s && dev[dev.size() / 2] < kBallisticTol;
       for (std::size_t k = i; k < j; ++k) {

@@ -466,7 +466,7 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
     footprint_ = last;
   }
   // Flight knots (acceleration exactly -g) keep their derivatives; the others get theirs from their neighbours.
-  auto is_flight = [](const Knot& k) { return k.a == -kGravity; };
+  auto is_flight = [](const Knot& k) { return k.a == -kGravity_mps2; };
   std::vector<std::pair<double, double>> flights;
   auto fill_z = [&](const std::vector<Knot>& kk) {
     std::vector<Knot> filled = fill_derivatives(kk);
@@ -485,9 +485,9 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
       const double z_hs = height_for(st.t_hs, st.side, deg(26.0));
       const double z_mid = height_for(st.t_hs + 0.35 * st.tau, st.side, deg(45.0));
       if (flight_step(k) && to_prev > kr.back().t_s + 0.02) {
-        const double v_up = 0.5 * kGravity * t_flight;
-        kr.push_back({to_prev, z_hs, v_up, -kGravity});
-        kr.push_back({st.t_hs, z_hs, -v_up, -kGravity});
+        const double v_up = 0.5 * kGravity_mps2 * t_flight;
+        kr.push_back({to_prev, z_hs, v_up, -kGravity_mps2});
+        kr.push_back({st.t_hs, z_hs, -v_up, -kGravity_mps2});
         flights.emplace_back(to_prev, st.t_hs);
       } else {
         kr.push_back({st.t_hs, z_hs, 0.0, 0.0});
@@ -689,7 +689,7 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
 void PlanBuilder::jump(const JumpParams& J) {
   if (!settled_) settle();
   add_rest_knots(t_);
-  const double g = kGravity;
+  const double g = kGravity_mps2;
   const Eigen::Vector2d f(std::cos(heading_), std::sin(heading_));
   const Eigen::Quaterniond q_level = rpy(heading_, 0.0, 0.0);
   const double vh = J.forward_speed_mps, vz = J.takeoff_speed_mps;

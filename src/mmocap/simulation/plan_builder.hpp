@@ -11,12 +11,11 @@
 #include <random>
 
 #include "mmocap/core/body.hpp"
+#include "mmocap/core/physics.hpp"
 #include "mmocap/simulation/motion.hpp"
 #include "mmocap/simulation/path.hpp"
 
 namespace mmocap::sim {
-
-inline constexpr double kGravity = 9.81;  // m/s^2, |g_W|
 
 enum class WalkDirection { forward, backward, left, right };
 

@@ -4,11 +4,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "mmocap/core/physics.hpp"
+
 namespace mmocap::sim {
 
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kG = 9.81;
+constexpr double kG = kGravity_mps2;
 }  // namespace
 
 std::optional<NoisePreset> find_noise_preset(std::string_view n) {

@@ -12,6 +12,7 @@
 #include <sys/mman.h>
 #endif
 
+#include "mmocap/core/physics.hpp"
 #include "mmocap/simulation/bvh_motion.hpp"
 #include "mmocap/simulation/plan_builder.hpp"
 
@@ -20,7 +21,6 @@ namespace mmocap::sim {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-const Eigen::Vector3d kGravity_W(0.0, 0.0, -kGravity);
 
 // Stream numbers for stream_seed(): one per independent random process.
 enum Stream : std::uint64_t {

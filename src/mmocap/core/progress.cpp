@@ -1,4 +1,4 @@
-#include "mmocap/report/progress.hpp"
+#include "mmocap/core/progress.hpp"
 
 #include <fmt/format.h>
 

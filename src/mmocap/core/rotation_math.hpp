@@ -1,5 +1,6 @@
 #pragma once
-// Small rotation kernels shared by the orientation filters. Hamilton quaternions, rotation vectors in radians.
+// Small rotation kernels shared by calibration, the orientation filters and the foot INS (one place, low in the
+// layers: core). Hamilton quaternions, rotation vectors in radians.
 
 #include <Eigen/Geometry>
 #include <cmath>
