@@ -23,6 +23,7 @@ struct ReproduceConfig {
   double rate_hz = 100.0;
   std::string bvh_dir;
   bool no_bvh = false;
+  bool beyond = false;
   bool smooth = false;
   bool truth_orientations = false;
   bool acc_compensation = false;
@@ -40,21 +41,21 @@ void run_reproduce_command(const ReproduceConfig& c) {
   o.truth_orientations = c.truth_orientations;
   o.estimate.params.acc_compensation = c.acc_compensation;
   for (const std::string& p : c.params) apply_param(o.estimate, p, "--param");
-  if (!c.no_bvh) {
-    const std::string dir = c.bvh_dir.empty() ? std::string(MMOCAP_DEFAULT_BVH_DIR) : c.bvh_dir;
-    if (!std::filesystem::is_directory(dir)) {
-      if (!c.bvh_dir.empty()) throw InputError(dir + ": not a directory (--bvh-dir)");
-    } else {
-      for (const auto& e : std::filesystem::directory_iterator(dir)) {
-        if (e.path().extension() == ".bvh") o.bvh_files.push_back(e.path().string());
-      }
-      std::sort(o.bvh_files.begin(), o.bvh_files.end());
+  // The shared clips feed the "beyond the paper" table; a folder given with --bvh-dir also gets the paper's
+  // per-axis layout, a section per file.
+  const std::string shared_dir = std::string(MMOCAP_DEFAULT_BVH_DIR);
+  if (!c.no_bvh && !c.bvh_dir.empty() && !c.beyond) {
+    if (!std::filesystem::is_directory(c.bvh_dir)) throw InputError(c.bvh_dir + ": not a directory (--bvh-dir)");
+    for (const auto& e : std::filesystem::directory_iterator(c.bvh_dir)) {
+      if (e.path().extension() == ".bvh") o.bvh_files.push_back(e.path().string());
     }
+    std::sort(o.bvh_files.begin(), o.bvh_files.end());
   }
+  const std::string beyond_dir = c.no_bvh || !std::filesystem::is_directory(shared_dir) ? std::string() : shared_dir;
   const auto t0 = std::chrono::steady_clock::now();
-  const auto experiments = report::run_reproduce(o);
+  if (!c.beyond) fmt::print("{}", report::format_tables(report::run_reproduce(o), o));
+  fmt::print("{}", report::format_beyond(report::run_beyond(o, beyond_dir), o));
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  fmt::print("{}", report::format_tables(experiments, o));
   fmt::print("\n({:.1f} s)\n", secs);
 }
 
@@ -71,8 +72,13 @@ void add_reproduce_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--noise", c->noise, "Simulator noise preset: ideal, mems or consumer")->capture_default_str();
   cmd->add_option("--rate", c->rate_hz, "Sampling rate, Hz")->check(CLI::Range(20.0, 2000.0))->capture_default_str();
-  cmd->add_option("--bvh-dir", c->bvh_dir, "Folder of BVH files for BVH-driven experiments (default: the shared data)");
+  cmd->add_option("--bvh-dir", c->bvh_dir,
+                  "Folder of BVH files, each run in the paper's layout as well (the shared CMU clips are always in "
+                  "the table beyond the paper)");
   cmd->add_flag("--no-bvh", c->no_bvh, "Skip the BVH-driven experiments");
+  cmd->add_flag("--beyond", c->beyond,
+                "Only the table \"beyond the paper\": runs, backward and side steps, hops, jacks, jump rope, "
+                "figure-eight, start-stop and the shared CMU clips, with the issue's targets");
   cmd->add_flag("--smooth-orientation", c->smooth, "Offline forward-backward orientation smoother");
   cmd->add_flag("--truth-orientation", c->truth_orientations,
                 "Use the simulator's true segment orientations (the method's own error, without the filters')");

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -9,6 +10,7 @@
 #include "commands.hpp"
 #include "mmocap/core/error.hpp"
 #include "mmocap/io/body_json.hpp"
+#include "mmocap/io/bvh_legs.hpp"
 #include "mmocap/io/output_file.hpp"
 #include "mmocap/io/recording_csv.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
@@ -22,12 +24,17 @@ struct SimulateArgs {
   std::string scenario;
   std::string prefix;
   std::string bvh;
+  std::string bvh_unit;  // empty: inferred
+  std::string bvh_up;    // empty: inferred
+  long bvh_start = -1;   // < 0: inferred (T-pose skipped)
+  long bvh_end = -1;     // < 0: the last frame
   std::uint64_t seed = 1;
   double rate_hz = 100.0;
   double duration_s = 0.0;  // 0: the scenario's own length
   std::string noise = "ideal";
   double radius_m = 10.0;
-  int count = 3;
+  int count = -1;  // -1: the scenario's own
+  double speed_mps = 3.0;
   bool no_mountings = false;
   double length_error_sd_m = 0.01;
   bool mag_disturbance = false;
@@ -39,7 +46,7 @@ struct SimulateArgs {
 
 void list_scenarios() {
   for (const auto& s : sim::scenario_list()) fmt::print("{:<14} {}\n", s.name, s.description);
-  fmt::print("{:<14} {}\n", "--bvh FILE", "drive the body from optical motion capture (BVH, cm or m, Y up)");
+  fmt::print("{:<14} {}\n", "--bvh FILE", "drive the body from optical motion capture (BVH: CMU, MVN, 3ds Max, Mixamo, Bandai-Namco, DAZ skeletons)");
 }
 
 void run_simulate(const SimulateArgs& a) {
@@ -56,6 +63,19 @@ void run_simulate(const SimulateArgs& a) {
   } else {
     if (!a.scenario.empty()) throw InputError("simulate: give either a SCENARIO or --bvh FILE, not both");
     cfg.bvh_path = a.bvh;
+    if (!a.bvh_unit.empty()) {
+      cfg.bvh.metres_per_unit = parse_bvh_unit(a.bvh_unit);
+      if (!cfg.bvh.metres_per_unit) throw InputError("--bvh-unit: expected m, cm, mm, inch or asf, got '" + a.bvh_unit + "'");
+    }
+    if (!a.bvh_up.empty()) {
+      if (a.bvh_up != "y" && a.bvh_up != "z") throw InputError("--bvh-up: expected y or z, got '" + a.bvh_up + "'");
+      cfg.bvh.up_axis = a.bvh_up == "y" ? 1 : 2;
+    }
+    if (a.bvh_start >= 0) cfg.bvh.start_frame = static_cast<std::size_t>(a.bvh_start);
+    if (a.bvh_end >= 0) cfg.bvh.end_frame = static_cast<std::size_t>(a.bvh_end);
+  }
+  if (a.bvh.empty() && (!a.bvh_unit.empty() || !a.bvh_up.empty() || a.bvh_start >= 0 || a.bvh_end >= 0)) {
+    throw InputError("simulate: --bvh-unit, --bvh-up, --bvh-start and --bvh-end need --bvh FILE");
   }
   if (a.prefix.empty()) throw InputError("simulate: -o PREFIX is required");
   const auto noise = sim::find_noise_preset(a.noise);
@@ -67,7 +87,11 @@ void run_simulate(const SimulateArgs& a) {
                                  sim::kCalibrationStill_s + 1.0));
   }
   if (!(a.radius_m >= 1.0)) throw InputError("--radius: expected a radius of at least 1 m");
-  if (a.count < 1) throw InputError("--count: expected at least 1");
+  if (a.count != -1 && a.count < 1) throw InputError("--count: expected at least 1");
+  if (!(a.speed_mps >= sim::kRunSpeedMin_mps && a.speed_mps <= sim::kRunSpeedMax_mps)) {
+    throw InputError(fmt::format("--speed: expected a running speed in [{}, {}] m/s", sim::kRunSpeedMin_mps,
+                                 sim::kRunSpeedMax_mps));
+  }
   if (!(a.length_error_sd_m >= 0.0 && a.length_error_sd_m < 0.1)) {
     throw InputError("--length-error-sd: expected a standard deviation in [0, 0.1) m");
   }
@@ -80,7 +104,8 @@ void run_simulate(const SimulateArgs& a) {
   cfg.rate_hz = a.rate_hz;
   if (a.duration_s > 0.0) cfg.options.duration_s = a.duration_s;
   cfg.options.radius_m = a.radius_m;
-  cfg.options.count = a.count;
+  cfg.options.count = std::max(a.count, 0);
+  cfg.options.speed_mps = a.speed_mps;
   cfg.noise = *noise;
   cfg.mountings_in_body_file = !a.no_mountings;
   cfg.length_error_sd_m = a.length_error_sd_m;
@@ -111,12 +136,19 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("-o,--output", a->prefix, "Output prefix");
   cmd->add_flag("--list", a->list, "List the scenarios, a line each");
   cmd->add_option("--bvh", a->bvh, "Drive the body from this BVH file instead of a scenario");
+  cmd->add_option("--bvh-unit", a->bvh_unit, "Length unit of the BVH file: m, cm, mm, inch or asf (CMU ASF units, "
+                                             "0.056444 m); default: inferred from the legs' length");
+  cmd->add_option("--bvh-up", a->bvh_up, "Up axis of the BVH file: y or z (default: the axis its legs hang along)");
+  cmd->add_option("--bvh-start", a->bvh_start,
+                  "First BVH frame to use, 0-based (default 0, or 1 when frame 0 is a T-pose)");
+  cmd->add_option("--bvh-end", a->bvh_end, "Drop the BVH frames from this one on, 0-based (default: keep all)");
   cmd->add_option("--seed", a->seed, "Seed of every random stream (default 1)");
   cmd->add_option("--rate", a->rate_hz, "Sample rate, Hz (default 100)");
   cmd->add_option("--duration", a->duration_s, "Length in seconds (default: the scenario's own)");
   cmd->add_option("--noise", a->noise, "Sensor errors: ideal, mems or consumer (default ideal)");
   cmd->add_option("--radius", a->radius_m, "walk-circle radius, m (default 10)");
-  cmd->add_option("--count", a->count, "Number of jumps or squats (default 3)");
+  cmd->add_option("--count", a->count, "Number of jumps, squats or hops (default: the scenario's own, --list)");
+  cmd->add_option("--speed", a->speed_mps, "run: speed once under way, 2.5 to 5 m/s (default 3)");
   cmd->add_flag("--no-mountings", a->no_mountings, "Leave the sensor mountings out of the body file");
   cmd->add_option("--length-error-sd", a->length_error_sd_m,
                   "Tape-measure error of the body file's lengths, standard deviation in m (default 0.01)");

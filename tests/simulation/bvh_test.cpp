@@ -11,11 +11,12 @@
 #include <functional>
 #include <iomanip>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "mmocap/io/bvh.hpp"
-#include "mmocap/io/bvh_trajectory.hpp"
+#include "mmocap/io/bvh_legs.hpp"
 #include "mmocap/simulation/bvh_motion.hpp"
 #include "mmocap/simulation/track.hpp"
 #include "mmocap/simulation/simulate.hpp"
@@ -24,69 +25,91 @@ namespace mmocap::sim {
 namespace {
 
 // BVH mode: the root path is the clip's (hip midpoint) to 1 mm; lengths are constant; the signals are sane.
+// The CMU cgspeed clips (ASF units, a T-pose in frame 0, starting in motion) as well as the walks; 09_03's
+// last four frames are a capture glitch and are cut with --bvh-end's option.
 TEST(BvhMode, ReproducesTheClipsRootPath) {
   struct Clip {
     const char* file;
-    const char* lhip;
-    const char* rhip;
+    std::optional<std::size_t> end_frame;
+    double min_travel_m;  // horizontal distance from start to end, at least
+    // The pelvis' specific force stays below this, m/s^2: the walks' is that of walking; the runs and jumps
+    // keep the spikes of their markers at push-offs and landings (the root keeps to the clip's within 0.8 mm),
+    // up to 210 m/s^2 for a sample (docs/SIMULATOR.md).
+    double max_pelvis_f;
+    std::size_t max_glitches;
   };
-  for (const Clip& c : {Clip{"cmu_16_15_walk.bvh", "lfemur", "rfemur"},
-                        Clip{"cmu_131_01_start_walk_stop_meters.bvh", "LeftHip", "RightHip"}}) {
+  for (const Clip& c : {Clip{"cmu_16_15_walk.bvh", {}, 2.0, 40.0, 0},
+                        Clip{"cmu_131_01_start_walk_stop_meters.bvh", {}, 2.0, 40.0, 1},
+                        Clip{"cmu_16_35_run.bvh", {}, 3.0, 250.0, 1}, Clip{"cmu_09_03_run.bvh", 125, 3.0, 250.0, 1},
+                        Clip{"cmu_16_06_forward_jump.bvh", {}, 1.0, 250.0, 2},
+                        Clip{"cmu_83_45_hop_forward.bvh", {}, 0.3, 250.0, 10}}) {
     const std::string path = std::string(MMOCAP_SHARED_DATA) + "/bvh/" + c.file;
-    const BvhClip clip = read_bvh(path);
+    const BvhClip raw = read_bvh(path);
+    const auto legs = find_bvh_legs(raw);
+    const double mpu = infer_metres_per_unit(raw, legs);
+    const std::size_t first = first_frame_is_tpose(raw, legs, mpu) ? 1 : 0;
+    const BvhClip clip = bvh_frames(raw, first, c.end_frame.value_or(raw.frame_count()));
     SimulationConfig cfg;
     cfg.bvh_path = path;
+    cfg.bvh.end_frame = c.end_frame;
     cfg.rate_hz = 1.0 / clip.frame_time_s;  // samples fall on frames once the clip runs at its own speed
     const Simulation sim = simulate(cfg);
-    BvhTrajectoryOptions o;
-    o.left_hip = c.lhip;
-    o.right_hip = c.rhip;
-    o.with_orientations = false;
-    const Trajectory ref = bvh_trajectory(clip, o);
-    // The simulator turns W about Z so that the subject faces X at the first frame: undo that with the first
-    // frame's hip line.
-    const auto poses = to_world(calc_global_poses(clip, 0), yup_axes(*guess_length_unit(clip)));
-    const Eigen::Vector3d left = poses[*clip.find_joint(c.lhip)].p_W - poses[*clip.find_joint(c.rhip)].p_W;
+    // The clip's root (hip midpoint) in W axes and metres, from its first position; the simulator turns W about
+    // Z so that the subject faces X at the first frame: undo that with the first frame's hip line.
+    const BvhAxes axes{q_zup_from_yup(), mpu};
+    std::vector<Eigen::Vector3d> ref;
+    Eigen::Vector3d left = Eigen::Vector3d::Zero();
+    for (std::size_t f = 0; f < clip.frame_count(); ++f) {
+      const auto w = to_world(calc_global_poses(clip, f), axes);
+      ref.push_back(0.5 * (w[legs[0].hip].p_W + w[legs[1].hip].p_W));
+      if (f == 0) left = w[legs[0].hip].p_W - w[legs[1].hip].p_W;
+    }
+    // Single-frame glitches (one in each run, a few in the jumps) are replaced by their neighbours' mean.
+    const auto glitches = bvh_glitch_frames(ref, clip.frame_time_s);
+    for (std::size_t f : glitches) ref[f] = 0.5 * (ref[f - 1] + ref[f + 1]);
+    EXPECT_LE(glitches.size(), c.max_glitches) << c.file;
     const double heading = std::atan2(left.y(), left.x()) - 0.5 * std::numbers::pi;
     const Eigen::AngleAxisd yaw(-heading, Eigen::Vector3d::UnitZ());
-    const double offset = kBvhHold_s + 0.5 * kBvhEase_s;  // clip time = t - offset in the middle
+    const double D = clip.time_s(clip.frame_count() - 1), ease = bvh_ease_s(D);
+    const double offset = kBvhHold_s + 0.5 * ease;  // clip time = t - offset in the middle
     double worst = 0.0, sum_sq = 0.0;
     std::size_t compared = 0;
     for (std::size_t i = 0; i < sim.truth.size(); ++i) {
       const double t = sim.truth.time_s[i];
       const double tc = t - offset;
-      if (t < kBvhHold_s + kBvhEase_s || tc > clip.time_s(clip.frame_count() - 1) - 0.5 * kBvhEase_s) continue;
+      if (t < kBvhHold_s + ease || tc > D - 0.5 * ease) continue;
       // The clip's root at the clip time (between frames: linear, far below a millimetre at 120 Hz).
-      const double tcl = bvh_clip_time(t, clip.time_s(clip.frame_count() - 1));
+      const double tcl = bvh_clip_time(t, D);
       const auto f = std::min(static_cast<std::size_t>(tcl / clip.frame_time_s), clip.frame_count() - 2);
       const double w = tcl / clip.frame_time_s - static_cast<double>(f);
-      const Eigen::Vector3d expected = (1.0 - w) * ref.p_W_root[f] + w * ref.p_W_root[f + 1];
+      const Eigen::Vector3d expected = (1.0 - w) * (ref[f] - ref[0]) + w * (ref[f + 1] - ref[0]);
       ASSERT_NEAR(tcl, tc, 1e-9);
       const double e = (sim.truth.p_W_root[i] - yaw * expected).norm();
       worst = std::max(worst, e);
       sum_sq += e * e;
       ++compared;
     }
-    EXPECT_GT(compared, 200u) << c.file;
+    EXPECT_GT(compared, 60u) << c.file;
     // The other joints are low-passed at 10 Hz against the markers' millimetre jitter; the root is kept within
     // kBvhRootTolerance_m (0.8 mm) of the clip at every frame, so 1 mm holds at worst.
     const double rms = std::sqrt(sum_sq / static_cast<double>(compared));
     EXPECT_LT(rms, 1e-3) << c.file;
     EXPECT_LT(worst, 1e-3) << c.file;
-    // Still and upright-facing at the start, a plausible walk after.
+    // Still and upright-facing at the start, a plausible motion after.
     const auto& acc = sim.recording.sensors[0].samples;
     double f_max = 0.0;
     for (const auto& s : acc) {
       ASSERT_TRUE(s.has_inertial());
       f_max = std::max(f_max, s.acc_S.norm());
     }
-    EXPECT_LT(f_max, 40.0) << c.file;
+    EXPECT_LT(f_max, c.max_pelvis_f) << c.file;
     EXPECT_GT(f_max, 10.5) << c.file;
     const Eigen::Vector3d travelled = sim.truth.p_W_root.back();
-    EXPECT_GT(travelled.head<2>().norm(), 2.0) << c.file;
-    EXPECT_GT(travelled.x(), 0.8 * travelled.head<2>().norm()) << c.file << ": walks along X";
-    std::printf("%s: root path off the clip's by %.2e m RMS, %.2e m at worst over %zu samples; walked %.2f m\n",
-                c.file, rms, worst, compared, travelled.head<2>().norm());
+    EXPECT_GT(travelled.head<2>().norm(), c.min_travel_m) << c.file;
+    EXPECT_GT(travelled.x(), 0.8 * travelled.head<2>().norm()) << c.file << ": moves along X";
+    std::printf("%s: root path off the clip's by %.2e m RMS, %.2e m at worst over %zu samples; moved %.2f m, "
+                "pelvis specific force up to %.1f m/s^2\n",
+                c.file, rms, worst, compared, travelled.head<2>().norm(), f_max);
   }
 }
 
@@ -182,7 +205,7 @@ TEST(BvhMode, FlightOnlyWhenTheRootFallsFreely) {
   const std::string hover = write_clip("mmocap_sim_hover.bvh", 2.5, [](double t) {
     return 0.08 * (smoothstep5((t - 0.8) / 0.3) - smoothstep5((t - 1.5) / 0.3));
   });
-  const double offset = kBvhHold_s + 0.5 * kBvhEase_s;  // simulation time = clip time + offset
+  const double offset = kBvhHold_s + 0.5 * bvh_ease_s(2.5);  // simulation time = clip time + offset
   for (const std::string& path : {jump, hover}) {
     SimulationConfig cfg;
     cfg.bvh_path = path;

@@ -61,10 +61,33 @@ class SimulateCli : public ::testing::Test {
 TEST_F(SimulateCli, ListNamesEveryScenario) {
   const Result r = run_cli("simulate --list");
   ASSERT_EQ(r.code, 0) << r.output;
-  for (const char* s : {"stand", "walk-line", "walk-circle", "walk-backward", "walk-sideways", "jump-vertical",
-                        "jump-forward", "squat", "run", "compound", "--bvh"}) {
+  for (const char* s : {"stand", "walk-line", "walk-circle", "walk-backward", "side-step", "jump-vertical",
+                        "jump-forward", "squat", "run", "compound", "hops", "jumping-jacks", "jump-rope",
+                        "figure-eight", "start-stop", "--bvh"}) {
     EXPECT_NE(("\n" + r.output).find(std::string("\n") + s + " "), std::string::npos) << s << "\n" << r.output;
   }
+}
+
+// The BVH flags: bad values named, and only with --bvh; the old scenario name still runs.
+TEST_F(SimulateCli, BvhFlagsAndOldNames) {
+  const std::string clip = std::string(MMOCAP_SHARED_DATA) + "/bvh/cmu_09_03_run.bvh";
+  Result r = run_cli("simulate --bvh " + clip + " --bvh-unit feet -o " + at("u"));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("--bvh-unit: expected m, cm, mm, inch or asf, got 'feet'"), std::string::npos) << r.output;
+  r = run_cli("simulate --bvh " + clip + " --bvh-up x -o " + at("u"));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("--bvh-up: expected y or z, got 'x'"), std::string::npos) << r.output;
+  r = run_cli("simulate walk-line --bvh-start 1 -o " + at("u"));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("need --bvh FILE"), std::string::npos) << r.output;
+  r = run_cli("simulate run --speed 7 -o " + at("u"));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("--speed: expected a running speed in [2.5, 5] m/s"), std::string::npos) << r.output;
+  // 09_03 with its glitch frames cut off, in ASF units given explicitly.
+  r = run_cli("simulate --bvh " + clip + " --bvh-end 125 --bvh-unit asf --bvh-up y -o " + at("ok"));
+  EXPECT_EQ(r.code, 0) << r.output;
+  r = run_cli("simulate walk-sideways -o " + at("side") + " --duration 4");
+  EXPECT_EQ(r.code, 0) << r.output;
 }
 
 TEST_F(SimulateCli, WritesThreeReadableFilesByteIdenticalPerSeed) {

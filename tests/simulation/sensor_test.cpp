@@ -261,10 +261,12 @@ TEST(Scenarios, RunHasABallisticFlightEveryStride) {
   std::size_t flights = 0;
   double peak = 0.0;
   for (std::size_t i = 1; i < sim.truth.size(); ++i) {
-    const bool in_flight = sim.truth.phase[i] == Phase::flight;
-    if (in_flight && sim.truth.phase[i - 1] != Phase::flight) ++flights;
+    // A flight: no foot down; the phase says run throughout (issue 12).
+    auto airborne = [&](std::size_t k) { return !sim.truth.contact[0][k] && !sim.truth.contact[1][k]; };
+    const bool in_flight = airborne(i);
+    if (in_flight && !airborne(i - 1)) ++flights;
     if (in_flight) {
-      EXPECT_EQ(sim.truth.contact[0][i] + sim.truth.contact[1][i], 0);
+      EXPECT_EQ(sim.truth.phase[i], Phase::run);
       EXPECT_LT(sim.recording.sensors[0].samples[i].acc_S.norm(), 1.5) << "t " << sim.truth.time_s[i];
     }
     peak = std::max(peak, (q_WS(sim, 0, i) * sim.recording.sensors[0].samples[i].acc_S).z());
@@ -281,7 +283,7 @@ TEST(Scenarios, DirectionsPhasesAndTheCompoundSequence) {
   const Simulation back = run(Scenario::walk_backward, 3);
   EXPECT_NEAR(back.truth.p_W_root.back().x(), -5.0, 0.01);
   EXPECT_LT(back.truth.q_WB[0].back().angularDistance(Eigen::Quaterniond::Identity()), 1e-6);
-  const Simulation side = run(Scenario::walk_sideways, 3);
+  const Simulation side = run(Scenario::side_step, 3);
   double y_max = 0.0;
   for (const auto& p : side.truth.p_W_root) y_max = std::max(y_max, p.y());
   EXPECT_NEAR(y_max, 2.0, 0.01);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include "mmocap/core/error.hpp"
 #include "mmocap/simulation/simulate.hpp"
@@ -78,6 +79,129 @@ std::vector<Experiment> run_reproduce(const ReproduceOptions& o) {
     }
   }
   return out;
+}
+
+double beyond_target_horizontal_m(MotionClass kind, double distance_m) {
+  if (kind == MotionClass::jump) return 0.10;
+  return distance_m <= 10.0 ? 0.15 : 0.015 * distance_m;
+}
+
+std::vector<BeyondRow> run_beyond(const ReproduceOptions& o, const std::string& bvh_dir) {
+  const auto noise = sim::find_noise_preset(o.noise);
+  if (!noise) throw InputError("--noise: unknown preset '" + o.noise + "' (expected ideal, mems or consumer)");
+  sim::SimulationConfig base;
+  base.rate_hz = o.rate_hz;
+  base.noise = *noise;
+  struct Case {
+    std::string motion;
+    MotionClass kind;
+    sim::SimulationConfig cfg;
+  };
+  std::vector<Case> cases;
+  auto scenario = [&](const char* name, sim::Scenario s, MotionClass kind) {
+    sim::SimulationConfig c = base;
+    c.scenario = s;
+    cases.push_back({std::string(name) + " (scenario)", kind, c});
+  };
+  scenario("walk-backward", sim::Scenario::walk_backward, MotionClass::walk);
+  scenario("side-step", sim::Scenario::side_step, MotionClass::walk);
+  scenario("figure-eight", sim::Scenario::figure_eight, MotionClass::walk);
+  scenario("start-stop", sim::Scenario::start_stop, MotionClass::walk);
+  scenario("run", sim::Scenario::run, MotionClass::walk);
+  scenario("hops", sim::Scenario::hops, MotionClass::jump);
+  scenario("jumping-jacks", sim::Scenario::jumping_jacks, MotionClass::jump);
+  scenario("jump-rope", sim::Scenario::jump_rope, MotionClass::jump);
+  struct ClipCase {
+    const char* motion;
+    const char* file;
+    MotionClass kind;
+    std::optional<std::size_t> end_frame;
+  };
+  // 09_03's last four frames are a capture glitch (SOURCES.txt): the clip ends before them.
+  for (const ClipCase& k : {ClipCase{"walk 16_15 (CMU)", "cmu_16_15_walk.bvh", MotionClass::walk, {}},
+                            ClipCase{"walk 131_01 (CMU)", "cmu_131_01_start_walk_stop_meters.bvh", MotionClass::walk, {}},
+                            ClipCase{"run 16_35 (CMU)", "cmu_16_35_run.bvh", MotionClass::walk, {}},
+                            ClipCase{"run 09_03 (CMU)", "cmu_09_03_run.bvh", MotionClass::walk, 125},
+                            ClipCase{"jump 16_06 (CMU)", "cmu_16_06_forward_jump.bvh", MotionClass::jump, {}},
+                            ClipCase{"hop 83_45 (CMU)", "cmu_83_45_hop_forward.bvh", MotionClass::jump, {}}}) {
+    if (bvh_dir.empty()) break;
+    sim::SimulationConfig c = base;
+    c.bvh_path = (std::filesystem::path(bvh_dir) / k.file).string();
+    c.bvh.end_frame = k.end_frame;
+    cases.push_back({k.motion, k.kind, c});
+  }
+  std::vector<BeyondRow> rows;
+  for (const Case& c : cases) {
+    BeyondRow row{c.motion, c.kind, {}, {}};
+    if (!c.cfg.bvh_path.empty() && !std::filesystem::exists(c.cfg.bvh_path)) {
+      row.skipped = c.cfg.bvh_path + ": no such file";
+      rows.push_back(row);
+      continue;
+    }
+    try {
+      row.trials = run_experiment(c.motion, c.motion, 3, c.cfg, o).trials;
+    } catch (const InputError& e) {
+      row.skipped = e.what();
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string format_beyond(const std::vector<BeyondRow>& rows, const ReproduceOptions& o) {
+  std::string s;
+  auto out = std::back_inserter(s);
+  fmt::format_to(out, "\nBeyond the paper (issue 12): RMSE in metres, mean over {} trials (seeds {}..{}), noise {}, "
+                      "alignment {}\n",
+                 o.trials, o.first_seed, o.first_seed + static_cast<std::uint64_t>(o.trials) - 1, o.noise,
+                 evaluation::name(o.alignment));
+  fmt::format_to(out, "ZUPT = Est+ZUPT (estimate's default), Est = the paper's method, INT = double integration; "
+                      "hor = horizontal; targets: hor <= 0.10 m (jumps, hops, jacks, rope), <= 0.15 m (walks, runs "
+                      "up to 10 m, 1.5 % of the distance beyond), vertical <= {:.2f} m, INT >= {:.0f}x ZUPT's hor\n",
+                 kBeyondTargetVertical_m, kBeyondTargetIntRatio);
+  fmt::format_to(out, "  {:<22} {:>6} | {:>20} {:>6} | {:>20} {:>6} | {:>17} {:>6} | {:>6} {:>4} | {:>5} {:>5} | {}\n",
+                 "motion", "dist", "ZUPT X / Y / Z", "hor", "Est X / Y / Z", "hor", "INT X / Y / Z", "hor", "target",
+                 "INTx", "supp%", "phas%", "ZUPT meets");
+  for (const BeyondRow& r : rows) {
+    if (!r.skipped.empty()) {
+      fmt::format_to(out, "  {:<22} skipped: {}\n", r.motion, r.skipped);
+      continue;
+    }
+    auto mean = [&](auto get) {
+      double sum = 0.0;
+      for (const Trial& t : r.trials) sum += get(t);
+      return r.trials.empty() ? 0.0 : sum / static_cast<double>(r.trials.size());
+    };
+    auto axes = [&](const evaluation::Metrics Trial::*m, const char* fmt_axis) {
+      return fmt::format(fmt::runtime(fmt_axis), mean([&](const Trial& t) { return (t.*m).rmse_m.x(); }),
+                         mean([&](const Trial& t) { return (t.*m).rmse_m.y(); }),
+                         mean([&](const Trial& t) { return (t.*m).rmse_m.z(); }));
+    };
+    auto hor = [&](const evaluation::Metrics Trial::*m) { return mean([&](const Trial& t) { return (t.*m).rmse_horizontal_m; }); };
+    auto agreement = [&](auto get) {
+      std::vector<double> v;
+      for (const Trial& t : r.trials) {
+        if (const auto a = get(t)) v.push_back(*a);
+      }
+      return v.empty() ? std::string("-") : fmt::format("{:.1f}", 100.0 * mean_sd(v).mean);
+    };
+    const double dist = mean([](const Trial& t) { return t.zupt.distance_m; });
+    const double target = beyond_target_horizontal_m(r.kind, dist);
+    const double h_z = hor(&Trial::zupt), h_i = hor(&Trial::integration);
+    const double v_z = mean([](const Trial& t) { return t.zupt.rmse_m.z(); });
+    const double ratio = h_z > 0.0 ? h_i / h_z : 0.0;
+    std::string misses;
+    if (h_z > target) misses += " hor";
+    if (v_z > kBeyondTargetVertical_m) misses += " vert";
+    if (ratio < kBeyondTargetIntRatio) misses += " INTx";
+    fmt::format_to(out, "  {:<22} {:>5.1f}m | {:>20} {:>6.3f} | {:>20} {:>6.3f} | {:>17} {:>6.2f} | {:>6.3f} {:>4.1f} | "
+                        "{:>5} {:>5} | {}\n",
+                   r.motion, dist, axes(&Trial::zupt, "{:.3f} {:.3f} {:.3f}"), h_z, axes(&Trial::ours, "{:.3f} {:.3f} {:.3f}"),
+                   hor(&Trial::ours), axes(&Trial::integration, "{:.2f} {:.2f} {:.2f}"), h_i, target, ratio,
+                   agreement([](const Trial& t) { return t.zupt.support_agreement; }),
+                   agreement([](const Trial& t) { return t.zupt.phase_agreement; }), misses.empty() ? "yes" : "no:" + misses);
+  }
+  return s;
 }
 
 MeanSd mean_sd(const std::vector<double>& v) {

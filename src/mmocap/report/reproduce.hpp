@@ -49,6 +49,30 @@ struct Experiment {
   std::string skipped;                   // why it could not run (a BVH file the simulator cannot drive yet)
 };
 
+// "Beyond the paper" (issue 12): every motion class the paper does not test, one row each: the simulator's
+// scenarios (walk-backward, side-step, figure-eight, start-stop, run, hops, jumping-jacks, jump-rope) and the
+// shared real CMU clips (walks 16_15 and 131_01, runs 16_35 and 09_03, jump 16_06, hop 83_45) driving the
+// simulator, each with Est+ZUPT (the default method), the paper's method (Est) and INT, and the issue's targets
+// beside: horizontal RMSE <= 0.10 m for jumps, hops, jacks and rope; <= 0.15 m for walks and runs up to 10 m,
+// 1.5 % of the distance beyond; vertical <= 0.05 m; INT at least 5 times worse than Est+ZUPT.
+enum class MotionClass { walk, jump };
+
+struct BeyondRow {
+  std::string motion;        // "run (scenario)", "run 16_35 (CMU)"
+  MotionClass kind = MotionClass::walk;
+  std::vector<Trial> trials;
+  std::string skipped;       // why it could not run
+};
+
+// The horizontal target for a class and a distance travelled (m).
+double beyond_target_horizontal_m(MotionClass kind, double distance_m);
+inline constexpr double kBeyondTargetVertical_m = 0.05;
+inline constexpr double kBeyondTargetIntRatio = 5.0;
+
+// Runs the rows; the CMU clips are read from bvh_dir (rows of files absent there are skipped; empty: none).
+std::vector<BeyondRow> run_beyond(const ReproduceOptions& options, const std::string& bvh_dir);
+std::string format_beyond(const std::vector<BeyondRow>& rows, const ReproduceOptions& options);
+
 // Runs every experiment. Throws InputError for an unknown noise preset or a missing BVH file; a BVH file the
 // simulator rejects becomes a skipped experiment with the simulator's message.
 std::vector<Experiment> run_reproduce(const ReproduceOptions& options);

@@ -8,30 +8,13 @@
 
 #include "mmocap/core/error.hpp"
 #include "mmocap/io/bvh.hpp"
+#include "mmocap/io/bvh_legs.hpp"
 #include "mmocap/simulation/plan_builder.hpp"
 #include "mmocap/simulation/track.hpp"
 
 namespace mmocap::sim {
 
 namespace {
-
-struct LegJoints {
-  std::size_t hip = 0, knee = 0, ankle = 0, toe = 0;
-};
-
-struct JointNames {
-  const char* hip;
-  const char* knee;
-  const char* ankle;
-  const char* toe;
-};
-
-// Left then right, per naming family.
-constexpr std::array<std::array<JointNames, 2>, 3> kNameSets = {{
-    {{{"lfemur", "ltibia", "lfoot", "ltoes"}, {"rfemur", "rtibia", "rfoot", "rtoes"}}},
-    {{{"LeftHip", "LeftKnee", "LeftAnkle", "LeftToe"}, {"RightHip", "RightKnee", "RightAnkle", "RightToe"}}},
-    {{{"LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToe"}, {"RightUpLeg", "RightLeg", "RightFoot", "RightToe"}}},
-}};
 
 double ease_integral(double u) {
   // Integral of smoothstep5 over [0, u]: u^6 - 3 u^5 + 2.5 u^4.
@@ -167,7 +150,7 @@ struct Points {
 
 class BvhMotion final : public ExternalMotion {
  public:
-  BvhMotion(const BvhClip& clip, const BvhAxes& axes, const std::array<LegJoints, 2>& legs)
+  BvhMotion(const BvhClip& clip, const BvhAxes& axes, const std::array<BvhLeg, 2>& legs)
       : frame_time_(clip.frame_time_s) {
     const std::size_t nf = clip.frame_count();
     duration_ = clip.time_s(nf - 1);
@@ -178,14 +161,14 @@ class BvhMotion final : public ExternalMotion {
       const std::vector<WorldPose> w = to_world(calc_global_poses(clip, f), axes);
       Points& p = frames[f];
       for (std::size_t s = 0; s < 2; ++s) {
-        const LegJoints& L = legs[s];
+        const BvhLeg& L = legs[s];
         p.hip[s] = w[L.hip].p_W;
         p.knee[s] = w[L.knee].p_W;
         p.ankle[s] = w[L.ankle].p_W;
-        p.toe[s] = w[L.toe].p_W;
+        p.toe[s] = w[L.ball].p_W;
         p.toe_end[s] = p.toe[s];
         for (std::size_t j = 0; j < clip.joints.size(); ++j) {
-          if (clip.joints[j].parent == L.toe && clip.joints[j].end_site) p.toe_end[s] = w[j].p_W;
+          if (clip.joints[j].parent == L.ball && clip.joints[j].end_site) p.toe_end[s] = w[j].p_W;
         }
       }
       q_root[f] = w[0].q_WJ;
@@ -211,6 +194,24 @@ class BvhMotion final : public ExternalMotion {
         for (auto& v : *arr) v = q_align * v + offset;
       }
       p.up = q_align * q_root[f] * up_J;
+    }
+    // Single-frame capture glitches (the hip midpoint thrown out and back in one frame): the frame becomes the
+    // mean of its neighbours, joint by joint.
+    {
+      std::vector<Eigen::Vector3d> mid(nf);
+      for (std::size_t f = 0; f < nf; ++f) mid[f] = 0.5 * (frames[f].hip[0] + frames[f].hip[1]);
+      for (std::size_t f : bvh_glitch_frames(mid, frame_time_)) {
+        Points& p = frames[f];
+        const Points &a = frames[f - 1], &b = frames[f + 1];
+        for (std::size_t s = 0; s < 2; ++s) {
+          p.hip[s] = 0.5 * (a.hip[s] + b.hip[s]);
+          p.knee[s] = 0.5 * (a.knee[s] + b.knee[s]);
+          p.ankle[s] = 0.5 * (a.ankle[s] + b.ankle[s]);
+          p.toe[s] = 0.5 * (a.toe[s] + b.toe[s]);
+          p.toe_end[s] = 0.5 * (a.toe_end[s] + b.toe_end[s]);
+        }
+        p.up = (a.up + b.up).normalized();
+      }
     }
     // Rigid lengths, from the first frame (the clip's skeleton is rigid: they are the same in every frame).
     for (std::size_t s = 0; s < 2; ++s) {
@@ -319,7 +320,7 @@ class BvhMotion final : public ExternalMotion {
       return (swing * q_W_parent).normalized();
     };
     const std::size_t f = frame_at(tc);
-    const bool held = t <= kBvhHold_s || t >= kBvhHold_s + duration_ + kBvhEase_s;  // first or last frame, still
+    const bool held = t <= kBvhHold_s || t >= kBvhHold_s + duration_ + bvh_ease_s(duration_);  // first or last frame
     for (Side side : kSides) {
       const std::size_t s = index(side);
       const Eigen::Quaterniond q_thigh = swing_from(q_pelvis, r.hip[s] - r.knee[s]);
@@ -374,6 +375,8 @@ class BvhMotion final : public ExternalMotion {
                                                    // ends; the hip midpoint is not the centre of mass)
   static constexpr double kWalkSpeed = 0.15;       // root horizontal speed (m/s) above which the body walks
   static constexpr double kMinPhase_s = 0.3;       // walking and standing stretches last at least this long
+  static constexpr double kRunGap_s = 0.5;         // flights this close, with one foot down between: running
+  static constexpr double kJumpPhaseMax_s = 1.0;   // a jump's push-off (its landing) lasts at most this long
 
   std::size_t frame_at(double tc) const {
     const double fidx = std::clamp(tc / frame_time_, 0.0, static_cast<double>(labels_.size() - 1));
@@ -442,8 +445,11 @@ class BvhMotion final : public ExternalMotion {
     enforce_min_runs(walking, frames_of(kMinPhase_s), frames_of(kMinPhase_s));
     labels_.resize(nf);
     for (std::size_t f = 0; f < nf; ++f) {
-      labels_[f].contact = {on[0][f], on[1][f]};
       labels_[f].phase = flight[f] ? Phase::flight : (walking[f] ? Phase::walk : Phase::stand);
+    }
+    label_runs_and_jumps(flight, on, nf);
+    for (std::size_t f = 0; f < nf; ++f) {
+      labels_[f].contact = {on[0][f], on[1][f]};
       const std::size_t w = frames_of(0.5 * kMinPhase_s), lo = f > w ? f - w : 0, hi = std::min(nf - 1, f + w);
       double sum = 0.0;
       for (std::size_t k = lo; k <= hi; ++k) sum += v_xy[k];
@@ -466,6 +472,67 @@ class BvhMotion final : public ExternalMotion {
     end_ = held_label(duration_);
   }
 
+
+  // Flights that follow one another within kRunGap_s with one foot down between them (never both) are a run:
+  // from one gap's length before the first to one gap's length after the last, flights included, the phase is
+  // `run`. Any other flight is a jump: `jump` from the start of the countermovement (the root going down, then
+  // up, before the take-off) and `landing` from the touch-down until the root has gone down and come back up.
+  void label_runs_and_jumps(const std::vector<bool>& flight, const std::array<std::vector<bool>, 2>& on,
+                            std::size_t nf) {
+    std::vector<std::pair<std::size_t, std::size_t>> fl;  // [begin, end) frames
+    for (std::size_t i = 0; i < nf;) {
+      if (!flight[i]) {
+        ++i;
+        continue;
+      }
+      std::size_t j = i;
+      while (j < nf && flight[j]) ++j;
+      fl.emplace_back(i, j);
+      i = j;
+    }
+    const auto max_gap = static_cast<std::size_t>(std::lround(kRunGap_s / frame_time_));
+    auto linked = [&](std::size_t k) {
+      const auto [a, b] = std::pair{fl[k].second, fl[k + 1].first};
+      if (b - a > max_gap) return false;
+      for (std::size_t f = a; f < b; ++f) {
+        if (on[0][f] && on[1][f]) return false;
+      }
+      return true;
+    };
+    std::vector<bool> in_run(fl.size(), false);
+    for (std::size_t k = 0; k < fl.size();) {
+      std::size_t m = k;
+      while (m + 1 < fl.size() && linked(m)) ++m;
+      if (m > k) {
+        std::size_t gap = 0;  // mean frames from one flight to the next (a stance)
+        for (std::size_t q = k; q < m; ++q) gap += fl[q + 1].first - fl[q].second;
+        gap /= m - k;
+        const std::size_t lo_limit = k > 0 ? fl[k - 1].second : 0, hi_limit = m + 1 < fl.size() ? fl[m + 1].first : nf;
+        const std::size_t lo = fl[k].first > lo_limit + gap ? fl[k].first - gap : lo_limit;
+        const std::size_t hi = std::min(hi_limit, fl[m].second + gap);
+        for (std::size_t f = lo; f < hi; ++f) labels_[f].phase = Phase::run;
+        for (std::size_t q = k; q <= m; ++q) in_run[q] = true;
+      }
+      k = m + 1;
+    }
+    const auto cap = static_cast<std::size_t>(std::lround(kJumpPhaseMax_s / frame_time_));
+    auto vz = [this](std::size_t f) { return root_[2].state(static_cast<double>(f) * frame_time_).v; };
+    auto free = [this](std::size_t f) { return labels_[f].phase == Phase::stand || labels_[f].phase == Phase::walk; };
+    for (std::size_t k = 0; k < fl.size(); ++k) {
+      if (in_run[k]) continue;
+      std::size_t f = fl[k].first;
+      while (f > 0 && fl[k].first - f < cap && vz(f - 1) > 0.0 && free(f - 1)) --f;  // the push-off upward
+      while (f > 0 && fl[k].first - f < cap && vz(f - 1) < 0.0 && free(f - 1)) --f;  // the countermovement
+      for (std::size_t g = f; g < fl[k].first; ++g) labels_[g].phase = Phase::jump;
+    }
+    for (std::size_t k = 0; k < fl.size(); ++k) {
+      if (in_run[k]) continue;
+      std::size_t g = fl[k].second;
+      while (g < nf && g - fl[k].second < cap && vz(g) < 0.0 && free(g)) ++g;  // absorbing the landing
+      while (g < nf && g - fl[k].second < cap && vz(g) > 0.0 && free(g)) ++g;  // and rising back
+      for (std::size_t f = fl[k].second; f < g; ++f) labels_[f].phase = Phase::landing;
+    }
+  }
 
   // The interpolated joints at the clip's time tc, made rigid again: filtering each coordinate alone would let
   // the bones stretch by a fraction of a millimetre, so each bone is set back to its length along its direction.
@@ -503,8 +570,25 @@ class BvhMotion final : public ExternalMotion {
 
 }  // namespace
 
+std::vector<std::size_t> bvh_glitch_frames(const std::vector<Eigen::Vector3d>& p_m, double frame_time_s) {
+  std::vector<std::size_t> out;
+  const double dt2 = frame_time_s * frame_time_s;
+  auto second = [&](std::size_t f) { return Eigen::Vector3d((p_m[f + 1] - 2.0 * p_m[f] + p_m[f - 1]) / dt2); };
+  for (std::size_t f = 2; f + 2 < p_m.size(); ++f) {
+    const Eigen::Vector3d a = second(f - 1), b = second(f), c = second(f + 1);
+    const double n = b.norm();
+    if (n < kBvhGlitch_mps2) continue;
+    // Out and back: the neighbours' second differences point the other way, each about half as large.
+    const bool out_and_back = a.dot(b) < -0.25 * n * n && c.dot(b) < -0.25 * n * n;
+    if (out_and_back) out.push_back(f);
+  }
+  return out;
+}
+
+double bvh_ease_s(double D) { return std::clamp(D / 3.0, kBvhShortEase_s, kBvhEase_s); }
+
 double bvh_clock_rate(double t, double D) {
-  const double t0 = kBvhHold_s, e = kBvhEase_s, t_end = t0 + D + e;
+  const double t0 = kBvhHold_s, e = bvh_ease_s(D), t_end = t0 + D + e;
   if (t <= t0 || t >= t_end) return 0.0;
   if (t < t0 + e) return smoothstep5((t - t0) / e);
   if (t > t_end - e) return smoothstep5((t_end - t) / e);
@@ -512,7 +596,7 @@ double bvh_clock_rate(double t, double D) {
 }
 
 double bvh_clip_time(double t, double D) {
-  const double t0 = kBvhHold_s, e = kBvhEase_s;
+  const double t0 = kBvhHold_s, e = bvh_ease_s(D);
   if (t <= t0) return 0.0;
   const double t_end = t0 + D + e;  // the eased clip lasts D + e
   if (t >= t_end) return D;
@@ -521,33 +605,18 @@ double bvh_clip_time(double t, double D) {
   return t - t0 - 0.5 * e;
 }
 
-MotionPlan bvh_motion_plan(const std::string& path, Body& body, std::optional<double> duration_s) {
+MotionPlan bvh_motion_plan(const std::string& path, Body& body, std::optional<double> duration_s,
+                           const BvhOptions& options) {
   BvhClip clip = read_bvh(path);
   if (clip.frame_count() < 4) fail_input(path, 0, "expected a clip of at least 4 frames");
-  std::array<LegJoints, 2> legs{};
-  bool found = false;
-  for (const auto& set : kNameSets) {
-    bool all = true;
-    for (const auto& side : set) {
-      all = all && clip.find_joint(side.hip) && clip.find_joint(side.knee) && clip.find_joint(side.ankle) &&
-            clip.find_joint(side.toe);
-    }
-    if (!all) continue;
-    for (std::size_t s = 0; s < 2; ++s) {
-      legs[s] = {*clip.find_joint(set[s].hip), *clip.find_joint(set[s].knee), *clip.find_joint(set[s].ankle),
-                 *clip.find_joint(set[s].toe)};
-    }
-    found = true;
-    break;
-  }
-  if (!found) {
-    fail_input(path, 0,
-               "no leg joints found: expected lfemur/ltibia/lfoot/ltoes (CMU ASF), LeftHip/LeftKnee/LeftAnkle/LeftToe "
-               "or LeftUpLeg/LeftLeg/LeftFoot/LeftToe and their right-side twins");
-  }
-  const auto unit = guess_length_unit(clip);
-  if (!unit) fail_input(path, 0, "cannot tell the length unit from the skeleton's size (expected m, cm or mm)");
-  auto motion = std::make_shared<BvhMotion>(clip, yup_axes(*unit), legs);
+  const std::array<BvhLeg, 2> legs = find_bvh_legs(clip);
+  const double mpu = options.metres_per_unit.value_or(0.0) > 0.0 ? *options.metres_per_unit
+                                                                    : infer_metres_per_unit(clip, legs);
+  const int up = options.up_axis.value_or(0) != 0 ? *options.up_axis : infer_up_axis(clip, legs);
+  const std::size_t first = options.start_frame.value_or(first_frame_is_tpose(clip, legs, mpu) ? 1 : 0);
+  clip = bvh_frames(clip, first, options.end_frame.value_or(clip.frame_count()));
+  const BvhAxes axes{up == 2 ? Eigen::Quaterniond::Identity() : q_zup_from_yup(), mpu};
+  auto motion = std::make_shared<BvhMotion>(clip, axes, legs);
 
   body.hip_width_m = motion->hip_width();
   for (Side side : kSides) {
@@ -585,7 +654,7 @@ MotionPlan bvh_motion_plan(const std::string& path, Body& body, std::optional<do
   }
 
   MotionPlan plan;
-  plan.duration_s = kBvhHold_s + motion->duration() + kBvhEase_s + 1.0;
+  plan.duration_s = kBvhHold_s + motion->duration() + bvh_ease_s(motion->duration()) + 1.0;
   if (duration_s) plan.duration_s = std::max(plan.duration_s, *duration_s);
   plan.external = motion;
   return plan;

@@ -29,7 +29,11 @@
 // slow, with hysteresis and minimum durations; flight only when no foot is down for a while and the root falls
 // freely); docs/SIMULATOR.md gives the rule and its numbers.
 
+#include <cstddef>
 #include <optional>
+#include <vector>
+
+#include <Eigen/Core>
 #include <string>
 
 #include "mmocap/core/body.hpp"
@@ -41,19 +45,43 @@ inline constexpr double kBvhCutoff_Hz = 10.0;  // zero-phase low-pass of the joi
 inline constexpr double kBvhRootTolerance_m = 0.8e-3;  // the root keeps this close to the clip's at every frame
 inline constexpr double kBvhRootCorrection_s = 0.008;  // width (sigma) of the corrections that keep it there
 inline constexpr double kBvhHold_s = 2.5;  // still first frame before the clip
-inline constexpr double kBvhEase_s = 1.0;  // its clock ramps 0 -> 1 (and 1 -> 0 at the end) over this time
+inline constexpr double kBvhEase_s = 1.0;  // its clock ramps 0 -> 1 (and 1 -> 0 at the end) over this time ...
+inline constexpr double kBvhShortEase_s = 0.5;  // ... or a third of a shorter clip, but at least this long
+
+inline constexpr double kBvhGlitch_mps2 = 60.0;  // a hip midpoint thrown out and back this hard is a glitch
+
+// Single-frame capture glitches in a path sampled every frame_time_s (the hip midpoint, metres): frames whose
+// second difference exceeds kBvhGlitch_mps2 with both neighbours' pointing the other way by more than a quarter
+// of its size (the point thrown out and back in one frame, as in 16_35 at frame 126 and 09_03 at 110).
+// A real impact changes the velocity once and does not come back. The simulator replaces such a frame's joints
+// by their neighbours' mean.
+std::vector<std::size_t> bvh_glitch_frames(const std::vector<Eigen::Vector3d>& p_m, double frame_time_s);
+
+// The ease-in (and ease-out) time of a clip of that duration: kBvhEase_s, or a third of a clip shorter than
+// 3 s (a run of 1.4 s would otherwise be slowed down over most of its length), at least kBvhShortEase_s.
+double bvh_ease_s(double clip_duration_s);
 
 // The clip's own time at simulation time t (s): 0 while held, then eased in; t - kBvhHold_s - kBvhEase_s / 2 in
-// the middle; the clip's duration once eased out.
+// the middle (ease = bvh_ease_s(clip_duration_s)); the clip's duration once eased out.
 double bvh_clip_time(double t_s, double clip_duration_s);
 // d(clip time)/dt at simulation time t: 0 while held, 1 in the middle.
 double bvh_clock_rate(double t_s, double clip_duration_s);
 
+// How to read a clip where the file does not say (`mmocap simulate --bvh-unit, --bvh-up, --bvh-start,
+// --bvh-end`); each left unset is inferred (io/bvh_legs.hpp).
+struct BvhOptions {
+  std::optional<double> metres_per_unit;   // none: from the legs' length (m, cm, mm, inch or CMU ASF units)
+  std::optional<int> up_axis;              // 1 (Y) or 2 (Z); none: the axis the rest pose's legs hang along
+  std::optional<std::size_t> start_frame;  // first frame used (0-based); none: 1 if frame 0 is a T-pose, else 0
+  std::optional<std::size_t> end_frame;    // frames from this one on are dropped; none: keep all
+};
+
 // Reads the BVH file, maps its joints to the seven segments and returns a plan that reproduces it. `body`
 // receives the skeleton's lengths and toe yaws; its sensor mountings (drawn on the joints' frames) are restated
-// relative to the calibration frames. Joint names: CMU ASF (lfemur, ltibia, lfoot,
-// ltoes), CMU cgspeed / bvh11 (LeftHip, LeftKnee, LeftAnkle, LeftToe) or Xsens MVN (LeftUpLeg, LeftLeg,
-// LeftFoot, LeftToe). Throws InputError naming the file when it cannot be used.
-MotionPlan bvh_motion_plan(const std::string& path, Body& body, std::optional<double> duration_s);
+// relative to the calibration frames. The legs are found by the naming conventions of io/bvh_legs.hpp (CMU
+// ASF and cgspeed, 3ds Max, Xsens MVN, Mixamo, Bandai-Namco, DAZ/Poser). Throws InputError naming the file
+// (and the joint it looked for) when it cannot be used.
+MotionPlan bvh_motion_plan(const std::string& path, Body& body, std::optional<double> duration_s,
+                           const BvhOptions& options = {});
 
 }  // namespace mmocap::sim

@@ -242,7 +242,9 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
   } else {
     const double u1 = std::min(0.6 * s_nom, L);
     us.push_back(u1);
-    const int n = static_cast<int>(std::lround((L - u1) / s_nom));
+    // Running: the steps that speed up and slow down (below) are 2.45 steps short in all; more steps keep the
+    // others at the nominal length, so the run keeps its speed once under way.
+    const int n = static_cast<int>(std::lround((L - u1) / s_nom + (running ? 2.45 : 0.0)));
     if (n > 0) {
       std::vector<double> inc(static_cast<std::size_t>(n));
       double sum = 0.0;
@@ -468,6 +470,7 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
   // Flight knots (acceleration exactly -g) keep their derivatives; the others get theirs from their neighbours.
   auto is_flight = [](const Knot& k) { return k.a == -kGravity; };
   std::vector<std::pair<double, double>> flights;
+  std::vector<std::size_t> flight_steps;  // the step whose heel strike ends each flight
   auto fill_z = [&](const std::vector<Knot>& kk) {
     std::vector<Knot> filled = fill_derivatives(kk);
     for (std::size_t i = 1; i + 1 < kk.size(); ++i) {
@@ -489,6 +492,7 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
         kr.push_back({to_prev, z_hs, v_up, -kGravity});
         kr.push_back({st.t_hs, z_hs, -v_up, -kGravity});
         flights.emplace_back(to_prev, st.t_hs);
+        flight_steps.push_back(k);
       } else {
         kr.push_back({st.t_hs, z_hs, 0.0, 0.0});
       }
@@ -676,9 +680,11 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
   plan_.pelvis_roll.add(t_end, 0.0, 0.0, 0.0);
 
   add_phase(t_w, Phase::walk);
-  for (const auto& [a, b] : flights) {
-    add_phase(a, Phase::flight);
-    add_phase(b, Phase::walk);
+  if (!flight_steps.empty()) {
+    // Running from the heel strike before the first flight to the one after the stance that follows the last:
+    // single supports alternating with flights. The first and last steps (double supports) are walking.
+    add_phase(steps[flight_steps.front() - 1].t_hs, Phase::run);
+    add_phase(steps[std::min(flight_steps.back() + 1, N - 1)].t_hs, Phase::walk);
   }
   add_phase(t_end, Phase::stand);
   t_ = t_end;
@@ -696,7 +702,7 @@ void PlanBuilder::jump(const JumpParams& J) {
   const double z_r = ready_height();
   const Eigen::Vector2d x0 = root_xy_;
   const double t0 = t_;
-  const double t1 = t0 + 0.5;
+  const double t1 = t0 + J.countermovement_s;
   constexpr double w_to = -8.0;  // plantar flexion rate at take-off, rad/s
   const double roll_to = deg(-35.0), roll_td = deg(-25.0);
   // Heel off late enough that the roll reaches take-off monotonically (see monotone_rate).
@@ -717,10 +723,14 @@ void PlanBuilder::jump(const JumpParams& J) {
   const double z_bottom = z_r - J.landing_depth_m;
   double ahead = 0.15 * vh;
   double z_td = 0.0, t_abs = 0.2;
+  // Each foot's landing footprint relative to its take-off one: d_land along the heading, feet_apart_m outward.
+  const Eigen::Vector2d left_dir(-f.y(), f.x());
+  auto apart = [&](Side side) { return (side == Side::left ? 1.0 : -1.0) * J.feet_apart_m * left_dir; };
   for (int iter = 0; iter < 3; ++iter) {
     z_td = 1e9;
     for (Side side : kSides) {
-      Footprint fp = footprint_[index(side)];  // translation does not change the relative geometry
+      Footprint fp = footprint_[index(side)];  // translation along the heading does not change the geometry
+      fp.ground_W += apart(side);
       const Eigen::Vector3d ankle = foot_on_ground(fp, roll_td, sole[index(side)]).p_W_ankle;
       z_td = std::min(z_td, hip_height_for_knee(side, ankle, x0 - ahead * f, q_level, deg(45.0)));
     }
@@ -733,9 +743,20 @@ void PlanBuilder::jump(const JumpParams& J) {
   const double v_td = vz - g * tau_f;
   const double t3 = t2 + tau_f;
   const double t4 = t3 + t_abs;
-  const double t5 = t4 + 0.7;
+  const double t5 = t4 + J.recovery_s;
   const double x_td = o2 + vh * tau_f;
   const double d_land = x_td + ahead;
+  // The ready stance over the landing footprints (lower than before when the feet land further apart).
+  double z_end = z_r;
+  if (J.feet_apart_m != 0.0) {
+    const auto saved_fp = footprint_;
+    const Eigen::Vector2d saved_xy = root_xy_;
+    for (Side side : kSides) footprint_[index(side)].ground_W += d_land * f + apart(side);
+    root_xy_ = x0 + d_land * f;
+    z_end = ready_height();
+    footprint_ = saved_fp;
+    root_xy_ = saved_xy;
+  }
 
   // Root.
   auto add_xy = [&](double tt, double along, double v_along, double a_along) {
@@ -753,7 +774,7 @@ void PlanBuilder::jump(const JumpParams& J) {
   plan_.root_z.add(t2, z_to + so, vz, -g);
   plan_.root_z.add(t3, z_td + so, v_td, -g);
   plan_.root_z.add(t4, z_bottom + so, 0.0, 6.0);
-  plan_.root_z.add(t5, z_r + so, 0.0, 0.0);
+  plan_.root_z.add(t5, z_end + so, 0.0, 0.0);
   plan_.pelvis_pitch.add(t1, 0.30, 0.0, 0.0);
   plan_.pelvis_pitch.add(t2, 0.02, 0.0, 0.0);
   plan_.pelvis_pitch.add(t3, 0.02, 0.0, 0.0);
@@ -773,7 +794,7 @@ void PlanBuilder::jump(const JumpParams& J) {
     auto& line = plan_.feet[index(side)];
     FootInterval& takeoff = line.back();
     Footprint fp_land = footprint_[index(side)];
-    fp_land.ground_W += d_land * f;
+    fp_land.ground_W += d_land * f + apart(side);
     const Eigen::Vector3d off = q_level * hip_in_pelvis(body_, side);
     const SoleProfile& so_ = sole[index(side)];
     add_if_after(takeoff.roll, {t2 - t_ho_offset, 0.0, 0.0, 0.0});
@@ -808,7 +829,12 @@ void PlanBuilder::jump(const JumpParams& J) {
     const Eigen::Vector3d rel_ext = rel_to + 0.5 * t_ext * relv_to;
     Eigen::Vector3d rel_mid = 0.5 * (rel_ext + rel_pre);
     rel_mid.z() += 0.06;
-    const double tm0 = t2 + t_ext, tm1 = tm0 + 0.25 * tau_f, tm2 = t3 - t_pre - 0.25 * tau_f, tm3 = t3 - t_pre;
+    const double tm0 = t2 + t_ext, tm3 = t3 - t_pre;
+    double tm1 = tm0 + 0.25 * tau_f, tm2 = tm3 - 0.25 * tau_f;
+    if (tm2 - tm1 < 0.01 * tau_f) {  // short flights: the extension and the pull-up take half of it
+      tm1 = tm0 + (tm3 - tm0) / 3.0;
+      tm2 = tm3 - (tm3 - tm0) / 3.0;
+    }
     FootInterval fl;
     fl.t_begin_s = t2;
     fl.mode = FootInterval::Mode::free;

@@ -40,6 +40,9 @@ struct JumpParams {
   double forward_speed_mps = 0.0;    // horizontal velocity along the heading (< 0: backward)
   double countermovement_m = 0.22;   // how far the root drops before the push-off
   double landing_depth_m = 0.16;     // how far below the ready stance the landing goes
+  double countermovement_s = 0.5;    // from the ready stance down to the bottom of the countermovement
+  double recovery_s = 0.7;           // from the bottom of the landing back up to the ready stance
+  double feet_apart_m = 0.0;         // each foot lands this much further out from the centre line (< 0: in)
 };
 
 struct RunParams {

@@ -10,21 +10,27 @@ namespace mmocap::sim {
 
 namespace {
 
-constexpr std::array<ScenarioInfo, 10> kScenarios = {{
+constexpr std::array<ScenarioInfo, 15> kScenarios = {{
     {Scenario::stand, "stand", "quiet standing with millimetres of postural sway (default 10 s)"},
     {Scenario::walk_line, "walk-line", "walk straight ahead and stop (default 10 m; --duration lengthens it)"},
     {Scenario::walk_circle, "walk-circle",
      "one anticlockwise lap of a circle (--radius, default 10 m), as the paper's first experiment"},
     {Scenario::walk_backward, "walk-backward", "walk 5 m backward, toe first, and stop"},
-    {Scenario::walk_sideways, "walk-sideways", "side-step 2 m to the left, then 2 m back to the right"},
+    {Scenario::side_step, "side-step", "side-step 2 m to the left, then 2 m back to the right (also: walk-sideways)"},
     {Scenario::jump_vertical, "jump-vertical",
      "countermovement jumps on the spot (--count, default 3), as the paper's second experiment"},
     {Scenario::jump_forward, "jump-forward", "standing jumps forward of about 0.8 m (--count, default 3)"},
     {Scenario::squat, "squat", "fast deep squats (--count, default 3): they fool a naive jump detector"},
-    {Scenario::run, "run", "run 20 m at about 3 m/s, a flight phase every step, and stop"},
+    {Scenario::run, "run", "run 20 m at --speed (2.5-5 m/s, default 3), a flight phase every step, and stop"},
     {Scenario::compound, "compound",
      "squat, walk around a 3 m loop, jump forward and jump backward, as the paper's third experiment "
      "(--duration repeats it)"},
+    {Scenario::hops, "hops", "two-footed hops forward of about 0.45 m, one after the other (--count, default 8)"},
+    {Scenario::jumping_jacks, "jumping-jacks",
+     "jumping jacks on the spot: the feet land 0.4 m further apart, then together again (--count jumps, default 10)"},
+    {Scenario::jump_rope, "jump-rope", "small quick jumps on the spot on the forefoot, 5 cm high (--count, default 20)"},
+    {Scenario::figure_eight, "figure-eight", "walk a figure of eight: a 1.5 m-radius circle anticlockwise, then one clockwise"},
+    {Scenario::start_stop, "start-stop", "walk 3 m, stop, walk 2 m, stop, walk 3 m and stop, each stop 1 s"},
 }};
 
 constexpr double kPi = std::numbers::pi;
@@ -47,12 +53,13 @@ void begin(PlanBuilder& b) {
 
 }  // namespace
 
-const std::array<ScenarioInfo, 10>& scenario_list() { return kScenarios; }
+const std::array<ScenarioInfo, 15>& scenario_list() { return kScenarios; }
 
 std::optional<Scenario> find_scenario(std::string_view n) {
   for (const auto& s : kScenarios) {
     if (s.name == n) return s.id;
   }
+  if (n == "walk-sideways") return Scenario::side_step;
   return std::nullopt;
 }
 
@@ -67,7 +74,8 @@ MotionPlan build_scenario(Scenario s, const ScenarioOptions& o, const Body& body
   PlanBuilder b(body, seed);
   begin(b);
   const double D = o.duration_s.value_or(0.0);
-  const int count = std::max(1, o.count);
+  auto count_or = [&o](int own) { return o.count > 0 ? o.count : own; };
+  const int count = count_or(3);
   auto fill = [&](double cycle_s) { return o.duration_s ? b.now() + cycle_s < D : false; };
   switch (s) {
     case Scenario::stand:
@@ -94,7 +102,7 @@ MotionPlan build_scenario(Scenario s, const ScenarioOptions& o, const Body& body
       b.stand(1.5);
       break;
     }
-    case Scenario::walk_sideways: {
+    case Scenario::side_step: {
       WalkParams p = careful_walk(WalkDirection::left, 0.40, 1.8);
       p.sway_m = 0.01;
       b.walk_straight(2.0, p);
@@ -124,8 +132,68 @@ MotionPlan build_scenario(Scenario s, const ScenarioOptions& o, const Body& body
       }
       break;
     case Scenario::run: {
-      b.run_straight(20.0, RunParams{});
+      // Faster running: a higher cadence and a shorter stance (about 2.8 steps/s and 35 % at 3 m/s).
+      const double v = std::clamp(o.speed_mps, kRunSpeedMin_mps, kRunSpeedMax_mps);
+      RunParams r;
+      r.speed_mps = v;
+      r.cadence_steps_per_s = 2.8 + 0.1 * (v - 3.0);
+      r.duty = 0.35 - 0.03 * (v - 3.0);
+      b.run_straight(20.0, r);
       b.stand(1.5);
+      break;
+    }
+    case Scenario::hops:
+    case Scenario::jumping_jacks:
+    case Scenario::jump_rope: {
+      JumpParams j;
+      j.recovery_s = 0.3;
+      int n = 8;
+      if (s == Scenario::hops) {
+        j.takeoff_speed_mps = 1.7;
+        j.forward_speed_mps = 0.8;
+        j.countermovement_m = 0.12;
+        j.countermovement_s = 0.35;
+        j.landing_depth_m = 0.10;
+      } else if (s == Scenario::jumping_jacks) {
+        j.takeoff_speed_mps = 1.4;
+        j.countermovement_m = 0.08;
+        j.countermovement_s = 0.3;
+        j.landing_depth_m = 0.08;
+        n = 10;
+      } else {
+        j.takeoff_speed_mps = 1.0;
+        j.countermovement_m = 0.04;
+        j.countermovement_s = 0.2;
+        j.landing_depth_m = 0.04;
+        j.recovery_s = 0.2;
+        n = 20;
+      }
+      const int jumps = count_or(n);
+      for (int i = 0; i < jumps; ++i) {
+        if (s == Scenario::jumping_jacks) j.feet_apart_m = i % 2 == 0 ? 0.2 : -0.2;
+        b.jump(j);
+      }
+      // Jumping jacks end with the feet together.
+      if (s == Scenario::jumping_jacks && jumps % 2 == 1) {
+        j.feet_apart_m = -0.2;
+        b.jump(j);
+      }
+      b.stand(1.5);
+      break;
+    }
+    case Scenario::figure_eight: {
+      Path eight(b.root_xy(), b.heading());
+      eight.arc(1.5, 2.0 * kPi).arc(1.5, -2.0 * kPi);
+      b.walk(eight, WalkParams{});
+      b.stand(1.5);
+      break;
+    }
+    case Scenario::start_stop: {
+      for (double d : {3.0, 2.0, 3.0}) {
+        b.walk_straight(d, WalkParams{});
+        b.stand(1.0);
+      }
+      b.stand(0.5);
       break;
     }
     case Scenario::compound: {

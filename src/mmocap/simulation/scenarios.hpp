@@ -17,12 +17,17 @@ enum class Scenario {
   walk_line,
   walk_circle,
   walk_backward,
-  walk_sideways,
+  side_step,  // also by its old name, walk-sideways
   jump_vertical,
   jump_forward,
   squat,
   run,
   compound,
+  hops,
+  jumping_jacks,
+  jump_rope,
+  figure_eight,
+  start_stop,
 };
 
 struct ScenarioInfo {
@@ -31,15 +36,21 @@ struct ScenarioInfo {
   std::string_view description;
 };
 
-const std::array<ScenarioInfo, 10>& scenario_list();
+const std::array<ScenarioInfo, 15>& scenario_list();
+// By name, or by a former name (walk-sideways: side-step).
 std::optional<Scenario> find_scenario(std::string_view name);
 std::string_view name(Scenario s);
 
 struct ScenarioOptions {
   std::optional<double> duration_s;  // total length; movements repeat (or the walk lengthens) to fill it
   double radius_m = 10.0;            // walk-circle
-  int count = 3;                     // jumps, squats
+  int count = 0;                     // jumps, squats, hops, ...; 0: the scenario's own (scenario_list says it)
+  double speed_mps = 3.0;            // run: speed once under way, 2.5 to 5 m/s
 };
+
+// The run's speed range (m/s).
+inline constexpr double kRunSpeedMin_mps = 2.5;
+inline constexpr double kRunSpeedMax_mps = 5.0;
 
 // Seconds of still upright standing at the start of every scenario.
 inline constexpr double kCalibrationStill_s = 2.5;

@@ -178,7 +178,7 @@ Simulation simulate(const SimulationConfig& cfg) {
   if (cfg.random_mountings) draw_mountings(sim.true_body, stream_seed(cfg.seed, kMountings));
 
   if (!cfg.bvh_path.empty()) {
-    sim.plan = bvh_motion_plan(cfg.bvh_path, sim.true_body, cfg.options.duration_s);
+    sim.plan = bvh_motion_plan(cfg.bvh_path, sim.true_body, cfg.options.duration_s, cfg.bvh);
   } else {
     sim.plan = build_scenario(cfg.scenario, cfg.options, sim.true_body, stream_seed(cfg.seed, kMotion));
   }

@@ -23,6 +23,7 @@
 #include "mmocap/core/body.hpp"
 #include "mmocap/core/recording.hpp"
 #include "mmocap/core/trajectory.hpp"
+#include "mmocap/simulation/bvh_motion.hpp"
 #include "mmocap/simulation/magnetic_field.hpp"
 #include "mmocap/simulation/motion.hpp"
 #include "mmocap/simulation/scenarios.hpp"
@@ -33,6 +34,7 @@ namespace mmocap::sim {
 struct SimulationConfig {
   Scenario scenario = Scenario::walk_line;
   std::string bvh_path;          // when set, the motion comes from this BVH file instead of the scenario
+  BvhOptions bvh;                // unit, up axis and frames of the BVH file (inferred where unset)
   std::uint64_t seed = 1;
   double rate_hz = 100.0;        // sample rate
   ScenarioOptions options;       // duration, radius, count
