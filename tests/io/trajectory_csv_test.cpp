@@ -32,7 +32,7 @@ TEST(TrajectoryCsv, UnknownPhaseNamesLineAndChoices) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("truth_bad_phase.csv:4: column 'phase': expected one of stand, walk, squat, jump, "
-                                    "flight, landing, found 'flying'"));
+                                    "flight, landing, run, found 'flying'"));
   }
 }
 
