@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -104,7 +105,8 @@ TEST(Scenarios, HopsJacksAndRopeAreJumpsOneFlightEach) {
     std::size_t jumps;
     double forward_lo, forward_hi;  // distance travelled, m
   };
-  for (const Case& c : {Case{Scenario::hops, 8, 2.5, 5.0}, Case{Scenario::jumping_jacks, 10, -0.1, 0.1},
+  for (const Case& c : {Case{Scenario::hops, 8, 2.5, 5.0}, Case{Scenario::hop_one_leg, 8, 1.5, 4.0},
+                        Case{Scenario::jumping_jacks, 10, -0.1, 0.1},
                         Case{Scenario::jump_rope, 20, -0.1, 0.1}}) {
     const Summary r = run_scenario(c.s);
     print(std::string(name(c.s)).c_str(), r);
@@ -118,6 +120,18 @@ TEST(Scenarios, HopsJacksAndRopeAreJumpsOneFlightEach) {
       EXPECT_GT(f.end - f.begin, 0.12) << name(c.s);
       EXPECT_LT(f.end - f.begin, 0.45) << name(c.s);
     }
+  }
+  // One-legged hops: the other foot stays up through all of them (one foot down on each side's hops).
+  {
+    const Summary h = run_scenario(Scenario::hop_one_leg);
+    std::array<double, 2> up_while_hopping{};
+    for (std::size_t k = 0; k < h.flights.size(); ++k) {
+      const BodyState st = evaluate(h.plan, h.body, h.flights[k].end + 0.05);  // just landed
+      EXPECT_NE(st.contact[0], st.contact[1]) << "hop " << k;
+      up_while_hopping[k < 4 ? 0 : 1] += st.contact[k < 4 ? 1 : 0] ? 0.0 : 1.0;
+    }
+    EXPECT_EQ(up_while_hopping[0], 4.0);  // the right foot up while hopping on the left
+    EXPECT_EQ(up_while_hopping[1], 4.0);
   }
   // Jumping jacks land with the feet apart, then together.
   const Summary r = run_scenario(Scenario::jumping_jacks);

@@ -109,6 +109,7 @@ std::vector<BeyondRow> run_beyond(const ReproduceOptions& o, const std::string& 
   scenario("start-stop", sim::Scenario::start_stop, MotionClass::walk);
   scenario("run", sim::Scenario::run, MotionClass::walk);
   scenario("hops", sim::Scenario::hops, MotionClass::jump);
+  scenario("hop-one-leg", sim::Scenario::hop_one_leg, MotionClass::jump);
   scenario("jumping-jacks", sim::Scenario::jumping_jacks, MotionClass::jump);
   scenario("jump-rope", sim::Scenario::jump_rope, MotionClass::jump);
   struct ClipCase {
@@ -159,12 +160,12 @@ std::string format_beyond(const std::vector<BeyondRow>& rows, const ReproduceOpt
                       "hor = horizontal; targets: hor <= 0.10 m (jumps, hops, jacks, rope), <= 0.15 m (walks, runs "
                       "up to 10 m, 1.5 % of the distance beyond), vertical <= {:.2f} m, INT >= {:.0f}x ZUPT's hor\n",
                  kBeyondTargetVertical_m, kBeyondTargetIntRatio);
-  fmt::format_to(out, "  {:<22} {:>6} | {:>20} {:>6} | {:>20} {:>6} | {:>17} {:>6} | {:>6} {:>4} | {:>5} {:>5} | {}\n",
+  fmt::format_to(out, "  {:<25} {:>6} | {:>20} {:>6} | {:>20} {:>6} | {:>17} {:>6} | {:>6} {:>5} | {:>5} {:>5} | {}\n",
                  "motion", "dist", "ZUPT X / Y / Z", "hor", "Est X / Y / Z", "hor", "INT X / Y / Z", "hor", "target",
                  "INTx", "supp%", "phas%", "ZUPT meets");
   for (const BeyondRow& r : rows) {
     if (!r.skipped.empty()) {
-      fmt::format_to(out, "  {:<22} skipped: {}\n", r.motion, r.skipped);
+      fmt::format_to(out, "  {:<25} skipped: {}\n", r.motion, r.skipped);
       continue;
     }
     auto mean = [&](auto get) {
@@ -194,7 +195,7 @@ std::string format_beyond(const std::vector<BeyondRow>& rows, const ReproduceOpt
     if (h_z > target) misses += " hor";
     if (v_z > kBeyondTargetVertical_m) misses += " vert";
     if (ratio < kBeyondTargetIntRatio) misses += " INTx";
-    fmt::format_to(out, "  {:<22} {:>5.1f}m | {:>20} {:>6.3f} | {:>20} {:>6.3f} | {:>17} {:>6.2f} | {:>6.3f} {:>4.1f} | "
+    fmt::format_to(out, "  {:<25} {:>5.1f}m | {:>20} {:>6.3f} | {:>20} {:>6.3f} | {:>17} {:>6.2f} | {:>6.3f} {:>5.1f} | "
                         "{:>5} {:>5} | {}\n",
                    r.motion, dist, axes(&Trial::zupt, "{:.3f} {:.3f} {:.3f}"), h_z, axes(&Trial::ours, "{:.3f} {:.3f} {:.3f}"),
                    hor(&Trial::ours), axes(&Trial::integration, "{:.2f} {:.2f} {:.2f}"), h_i, target, ratio,

@@ -122,6 +122,7 @@ double PlanBuilder::ready_height() const {
                                         root_xy_, q, settled_ ? kReadyKnee : 0.0);
   const double zr = hip_height_for_knee(Side::right, foot_on_ground(footprint_[1], 0.0, sole_r).p_W_ankle,
                                         root_xy_, q, settled_ ? kReadyKnee : 0.0);
+  if (lifted_) return *lifted_ == Side::left ? zr : zl;
   return std::min(zl, zr);
 }
 
@@ -714,6 +715,7 @@ void PlanBuilder::jump(const JumpParams& J) {
   std::array<SoleProfile, 2> sole{make_sole(body_.leg(Side::left).foot), make_sole(body_.leg(Side::right).foot)};
   double z_to = 1e9;
   for (Side side : kSides) {
+    if (side == lifted_) continue;
     const Eigen::Vector3d ankle = foot_on_ground(footprint_[index(side)], roll_to, sole[index(side)]).p_W_ankle;
     z_to = std::min(z_to, hip_height_for_knee(side, ankle, x0 + o2 * f, q_level, deg(35.0)));
   }
@@ -729,6 +731,7 @@ void PlanBuilder::jump(const JumpParams& J) {
   for (int iter = 0; iter < 3; ++iter) {
     z_td = 1e9;
     for (Side side : kSides) {
+      if (side == lifted_) continue;
       Footprint fp = footprint_[index(side)];  // translation along the heading does not change the geometry
       fp.ground_W += apart(side);
       const Eigen::Vector3d ankle = foot_on_ground(fp, roll_td, sole[index(side)]).p_W_ankle;
@@ -751,7 +754,7 @@ void PlanBuilder::jump(const JumpParams& J) {
   if (J.feet_apart_m != 0.0) {
     const auto saved_fp = footprint_;
     const Eigen::Vector2d saved_xy = root_xy_;
-    for (Side side : kSides) footprint_[index(side)].ground_W += d_land * f + apart(side);
+    for (Side side : kSides) footprint_[index(side)].ground_W += d_land * f + apart(side);  // (not one-legged)
     root_xy_ = x0 + d_land * f;
     z_end = ready_height();
     footprint_ = saved_fp;
@@ -792,6 +795,10 @@ void PlanBuilder::jump(const JumpParams& J) {
   const Eigen::Vector3d v_root_to(vh * f.x(), vh * f.y(), vz), v_root_td(vh * f.x(), vh * f.y(), v_td);
   for (Side side : kSides) {
     auto& line = plan_.feet[index(side)];
+    if (side == lifted_) {  // held up, relative to the root: it comes along
+      footprint_[index(side)].ground_W += d_land * f;
+      continue;
+    }
     FootInterval& takeoff = line.back();
     Footprint fp_land = footprint_[index(side)];
     fp_land.ground_W += d_land * f + apart(side);
@@ -892,6 +899,68 @@ void PlanBuilder::squat(double depth_m, double down_s, double up_s) {
   add_phase(t2, Phase::stand);
   plan_.duration_s = std::max(plan_.duration_s, t2);
   t_ = t2;
+}
+
+void PlanBuilder::shift_over(std::optional<Side> stance, double duration_s) {
+  add_rest_knots(t_);
+  const Eigen::Vector2d left_dir(-std::sin(heading_), std::cos(heading_));
+  const Eigen::Vector2d centre = 0.5 * (footprint_[0].ground_W + footprint_[1].ground_W);
+  root_xy_ = centre + (stance ? (*stance == Side::left ? 0.4 : -0.4) * body_.hip_width_m : 0.0) * left_dir;
+  const double so = settled_ ? plan_.settle_drop_m : 0.0;
+  t_ += duration_s;
+  plan_.root_x.add(t_, root_xy_.x(), 0.0, 0.0);
+  plan_.root_y.add(t_, root_xy_.y(), 0.0, 0.0);
+  plan_.root_z.add(t_, ready_height() + so, 0.0, 0.0);
+  add_rest_knots(t_);
+  add_phase(t_ - duration_s, Phase::stand);
+}
+
+void PlanBuilder::move_free_foot(Side side, const Eigen::Vector3d& rel_end, double pitch_end, double duration_s) {
+  add_rest_knots(t_);
+  const FootState now = foot_state(plan_, body_, side, t_);
+  const Eigen::Vector3d root(plan_.root_x.value(t_), plan_.root_y.value(t_), root_height(plan_, t_));
+  FootInterval iv;
+  iv.t_begin_s = t_;
+  iv.mode = FootInterval::Mode::free;
+  iv.relative_to_root = true;
+  const Eigen::Vector3d rel0 = now.p_W_ankle - root;
+  for (int ax = 0; ax < 3; ++ax) {
+    Track& tr = ax == 0 ? iv.x : (ax == 1 ? iv.y : iv.z);
+    tr.add(t_, rel0[ax], 0.0, 0.0);
+    tr.add(t_ + duration_s, rel_end[ax], 0.0, 0.0);
+  }
+  iv.heading = Track(footprint_[index(side)].heading_rad);
+  const FootInterval& prev = plan_.feet[index(side)].back();
+  iv.pitch.add(t_, prev.mode == FootInterval::Mode::free ? prev.pitch.value(t_) : 0.0, 0.0, 0.0);
+  iv.pitch.add(t_ + duration_s, pitch_end, 0.0, 0.0);
+  plan_.feet[index(side)].push_back(iv);
+  t_ += duration_s;
+  add_rest_knots(t_);
+}
+
+void PlanBuilder::hop_one_leg(Side stance, int count, const JumpParams& params) {
+  if (!settled_) settle();
+  add_phase(t_, Phase::stand);
+  const Side up = other(stance);
+  const Eigen::Vector2d f(std::cos(heading_), std::sin(heading_));
+  // The pelvis over the standing foot, then the other foot lifted behind with the knee bent.
+  shift_over(stance, 0.8);
+  const Eigen::Vector3d root(root_xy_.x(), root_xy_.y(), root_height(plan_, t_));
+  const SoleProfile sole = make_sole(body_.leg(up).foot);
+  const Eigen::Vector3d ground = foot_on_ground(footprint_[index(up)], 0.0, sole).p_W_ankle - root;
+  const Eigen::Vector3d held = ground + Eigen::Vector3d(-0.15 * f.x(), -0.15 * f.y(), 0.22);
+  move_free_foot(up, held, deg(-20.0), 0.5);
+  lifted_ = up;
+  for (int i = 0; i < count; ++i) jump(params);
+  lifted_.reset();
+  // Down beside the standing foot (it came along with the hops), then the pelvis back between the feet.
+  const Eigen::Vector2d left_dir(-f.y(), f.x());
+  footprint_[index(up)].ground_W =
+      footprint_[index(stance)].ground_W + (up == Side::left ? 1.0 : -1.0) * body_.hip_width_m * left_dir;
+  const Eigen::Vector3d root_now(plan_.root_x.value(t_), plan_.root_y.value(t_), root_height(plan_, t_));
+  move_free_foot(up, foot_on_ground(footprint_[index(up)], 0.0, sole).p_W_ankle - root_now, 0.0, 0.5);
+  plan_.feet[index(up)].push_back(stance_interval(t_, footprint_[index(up)]));
+  shift_over(std::nullopt, 0.8);
 }
 
 MotionPlan PlanBuilder::finish(double duration_s) {

@@ -8,6 +8,7 @@
 // event (so the legs are never over-stretched), then the legs by inverse kinematics at evaluation time.
 
 #include <cstdint>
+#include <optional>
 #include <random>
 
 #include "mmocap/core/body.hpp"
@@ -72,6 +73,9 @@ class PlanBuilder {
   void run_straight(double distance_m, const RunParams& params);
   void jump(const JumpParams& params);
   void squat(double depth_m, double down_s = 0.6, double up_s = 0.6);
+  // One-legged hops on `stance`: the pelvis moves over that foot, the other is lifted behind (knee bent) and held
+  // there relative to the pelvis through `count` jumps of `params` on the one leg, then put down beside it.
+  void hop_one_leg(Side stance, int count, const JumpParams& params);
 
   Eigen::Vector2d root_xy() const { return root_xy_; }
   double heading() const { return heading_; }
@@ -87,6 +91,11 @@ class PlanBuilder {
   double hip_height_for_knee(Side side, const Eigen::Vector3d& p_W_ankle, const Eigen::Vector2d& root_xy,
                              const Eigen::Quaterniond& q_W_pelvis, double knee_flexion_rad) const;
   void walk_impl(const Path& path, const WalkParams& p, bool running, const RunParams& rp);
+  // The root over a point 40 % of the hip width towards the stance foot from the feet's middle (none: the
+  // middle), lowered as far as the legs need, in duration_s.
+  void shift_over(std::optional<Side> stance, double duration_s);
+  // A free foot, relative to the root (which stands still), from where it is to rel_end with the given pitch.
+  void move_free_foot(Side side, const Eigen::Vector3d& rel_end, double pitch_end, double duration_s);
 
   Body body_;
   std::mt19937_64 rng_;
@@ -96,6 +105,7 @@ class PlanBuilder {
   double heading_ = 0.0;
   std::array<Footprint, 2> footprint_;
   bool settled_ = false;
+  std::optional<Side> lifted_;  // a foot held up (one-legged hops): it has no footprint to stand on
 };
 
 }  // namespace mmocap::sim
