@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "commands.hpp"
+#include "terminal_progress.hpp"
 #include "mmocap/calibration/mounting.hpp"
 #include "mmocap/core/error.hpp"
 #include "mmocap/io/body_json.hpp"
@@ -28,6 +29,7 @@ struct EstimateConfig {
   std::string method = "zupt";
   bool force = false;
   bool orientations = false;
+  bool quiet = false;
   EstimateFlags flags;
 };
 
@@ -41,11 +43,16 @@ void run_estimate(const EstimateConfig& c) {
                : c.method == "zupt" ? pipeline::Method::zupt
                                     : pipeline::Method::paper;
   opt.write_orientations = c.orientations;
+  Progress progress = make_terminal_progress(c.quiet);
+  opt.progress = &progress;
+  progress.begin("reading", 0);
   const Recording rec = read_recording_input(c.recording.input());
   // A body file without some mountings: calibrate them from the recording (its still start and first steps).
   const Body body = complete_mountings(read_body_json(c.body), rec);
   const Trajectory traj = pipeline::estimate(rec, body, opt);
+  progress.begin("writing", 0);
   write_trajectory_csv(traj, c.output, WriteOptions{c.force});
+  progress.finish();
   std::size_t flights = 0;
   for (std::size_t i = 1; i < traj.size(); ++i) {
     flights += traj.phase[i] == Phase::flight && traj.phase[i - 1] != Phase::flight ? 1 : 0;
@@ -75,6 +82,7 @@ void add_estimate_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--force", c->force, "Overwrite the output if it exists");
   cmd->add_flag("--orientations", c->orientations, "Also write each segment's q_WB");
+  cmd->add_flag("-q,--quiet", c->quiet, "No progress line (there is none anyway where stderr is not a terminal)");
   add_estimate_flags(cmd, c->flags);
   cmd->callback([c] { run_estimate(*c); });
 }

@@ -15,6 +15,7 @@
 #include "mmocap/io/orientation_csv.hpp"
 #include "mmocap/io/recording_input.hpp"
 #include "recording_options.hpp"
+#include "terminal_progress.hpp"
 #include "mmocap/orientation/estimate.hpp"
 
 namespace mmocap::cli {
@@ -34,6 +35,7 @@ struct OrientArgs {
   bool body_worn = false;
   bool broad = false;
   bool force = false;
+  bool quiet = false;
 };
 
 bool is_hdf5(const std::string& path) {
@@ -59,12 +61,17 @@ std::vector<std::string> comments_for(const OrientArgs& a) {
                       a.offline ? "yes" : "no", a.no_mag ? "no" : "yes", a.body_worn ? "yes" : "no")};
 }
 
-void write_csv(const OrientArgs& a, const Recording& rec, const OrientationConfig& config) {
+// One unit of progress per sensor: each filter runs over the whole recording in one call.
+void write_csv(const OrientArgs& a, const Recording& rec, const OrientationConfig& config, Progress& progress) {
   std::vector<OrientationSeries> series;
+  progress.begin("orienting", rec.sensors.size());
   for (const SensorSeries& s : rec.sensors) {
     series.push_back({s.name, estimate_orientation(rec.time_s, s.samples, config)});
+    progress.advance();
   }
+  progress.begin("writing", 0);
   write_orientation_csv(a.output, rec.time_s, series, comments_for(a), a.force);
+  progress.finish();
 }
 
 void run_broad(const OrientArgs& a, const OrientationConfig& config) {
@@ -99,11 +106,13 @@ void run(const OrientArgs& a) {
     return;
   }
   if (a.output.empty()) fail_input("-o", 0, "expected an output file (-o OUT.csv)");
+  Progress progress = make_terminal_progress(a.quiet);
+  progress.begin("reading", 0);
   if (a.inputs.size() == 1 && is_hdf5(a.inputs.front())) {
-    write_csv(a, to_recording(read_broad_hdf5(a.inputs.front())), config);
+    write_csv(a, to_recording(read_broad_hdf5(a.inputs.front())), config, progress);
     return;
   }
-  write_csv(a, read_recording_input(RecordingOptions{a.inputs, a.format, a.sensors_json}.input()), config);
+  write_csv(a, read_recording_input(RecordingOptions{a.inputs, a.format, a.sensors_json}.input()), config, progress);
 }
 
 }  // namespace
@@ -136,6 +145,7 @@ void add_orient_command(CLI::App& app) {
   cmd->add_option("--param", args->params, "Filter parameter NAME=VALUE in SI units (docs/ORIENTATION.md); "
                                            "repeatable");
   cmd->add_flag("--force", args->force, "Overwrite an existing output file");
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress line (there is none anyway where stderr is not a terminal)");
   cmd->callback([args] { run(*args); });
 }
 

@@ -5,12 +5,15 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
+#include <optional>
 #include <memory>
 
 #include "commands.hpp"
 #include "trajectory_option.hpp"
 #include "mmocap/core/error.hpp"
+#include "mmocap/core/recording.hpp"
 #include "mmocap/evaluation/metrics.hpp"
 #include "mmocap/io/output_file.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
@@ -31,7 +34,7 @@ struct PlotConfig {
   std::string label = "estimate";
   bool force = false;
   bool no_png = false;
-  std::string align = "start";
+  std::string align = "start+yaw";  // as the report and the README's numbers
 };
 
 // A trajectory to compare: a *.bvh file is a peer's export (the root is the midpoint of its hip joints), anything
@@ -69,29 +72,37 @@ void run_plot(const PlotConfig& cfg) {
   Trajectory est = read_trajectory_csv(cfg.trajectory);
   report::PlotInput in;
   in.f_z_mps2 = report::read_vertical_force_column(cfg.trajectory);
-  Trajectory truth;
+  Trajectory truth, truth_drawn;
+  // With a truth, every trajectory is laid over it as evaluate does (--align), and the figure is drawn on TRAJ's
+  // axes (x forward at the start): the truth moved there by TRAJ's own alignment, the others by theirs and back.
+  std::optional<evaluation::AlignmentUsed> est_alignment;
   if (!cfg.truth.empty()) {
     truth = read_trajectory_option(cfg.truth, cfg.truth_format, "--truth-format");
-    in.truth = report::PlotTrajectory{"truth", &truth};
+    est_alignment = evaluation::evaluate(est, truth, *alignment).alignment;
+    truth_drawn = evaluation::unaligned(truth, *est_alignment);
+    in.truth = report::PlotTrajectory{"truth", &truth_drawn};
   }
-  // With a truth, every trajectory is laid over it as evaluate does (--align).
-  const auto onto_truth = [&](const Trajectory& t) {
-    return cfg.truth.empty() ? t : evaluation::aligned(t, evaluation::evaluate(t, truth, *alignment).alignment);
+  const auto on_estimate_axes = [&](const Trajectory& t) {
+    if (!est_alignment) return t;
+    const auto own = evaluation::evaluate(t, truth, *alignment).alignment;
+    return evaluation::unaligned(evaluation::aligned(t, own), *est_alignment);
   };
-  est = onto_truth(est);
   in.estimate = {cfg.label, &est};
   std::vector<Trajectory> others;
   std::vector<std::string> labels;
   others.reserve(cfg.compare.size());
   for (const std::string& arg : cfg.compare) {
     auto [label, path] = split_label(arg);
-    others.push_back(onto_truth(read_compared(path)));
+    others.push_back(on_estimate_axes(read_compared(path)));
     labels.push_back(label);
   }
   for (std::size_t i = 0; i < others.size(); ++i) in.compare.push_back({labels[i], &others[i]});
 
   report::PlotOptions options;
-  options.title = "mmocap: " + stem_of(cfg.trajectory);
+  const double dt = median_time_step(est.time_s);
+  options.title = fmt::format("{}: {:.1f} s at {:.0f} Hz", std::filesystem::path(cfg.trajectory).filename().string(),
+                              est.size() > 0 ? est.time_s.back() - est.time_s.front() : 0.0,
+                              std::isfinite(dt) && dt > 0 ? 1.0 / dt : 0.0);
   for (const auto& path : report::write_figure_files(report::make_result_figure(in, options), cfg.output, cfg.force,
                                                      !cfg.no_png)) {
     fmt::print("wrote {}\n", path);
@@ -114,7 +125,8 @@ void add_plot_command(CLI::App& app) {
                   "Other trajectories to draw (INT, a peer system), as FILE or LABEL=FILE; a *.bvh FILE is a peer's "
                   "export such as Xsens MVN's");
   cmd->add_option("--align", cfg->align,
-                  "With --truth: lay every trajectory over it as evaluate does (none, start or start+yaw)")
+                  "With --truth: lay every trajectory over it as evaluate does (start+yaw: start, then the one best "
+                  "constant yaw; start; none)")
       ->check(CLI::IsMember({"none", "start", "start+yaw"}))
       ->capture_default_str();
   cmd->add_option("-o,--output", cfg->output, "SVG file to write")->required();

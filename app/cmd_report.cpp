@@ -19,6 +19,7 @@
 #include "mmocap/io/trajectory_csv.hpp"
 #include "mmocap/pipeline/estimate.hpp"
 #include "mmocap/report/html_report.hpp"
+#include "mmocap/report/playback.hpp"
 #include "mmocap/report/plots.hpp"
 #include "mmocap/report/result_report.hpp"
 #include "estimate_flags.hpp"
@@ -35,9 +36,12 @@ struct ReportConfig {
   std::string truth;
   std::string truth_format = "csv";
   std::string output;
-  std::string align = "start";
+  std::string align;  // "" = start+yaw, as the README's numbers are evaluated
   EstimateFlags flags;
   bool calibrate = false;
+  bool playback = true;
+  bool quiet = false;
+  double playback_fps = 25.0;
   bool force = false;
 };
 
@@ -60,9 +64,11 @@ std::string command_line(const ReportConfig& c) {
   cmd += " --body " + quoted(c.body);
   if (!c.truth.empty()) cmd += " --truth " + quoted(c.truth);
   if (c.truth_format != "csv") cmd += " --truth-format " + quoted(c.truth_format);
-  if (c.align != "start") cmd += " --align " + quoted(c.align);
+  if (!c.align.empty()) cmd += " --align " + quoted(c.align);
   cmd += c.flags.command_line(quoted);
   if (c.calibrate) cmd += " --calibrate";
+  if (!c.playback) cmd += " --no-playback";
+  if (c.playback_fps != 25.0) cmd += fmt::format(" --playback-fps {}", c.playback_fps);
   return cmd + " -o " + quoted(c.output);
 }
 
@@ -84,14 +90,37 @@ void add_input_rows(std::vector<report::KeyValue>& rows, const std::string& what
   }
 }
 
+// The 3D playback, where three.js is installed; a note says why it is missing where it is not.
+void add_playback(report::ResultReport& r, const Trajectory& estimate, const Body& body, const Trajectory* truth,
+                  double fps) {
+  const auto three = report::find_three_js();
+  if (!three) {
+    r.notes.push_back("No 3D playback: three.js was not found (Debian's libjs-three, /usr/share/javascript/three, "
+                      "or MMOCAP_THREE_JS=FOLDER); scripts/install-deps.sh installs it.");
+    return;
+  }
+  report::PlaybackOptions opt;
+  opt.frame_rate_hz = fps;
+  r.playback_html = report::make_playback_html(report::make_playback_data({&estimate, &body, truth}, opt));
+  r.playback_scripts = {three->three, three->controls, report::playback_script()};
+  r.playback_caption = fmt::format(
+      "The estimate (zupt) as a body: pelvis vermillion, left leg blue, right leg orange, from the segment "
+      "orientations and the body file's lengths, at {:g} frames a second; a disc under a foot marks the support "
+      "leg. Black: the truth's root{}, on the estimate's axes as in the figure below. Drag to turn the view, "
+      "scroll to zoom; the timeline also moves the cursor in the time plots.",
+      fps, truth != nullptr && truth->has_orientations() ? " and body" : " path");
+}
+
 void run_report(const ReportConfig& c) {
   check_can_write(c.output, c.force);
-  const auto align = evaluation::find_alignment(c.align);
+  const std::string align_name = c.align.empty() ? "start+yaw" : c.align;
+  const auto align = evaluation::find_alignment(align_name);
   if (!align) throw InputError("--align: expected none, start or start+yaw, got '" + c.align + "'");
   pipeline::EstimateOptions opt = c.flags.options();  // a bad --param is refused before any reading
   opt.write_orientations = true;                      // for the measured vertical force of the Fig. 2 panel
   opt.method = pipeline::Method::zupt;                // the headline, as estimate's default; paper and INT beside
-  Progress progress = make_terminal_progress();
+  Progress progress = make_terminal_progress(c.quiet);
+  opt.progress = &progress;
 
   progress.begin("reading", 0);
   const Recording rec = read_recording_input(c.recording.input());
@@ -109,48 +138,59 @@ void run_report(const ReportConfig& c) {
     truth = read_trajectory_option(c.truth, c.truth_format, "--truth-format");
   }
 
-  progress.begin("estimating", 0);
   const pipeline::EstimatePair both = pipeline::estimate_both(rec, body, opt);
 
   report::ResultReport r;
-  r.title = "mmocap report: " + rec.source;
+  r.recording = summarize(rec);
+  r.title = report::recording_title(*r.recording);
   r.version = MMOCAP_VERSION;
   r.command_line = command_line(c);
   for (const auto& p : c.recording.paths) add_input_rows(r.inputs, "recording", p);
   if (!c.recording.sensors_json.empty()) add_input_rows(r.inputs, "sensors", c.recording.sensors_json);
   add_input_rows(r.inputs, "body", c.body);
   if (truth) add_input_rows(r.inputs, "truth", c.truth);
-  progress.begin("summarising", 0);
-  r.recording = summarize(rec);
   r.calibration = report::calibration_rows(body, c.body, calibration ? &*calibration : nullptr);
   r.settings = report::settings_rows(opt);
 
+  // Every method laid over the truth as the table evaluates it; the figure then shows the truth on the
+  // estimate's axes (x forward at the start), turned back by the estimate's own alignment.
+  std::optional<evaluation::Metrics> m_zupt, m_paper, m_int;
   if (truth) {
     progress.begin("evaluating", 0);
-    r.evaluation = report::evaluation_table({{"zupt", evaluation::evaluate(both.zupt, *truth, *align)},
-                                             {"paper", evaluation::evaluate(both.paper, *truth, *align)},
-                                             {"INT", evaluation::evaluate(both.int_baseline, *truth, *align)}});
+    m_zupt = evaluation::evaluate(both.zupt, *truth, *align);
+    m_paper = evaluation::evaluate(both.paper, *truth, *align);
+    m_int = evaluation::evaluate(both.int_baseline, *truth, *align);
+    r.evaluation = report::evaluation_table({{"zupt", *m_zupt}, {"paper", *m_paper}, {"INT", *m_int}});
   }
+  const auto on_estimate_axes = [&](const Trajectory& t, const std::optional<evaluation::Metrics>& m) {
+    return m ? evaluation::unaligned(evaluation::aligned(t, m->alignment), m_zupt->alignment) : t;
+  };
+  const std::optional<Trajectory> truth_drawn =
+      truth ? std::optional<Trajectory>(evaluation::unaligned(*truth, m_zupt->alignment)) : std::nullopt;
+  const Trajectory int_drawn = on_estimate_axes(both.int_baseline, m_int);
+  const Trajectory paper_drawn = on_estimate_axes(both.paper, m_paper);
 
   progress.begin("plotting", 0);
   report::PlotInput in;
   in.estimate = {"estimate", &both.zupt};
-  if (truth) in.truth = report::PlotTrajectory{"truth", &*truth};
-  in.compare.push_back({"INT", &both.int_baseline});
-  in.compare.push_back({"paper", &both.paper});
+  if (truth_drawn) in.truth = report::PlotTrajectory{"truth", &*truth_drawn};
+  in.compare.push_back({"INT", &int_drawn});
+  in.compare.push_back({"paper", &paper_drawn});
   in.f_z_mps2 = report::calc_pelvis_vertical_force(rec, both.paper, body);
   in.f_z_label = "pelvis sensor, vertical in W";
   report::PlotOptions popt;
   popt.id = "result";
-  popt.title = "Root displacement: estimate, truth and INT";
+  popt.title = r.title;
+  popt.time_cursor = c.playback;
   r.figures.push_back(report::make_result_figure(in, popt));
+  if (c.playback) add_playback(r, both.zupt, body, truth_drawn ? &*truth_drawn : nullptr, c.playback_fps);
   r.figure_captions.push_back(
       "Top: the root's path seen from above (equal axes; x forward and y left at the start). Then the displacement "
       "per axis over time, the root's vertical specific force with the begin (BoJ) and end (EoJ) of each jump, "
       "and the gait phase and support leg. Dashed vermillion: the estimate (zupt: the paper's chain re-anchored on "
       "the feet's zero-velocity strapdowns, docs/METHOD.md, as mmocap estimate gives it); dotted blue: INT "
       "(double integration of the pelvis acceleration); the third line: the paper's method alone; solid black: "
-      "the truth.");
+      "the truth." + (truth ? " " + report::alignment_caption(*m_zupt, *m_paper, *m_int) : std::string()));
   r.notes.push_back(in.f_z_mps2.empty()
                         ? "The vertical specific force is derived from the root's height (the truth's where one is "
                           "given): the estimate has no pelvis orientation to turn the measured one into W."
@@ -183,13 +223,19 @@ void add_report_command(CLI::App& app) {
       ->check(CLI::IsMember({"csv", "vicon-csv", "bvh"}))
       ->capture_default_str();
   cmd->add_option("-o,--output", c->output, "HTML file to write")->required();
-  cmd->add_option("--align", c->align, "Alignment of the estimate onto the truth: start, start+yaw or none")
-      ->check(CLI::IsMember({"none", "start", "start+yaw"}))
-      ->capture_default_str();
+  cmd->add_option("--align", c->align,
+                  "Alignment of each estimate onto the truth, for the table and the figure: start+yaw (the "
+                  "default: start, then the one best constant yaw), start or none")
+      ->check(CLI::IsMember({"none", "start", "start+yaw"}));
   add_estimate_flags(cmd, c->flags);
   cmd->add_flag("--calibrate", c->calibrate,
                 "Find the sensor mountings from the recording (still stance, first steps) even where the body "
                 "file gives them; without it, only where it does not");
+  cmd->add_flag("!--no-playback", c->playback, "Leave out the 3D playback (and three.js, 0.9 MB)");
+  cmd->add_option("--playback-fps", c->playback_fps, "Frames per second of the 3D playback")
+      ->check(CLI::Range(1.0, 200.0))
+      ->capture_default_str();
+  cmd->add_flag("-q,--quiet", c->quiet, "No progress line (there is none anyway where stderr is not a terminal)");
   cmd->add_flag("--force", c->force, "Replace an existing output file");
   cmd->callback([c] { run_report(*c); });
 }

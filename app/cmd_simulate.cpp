@@ -13,6 +13,7 @@
 #include "mmocap/io/recording_csv.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
 #include "mmocap/simulation/simulate.hpp"
+#include "terminal_progress.hpp"
 
 namespace mmocap::cli {
 
@@ -34,6 +35,7 @@ struct SimulateArgs {
   double drop_rate = 0.0;
   double jitter_s = 0.0;
   bool force = false;
+  bool quiet = false;
   bool list = false;
 };
 
@@ -92,11 +94,16 @@ void run_simulate(const SimulateArgs& a) {
                     body_path = a.prefix + ".body.json";
   // Refuse before anything is written, so that no file of a set is replaced alone.
   for (const auto& p : {rec_path, truth_path, body_path}) check_can_write(p, a.force);
+  // Stages only: the simulation runs on every core in one call, so no rate and no time left are shown.
+  Progress progress = make_terminal_progress(a.quiet);
+  progress.begin("simulating", 0);
   const sim::Simulation s = sim::simulate(cfg);
   const WriteOptions w{a.force};
+  progress.begin("writing", 0);
   write_recording_csv(s.recording, rec_path, w);
   write_trajectory_csv(s.truth, truth_path, w);
   write_body_json(s.measured_body, body_path, w);
+  progress.finish();
   fmt::print("wrote {} ({} samples, {:.2f} s), {}, {}\n", rec_path, s.recording.size(),
              s.truth.time_s.empty() ? 0.0 : s.truth.time_s.back(), truth_path, body_path);
 }
@@ -124,6 +131,7 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--drop-rate", a->drop_rate, "Probability that a sample is lost (default 0)");
   cmd->add_option("--jitter", a->jitter_s, "Time-stamp jitter, standard deviation in s (default 0)");
   cmd->add_flag("--force", a->force, "Overwrite existing output files");
+  cmd->add_flag("-q,--quiet", a->quiet, "No progress line (there is none anyway where stderr is not a terminal)");
   cmd->callback([a] { run_simulate(*a); });
 }
 

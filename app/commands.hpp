@@ -15,6 +15,7 @@ void add_estimate_command(CLI::App& app);
 void add_reproduce_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 void add_export_bvh_command(CLI::App& app);
+void add_export_opensim_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 
 }  // namespace mmocap::cli

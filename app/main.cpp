@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   mmocap::cli::add_reproduce_command(app);
   mmocap::cli::add_plot_command(app);
   mmocap::cli::add_export_bvh_command(app);
+  mmocap::cli::add_export_opensim_command(app);
   mmocap::cli::add_report_command(app);
 
   try {

@@ -23,9 +23,9 @@ double show_after_s() {
 
 }  // namespace
 
-Progress make_terminal_progress() {
+Progress make_terminal_progress(bool quiet) {
   const char* ci = std::getenv("CI");
-  if (::isatty(STDERR_FILENO) == 0 || (ci != nullptr && *ci != '\0')) return Progress{};
+  if (quiet || ::isatty(STDERR_FILENO) == 0 || (ci != nullptr && *ci != '\0')) return Progress{};
   auto width = std::make_shared<std::size_t>(0);  // length of the line on screen, to blank it
   const double after_s = show_after_s();
   return Progress([width, after_s](const ProgressUpdate& u) {

@@ -8,7 +8,8 @@
 
 namespace mmocap::cli {
 
-// A Progress that prints to the terminal, or a silent one where stderr is not a terminal or CI is set.
-Progress make_terminal_progress();
+// A Progress that prints to the terminal, or a silent one where stderr is not a terminal, CI is set or `quiet`
+// (a command's --quiet) is asked for.
+Progress make_terminal_progress(bool quiet = false);
 
 }  // namespace mmocap::cli

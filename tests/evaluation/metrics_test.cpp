@@ -51,6 +51,22 @@ TEST(Metrics, StartAndYawAlignmentUndoesATurnAndAShift) {
   const Trajectory drawn = aligned(est, yaw.alignment);
   for (std::size_t i = 0; i < drawn.size(); i += 37) EXPECT_LT((drawn.p_W_root[i] - truth.p_W_root[i]).norm(), 1e-9);
   EXPECT_LT(evaluate(drawn, truth, Alignment::none).rmse_3d_m, 1e-9);
+  // unaligned() is the other way round: the truth drawn on the estimate's axes, where the estimate is.
+  const Trajectory truth_on_est = unaligned(truth, yaw.alignment);
+  for (std::size_t i = 0; i < est.size(); i += 37) EXPECT_LT((truth_on_est.p_W_root[i] - est.p_W_root[i]).norm(), 1e-9);
+}
+
+TEST(Metrics, AlignmentTurnsSegmentOrientationsWithThePath) {
+  Trajectory t = circle(10, 0.1, 1.0);
+  for (auto& seg : t.q_WB) seg.assign(t.size(), Eigen::Quaterniond::Identity());
+  const AlignmentUsed a{Alignment::start_yaw, Eigen::Vector3d(1, 2, 3), 0.5};
+  const Trajectory there = aligned(t, a);
+  EXPECT_NEAR(there.q_WB[0][3].angularDistance(Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()))), 0.0, 1e-12);
+  const Trajectory back = unaligned(there, a);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    EXPECT_LT((back.p_W_root[i] - t.p_W_root[i]).norm(), 1e-12);
+    EXPECT_NEAR(back.q_WB[6][i].angularDistance(t.q_WB[6][i]), 0.0, 1e-12);
+  }
 }
 
 TEST(Metrics, TruthIsInterpolatedAtEstimateTimes) {

@@ -39,6 +39,7 @@ TEST(Progress, AtMostTenUpdatesASecondAndFewClockReads) {
   EXPECT_TRUE(seen.back().finished);
   EXPECT_EQ(seen.back().done, n);
   EXPECT_EQ(seen.back().stage, "estimating");
+  EXPECT_NEAR(seen.back().stage_elapsed_s, 2.0, 1e-3) << "the stage began at 0: the rate is done / 2 s";
 }
 
 TEST(Progress, SlowUnitsStillReport) {
@@ -64,7 +65,12 @@ TEST(Progress, EveryStageIsReportedAtOnce) {
 }
 
 TEST(Progress, Lines) {
-  EXPECT_EQ(progress_line({"estimating", 42, 100, 12.34, false}), "estimating  42% (12.3 s)");
+  EXPECT_EQ(progress_line({"estimating", 42, 100, 12.34, false}), "estimating [########            ]  42%")
+      << "no rate before the stage has run 0.2 s";
+  // 4200 samples in 2 s: 2.1 k/s, and the 5800 left take 2.8 s at that rate.
+  EXPECT_EQ(progress_line({"estimating", 4200, 10000, 12.34, false, 2.0}),
+            "estimating [########            ]  42% 2.1 k/s, 2.8 s left");
+  EXPECT_THAT(progress_line({"orienting", 1, 700, 1, false, 1.0}), HasSubstr("1.0/s, 11 min 39 s left"));
   EXPECT_EQ(progress_line({"reading", 1200, 0, 3.05, false}), "reading 1200 (3.0 s)");
   EXPECT_THAT(progress_line({"x", 200, 100, 1, false}), HasSubstr("100%"));
 }

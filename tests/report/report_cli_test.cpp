@@ -65,7 +65,14 @@ TEST_F(ReportCommand, WritesOneSelfContainedPage) {
     EXPECT_THAT(page, HasSubstr(part)) << part;
   }
   EXPECT_THAT(page, HasSubstr(std::string("mmocap ") + MMOCAP_VERSION));
-  EXPECT_THAT(page, Not(HasSubstr("<script")));
+  // The title says which recording, how long and at what rate; the figure says how the truth was aligned.
+  EXPECT_THAT(page, HasSubstr("<h1>standing.csv: 3.0 s at 100 Hz</h1>"));
+  EXPECT_THAT(page, HasSubstr("Alignment start+yaw, as in the evaluation table"));
+  // The playback's scripts are inline: nothing is loaded, and the policy allows inline scripts only.
+  EXPECT_THAT(page, HasSubstr("id=\"mmocap-playback\""));
+  EXPECT_THAT(page, HasSubstr("script-src 'unsafe-inline'"));
+  EXPECT_THAT(page, Not(::testing::ContainsRegex("<script[^>]*src=")));
+  EXPECT_THAT(page, HasSubstr("class=\"mmocap-cursor\""));
   // The estimate reported first is estimate's default, zupt; the paper's method and INT follow it.
   const auto zupt = page.find(">zupt</th>"), paper = page.find(">paper</th>"), integ = page.find(">INT</th>");
   ASSERT_NE(zupt, std::string::npos);
@@ -115,22 +122,31 @@ struct Browser {
   std::vector<std::string> console;  // console messages of the page
 };
 
-Browser open_in_chromium(const std::string& page, const std::string& screenshot, const test::TempDir& dir) {
+// Opens `page` (with `fragment`, "#..." or "") and takes a screenshot after `budget_ms` of virtual time. WebGL
+// runs on SwiftShader, Chromium's software renderer (no GPU in CI).
+Browser open_in_chromium(const std::string& page, const std::string& screenshot, const test::TempDir& dir,
+                         const std::string& fragment = "", int budget_ms = 0) {
   const std::string profile = dir.file("chromium-profile");
   const std::string log = dir.file("chromium.log");
   const std::string cmd = std::string("timeout 90 ") + kChromium +
                           " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
                           " --disable-background-networking --disable-component-update --disable-sync"
+                          " --enable-unsafe-swiftshader --use-angle=swiftshader"
                           " --user-data-dir=" + profile + " --screenshot=" + screenshot +
-                          " --window-size=1200,4000 --enable-logging=stderr --v=0 file://" + page + " > " + log +
-                          ".out 2> " + log;
+                          (budget_ms > 0 ? " --virtual-time-budget=" + std::to_string(budget_ms) : std::string()) +
+                          " --window-size=1200,4000 --enable-logging=stderr --v=0 'file://" + page + fragment +
+                          "' > " + log + ".out 2> " + log;
   Browser b;
   const int status = std::system(cmd.c_str());
   b.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   b.log = slurp(log);
   std::istringstream lines(b.log);
   for (std::string line; std::getline(lines, line);) {
-    if (line.find(":CONSOLE") != std::string::npos) b.console.push_back(line);
+    // SwiftShader's own performance remark on reading the canvas back for the screenshot is the driver's, not
+    // the page's: the one console line let through.
+    if (line.find(":CONSOLE") != std::string::npos && line.find("GL Driver Message (OpenGL, Performance") == std::string::npos) {
+      b.console.push_back(line);
+    }
   }
   return b;
 }
@@ -161,6 +177,87 @@ TEST_F(ReportCommand, OpensInHeadlessChromiumAndShowsTheFigures) {
     EXPECT_TRUE(it != counts.end() && it->second >= least)
         << std::hex << "colour #" << colour << std::dec << ": " << (it == counts.end() ? 0 : it->second) << " pixels";
   }
+}
+
+// RGB pixels of a PNG with its size (libpng's simplified API); empty when it cannot be read.
+struct Pixels {
+  std::uint32_t width = 0, height = 0;
+  std::vector<png_byte> rgb;
+  std::uint32_t at(std::uint32_t x, std::uint32_t y) const {
+    const std::size_t i = (std::size_t{y} * width + x) * 3;
+    return (std::uint32_t{rgb[i]} << 16) | (std::uint32_t{rgb[i + 1]} << 8) | rgb[i + 2];
+  }
+};
+Pixels read_png(const std::string& path) {
+  Pixels p;
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (png_image_begin_read_from_file(&image, path.c_str()) == 0) return p;
+  image.format = PNG_FORMAT_RGB;
+  p.rgb.resize(PNG_IMAGE_SIZE(image));
+  if (png_image_finish_read(&image, nullptr, p.rgb.data(), 0, nullptr) == 0) return {};
+  p.width = image.width;
+  p.height = image.height;
+  return p;
+}
+
+class PlaybackInChromium : public ::testing::Test {
+ protected:
+  test::TempDir dir;
+  std::string prefix = dir.file("walk");
+  std::string html = dir.file("walk.html");
+  test::CliResult make_walk_report(double duration_s) {
+    const auto sim = test::run_cli("simulate walk-line --duration " + std::to_string(duration_s) + " -o " + prefix);
+    if (sim.exit_code != 0) return sim;
+    return test::run_cli("report " + prefix + ".csv --body " + prefix + ".body.json --truth " + prefix +
+                         ".truth.csv -o " + html);
+  }
+};
+
+TEST_F(PlaybackInChromium, TheBodyWalksWithNoConsoleMessage) {
+  if (!chromium_available()) GTEST_SKIP() << kChromium << " is not installed (scripts/install-deps.sh installs it)";
+  const auto r = make_walk_report(8.0);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // The first frame, held, and the page after playing for a while at 4x: the player's view (its frame is drawn
+  // in #B0B0B0, a grey no other part of the page uses) must differ between the two.
+  const std::string still = dir.file("still.png"), played = dir.file("played.png");
+  const Browser a = open_in_chromium(html, still, dir, "#paused", 500);
+  ASSERT_EQ(a.exit_code, 0) << a.log;
+  EXPECT_TRUE(a.console.empty()) << "console: " << ::testing::PrintToString(a.console);
+  const Browser b = open_in_chromium(html, played, dir, "#speed=4", 4000);
+  ASSERT_EQ(b.exit_code, 0) << b.log;
+  EXPECT_TRUE(b.console.empty()) << "console: " << ::testing::PrintToString(b.console);
+  const Pixels pa = read_png(still), pb = read_png(played);
+  ASSERT_GT(pa.width, 0u) << a.log;
+  ASSERT_EQ(pa.width, pb.width);
+  ASSERT_EQ(pa.height, pb.height);
+  std::uint32_t x0 = pa.width, x1 = 0, y0 = pa.height, y1 = 0;
+  for (std::uint32_t y = 0; y < pa.height; ++y) {
+    for (std::uint32_t x = 0; x < pa.width; ++x) {
+      if (pa.at(x, y) == 0xB0B0B0u) {
+        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+      }
+    }
+  }
+  ASSERT_LT(x0 + 100, x1) << "the player's frame is not on screen";
+  ASSERT_LT(y0 + 100, y1);
+  std::size_t differ = 0, drawn = 0;
+  for (std::uint32_t y = y0 + 1; y < y1; ++y) {
+    for (std::uint32_t x = x0 + 1; x < x1; ++x) {
+      differ += pa.at(x, y) != pb.at(x, y) ? 1 : 0;
+      drawn += pa.at(x, y) == 0x0072B2u || pa.at(x, y) == 0xD55E00u ? 1 : 0;  // left leg, pelvis and path
+    }
+  }
+  EXPECT_GT(drawn, 30u) << "the body is drawn in the first frame";
+  EXPECT_GT(differ, 200u) << "the frames advance: the body has moved";
+}
+
+TEST_F(PlaybackInChromium, AOneMinuteReportStaysUnderFiveMegabytes) {
+  const auto r = make_walk_report(60.0);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto bytes = std::filesystem::file_size(html);
+  EXPECT_LT(bytes, 5u * 1000u * 1000u) << "three.js is about 0.9 MB, the animation at 25 frames/s about 0.3 MB/min";
+  EXPECT_THAT(slurp(html), HasSubstr("truth_body")) << "the simulation's truth has segment orientations: its body is drawn";
 }
 
 TEST(Chromium, ConsoleMessagesAreCaught) {

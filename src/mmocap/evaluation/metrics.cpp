@@ -50,11 +50,26 @@ std::optional<Support> truth_support(const Trajectory& truth, std::size_t i) {
   return Support::none;
 }
 
-Trajectory aligned(const Trajectory& t, const AlignmentUsed& a) {
+namespace {
+
+Trajectory turned(const Trajectory& t, double yaw_rad, const Eigen::Vector3d& before, const Eigen::Vector3d& after) {
   Trajectory out = t;
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(a.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  for (auto& p : out.p_W_root) p = R * p + a.offset_m;
+  const Eigen::Quaterniond q_turn(Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()));
+  for (auto& p : out.p_W_root) p = q_turn * (p + before) + after;
+  for (auto& seg : out.q_WB) {
+    for (auto& q : seg) q = q_turn * q;
+  }
   return out;
+}
+
+}  // namespace
+
+Trajectory aligned(const Trajectory& t, const AlignmentUsed& a) {
+  return turned(t, a.yaw_rad, Eigen::Vector3d::Zero(), a.offset_m);
+}
+
+Trajectory unaligned(const Trajectory& truth, const AlignmentUsed& a) {
+  return turned(truth, -a.yaw_rad, -a.offset_m, Eigen::Vector3d::Zero());
 }
 
 Metrics evaluate(const Trajectory& estimate, const Trajectory& truth, Alignment alignment) {

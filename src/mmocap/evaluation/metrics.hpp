@@ -53,7 +53,11 @@ Metrics evaluate(const Trajectory& estimate, const Trajectory& truth, Alignment 
 
 // The trajectory as evaluate laid it over the truth: every root position turned and shifted by `a`
 // (p -> R_z(yaw) p + offset), for drawing several estimates on the truth's axes.
+// Segment orientations q_WB, where the trajectory has them, are turned by the same yaw.
 Trajectory aligned(const Trajectory& t, const AlignmentUsed& a);
+// The inverse: a truth moved into the estimate's frame W (p -> R_z(yaw)^T (p - offset)), for drawing the truth
+// on the estimate's axes (x forward at the start) with the alignment an evaluation found.
+Trajectory unaligned(const Trajectory& truth, const AlignmentUsed& a);
 
 // The truth's support label at sample i: from its support column, else from contact_l/contact_r.
 std::optional<Support> truth_support(const Trajectory& truth, std::size_t i);

@@ -6,6 +6,7 @@
 
 #include "mmocap/core/error.hpp"
 #include "mmocap/pipeline/streaming_estimator.hpp"
+#include "mmocap/report/progress.hpp"
 
 namespace mmocap::pipeline {
 
@@ -84,7 +85,9 @@ EstimatePair estimate_both_with_orientations(const Recording& rec, const Body& b
   EstimatePair out = make_pair_for(rec, options);
   std::array<const ImuSample*, kSegmentCount> imu{};
   std::vector<double> depth(rec.size(), kNaN);
+  if (options.progress != nullptr) options.progress->begin("estimating", rec.size());
   for (std::size_t i = 0; i < rec.size(); ++i) {
+    if (options.progress != nullptr) options.progress->advance();
     for (std::size_t s = 0; s < kSegmentCount; ++s) imu[s] = &series[s]->samples[i];
     const FrameOutput& f = pipe->update(rec.time_s[i], q_WB[i], imu);
     depth[i] = depth_below_standing(f, pipe->gait_detector());
@@ -134,7 +137,11 @@ EstimatePair estimate_both(const Recording& rec, const Body& body, const Estimat
     std::array<std::vector<Eigen::Quaterniond>, kSegmentCount> q_ES;
     OrientationConfig cfg = options.orientation;
     cfg.offline = options.smooth_orientation;
-    for (std::size_t s = 0; s < kSegmentCount; ++s) q_ES[s] = estimate_orientation(rec.time_s, series[s]->samples, cfg);
+    if (options.progress != nullptr) options.progress->begin("orienting", kSegmentCount);
+    for (std::size_t s = 0; s < kSegmentCount; ++s) {
+      q_ES[s] = estimate_orientation(rec.time_s, series[s]->samples, cfg);
+      if (options.progress != nullptr) options.progress->advance();
+    }
     const auto q_WB = calc_orientations_W(q_ES, q_BS, options.params.heading);
     if (q_WB.empty()) throw InputError(rec.source + ": no sample gives every sensor an orientation");
     return estimate_both_with_orientations(rec, body, q_WB, options);
@@ -145,7 +152,9 @@ EstimatePair estimate_both(const Recording& rec, const Body& body, const Estimat
   std::array<const ImuSample*, kSegmentCount> imu{};
   std::vector<double> depth(rec.size(), kNaN);
   std::size_t first = rec.size();
+  if (options.progress != nullptr) options.progress->begin("estimating", rec.size());
   for (std::size_t i = 0; i < rec.size(); ++i) {
+    if (options.progress != nullptr) options.progress->advance();
     for (std::size_t s = 0; s < kSegmentCount; ++s) imu[s] = &series[s]->samples[i];
     const FrameOutput* f = est->update(rec.time_s[i], imu);
     if (!f) continue;

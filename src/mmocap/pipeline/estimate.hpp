@@ -9,6 +9,10 @@
 #include "mmocap/orientation/estimate.hpp"
 #include "mmocap/pipeline/pipeline.hpp"
 
+namespace mmocap {
+class Progress;  // report/progress.hpp
+}  // namespace mmocap
+
 namespace mmocap::pipeline {
 
 struct EstimateOptions {
@@ -20,6 +24,10 @@ struct EstimateOptions {
   // parameters are those for body-worn sensors (body_worn_ckf_params()).
   OrientationConfig orientation = body_worn_orientation_config();
   bool smooth_orientation = false;
+  // Not owned, may be null: the offline drivers begin a stage "estimating" of one unit per sample (and
+  // "orienting", one unit per sensor, before it with smooth_orientation) and advance it per sample, at the cost
+  // of an increment and a compare. A caller that runs several jobs at once (batch) gives each its own Progress.
+  Progress* progress = nullptr;
 };
 
 // The mountings q_BS of the body's seven sensors; throws InputError naming the first sensor without one

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <vector>
 
 #include "mmocap/core/error.hpp"
@@ -30,7 +31,14 @@ figure svg { width: 100%; max-width: 42rem; height: auto; display: block; border
 figcaption { font-size: 0.9rem; color: #343434; margin-top: 0.3rem; max-width: 42rem; }
 pre { background: #f6f6f6; padding: 0.5rem; overflow-x: auto; white-space: pre-wrap; word-break: break-all; }
 footer { margin-top: 2.5rem; font-size: 0.8rem; color: #545454; border-top: 1px solid #c9c9c9; padding-top: 0.5rem; }
-@media print { figure { break-inside: avoid; } }
+.playback { margin: 1rem 0; max-width: 42rem; }
+.playback-view { width: 100%; height: 24rem; border: 1px solid #b0b0b0; }
+.playback-bar { display: flex; gap: 0.6rem; align-items: center; margin-top: 0.3rem; font-size: 0.9rem; }
+.playback-time { flex: 1; }
+.playback-clock { font-variant-numeric: tabular-nums; min-width: 15rem; }
+.playback-legend { font-size: 0.85rem; color: #343434; }
+.swatch { display: inline-block; width: 0.8rem; height: 0.8rem; vertical-align: middle; border: 1px solid #666; }
+@media print { figure { break-inside: avoid; } .playback-bar { display: none; } }
 )css";
 
 bool looks_numeric(std::string_view s) {
@@ -110,6 +118,15 @@ void HtmlReport::figure(const svg::Figure& figure, std::string_view caption) {
 
 void HtmlReport::code(std::string_view text) { body_ += fmt::format("<pre>{}</pre>\n", escape_html(text)); }
 
+void HtmlReport::markup(std::string_view html) { body_ += html; }
+
+void HtmlReport::script(std::string_view js) {
+  if (js.find("</script") != std::string_view::npos) throw std::invalid_argument("HtmlReport::script: text closes the element");
+  scripts_ += "<script>";
+  scripts_ += js;
+  scripts_ += "</script>\n";
+}
+
 void HtmlReport::footer(std::string_view text) { footer_ += fmt::format("<p>{}</p>\n", escape_html(text)); }
 
 std::string HtmlReport::render() const {
@@ -118,14 +135,16 @@ std::string HtmlReport::render() const {
   page += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n";
   page += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"/>\n";
   // Nothing may be fetched: not even a favicon (the browser would ask for /favicon.ico otherwise).
-  page += "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; style-src 'unsafe-inline'; "
-          "img-src data:\"/>\n";
+  page += fmt::format("<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; {}style-src "
+                      "'unsafe-inline'; img-src data:\"/>\n",
+                      scripts_.empty() ? "" : "script-src 'unsafe-inline'; ");
   page += "<link rel=\"icon\" href=\"data:,\"/>\n";
   page += fmt::format("<title>{}</title>\n<style>{}</style>\n</head>\n<body>\n", escape_html(title_), kCss);
   page += fmt::format("<h1>{}</h1>\n", escape_html(title_));
   page += body_;
   if (in_section_) page += "</section>\n";
   if (!footer_.empty()) page += "<footer>\n" + footer_ + "</footer>\n";
+  page += scripts_;
   page += "</body>\n</html>\n";
   return page;
 }
@@ -161,8 +180,13 @@ std::vector<KeyValue> summary_rows(const RecordingSummary& s) {
 std::string make_result_report(const ResultReport& r) {
   // What a reader asks first comes first: show me, how good is it, then what went in and how.
   HtmlReport page(r.title);
-  if (!r.figures.empty()) {
+  if (!r.figures.empty() || !r.playback_html.empty()) {
     page.section("Result", "result");
+    if (!r.playback_html.empty()) {
+      page.markup(r.playback_html);
+      if (!r.playback_caption.empty()) page.paragraph(r.playback_caption);
+      for (const auto& js : r.playback_scripts) page.script(js);
+    }
     for (std::size_t i = 0; i < r.figures.size(); ++i) {
       page.figure(r.figures[i], i < r.figure_captions.size() ? r.figure_captions[i] : "");
     }
@@ -194,8 +218,8 @@ std::string make_result_report(const ResultReport& r) {
   }
   if (!r.settings.empty()) page.key_values(r.settings, "Every parameter of the estimate (SI units)");
   page.footer(fmt::format("Made by mmocap {}: gait pattern-aware displacement estimation for inertial lower-body "
-                          "motion capture (Yao et al.). This file is self-contained: it loads nothing.",
-                          r.version));
+                          "motion capture (Yao et al.). This file is self-contained: it loads nothing.{}",
+                          r.version, r.playback_scripts.empty() ? "" : " The 3D playback is drawn by three.js (MIT licence), inlined."));
   return page.render();
 }
 

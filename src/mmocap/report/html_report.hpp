@@ -1,6 +1,6 @@
 #pragma once
-// One self-contained HTML file per result (docs/REPORTS.md): inline CSS, inline SVG figures, no script, no
-// external resource of any kind, so that it opens anywhere without a network and can be mailed or archived
+// One self-contained HTML file per result (docs/REPORTS.md): inline CSS, inline SVG figures, inline scripts
+// (the 3D playback), no external resource of any kind, so that it opens anywhere without a network and can be mailed or archived
 // as it is. Text is escaped everywhere; the library never writes files here: render() returns the page.
 
 #include <cstdint>
@@ -42,6 +42,11 @@ class HtmlReport {
   // The figure inline (its element ids must be distinct on the page: set Figure::id).
   void figure(const svg::Figure& figure, std::string_view caption);
   void code(std::string_view text);    // preformatted (a command line)
+  // Markup made by the report's own code (not text: it is not escaped), e.g. the playback's player.
+  void markup(std::string_view html);
+  // A script, inline at the end of the body, in the order added. A page with scripts allows inline ones in its
+  // Content-Security-Policy; it still loads nothing. The text must not contain "</script".
+  void script(std::string_view js);
   void footer(std::string_view text);  // small print at the end of the page
 
   std::string render() const;
@@ -50,6 +55,7 @@ class HtmlReport {
   std::string title_;
   std::string body_;
   std::string footer_;
+  std::string scripts_;
   bool in_section_ = false;
 };
 
@@ -61,6 +67,11 @@ struct ResultReport {
   std::vector<KeyValue> inputs;           // files read: path, size, checksum
   std::optional<RecordingSummary> recording;
   std::vector<KeyValue> calibration;      // how each sensor sits on its segment, and where that came from
+  // The 3D playback (playback.hpp): the player's markup, and the scripts it needs (three.js, its orbit
+  // controls, the player) in loading order; empty: no playback.
+  std::string playback_html;
+  std::vector<std::string> playback_scripts;
+  std::string playback_caption;
   std::vector<svg::Figure> figures;
   std::vector<std::string> figure_captions;  // one per figure
   std::optional<Table> evaluation;        // when a truth was given

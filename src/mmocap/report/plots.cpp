@@ -15,6 +15,9 @@ namespace mmocap::report {
 namespace {
 
 constexpr double kGravity_mps2 = 9.81;  // |g_W| (docs/CONVENTIONS.md)
+// At least half a metre each way in the top view: millimetres of sway while standing must not look like a walk.
+constexpr double kMinSpan_m = 0.5;
+constexpr double kNoteLinePt = 9.5;  // one line of a chart's note (svg.cpp draws it 8 pt + 1.5)
 
 struct Styled {
   const PlotTrajectory* t;
@@ -56,6 +59,74 @@ const char* support_legend(Support s) {
     case Support::none: return "no support";
   }
   return "";
+}
+
+// The range of one coordinate of a trajectory's root positions (finite values only); lo > hi when none.
+struct Extent {
+  double lo = 1e300, hi = -1e300;
+  void add(double v) {
+    if (std::isfinite(v)) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  void add(const Extent& e) {
+    add(e.lo);
+    add(e.hi);
+  }
+  bool valid() const { return lo <= hi; }
+};
+
+Extent extent(const Trajectory& t, int axis) {
+  Extent e;
+  for (const auto& p : t.p_W_root) e.add(p[axis]);
+  return e;
+}
+
+// Axes fitted to what the figure is about: the estimate and the truth. A comparison joins the range while it
+// stays within half the fitted span of it (a peer or the paper's method a few decimetres off); one that goes
+// farther (INT drifting by metres) is drawn clipped at the frame, and the note says how far it went.
+struct FittedAxes {
+  std::array<Extent, 3> range;  // per axis of W
+  std::vector<std::string> notes;  // one per clipped comparison
+};
+
+FittedAxes fit_axes(const PlotInput& in, std::initializer_list<int> axes) {
+  FittedAxes f;
+  for (int a : axes) {
+    f.range[static_cast<std::size_t>(a)].add(extent(*in.estimate.traj, a));
+    if (in.truth && in.truth->traj != nullptr) f.range[static_cast<std::size_t>(a)].add(extent(*in.truth->traj, a));
+  }
+  constexpr std::array<const char*, 3> kName = {"x", "y", "z"};
+  for (const PlotTrajectory& c : in.compare) {
+    if (c.traj == nullptr) continue;
+    std::string far;
+    std::array<Extent, 3> e{};
+    bool near = true;
+    for (int a : axes) {
+      const auto k = static_cast<std::size_t>(a);
+      e[k] = extent(*c.traj, a);
+      const Extent& r = f.range[k];
+      if (!e[k].valid() || !r.valid()) continue;
+      const double margin = std::max(r.hi - r.lo, kMinSpan_m) / 2;
+      if (e[k].lo < r.lo - margin || e[k].hi > r.hi + margin) {
+        near = false;
+        far += fmt::format("{}{} {:.1f} to {:.1f} m", far.empty() ? "" : ", ", kName[k], e[k].lo, e[k].hi);
+      }
+    }
+    if (near) {
+      for (int a : axes) f.range[static_cast<std::size_t>(a)].add(e[static_cast<std::size_t>(a)]);
+    } else {
+      f.notes.push_back(fmt::format("{} clipped: it reaches {}", c.label, far));
+    }
+  }
+  return f;
+}
+
+std::string join_lines(const std::vector<std::string>& lines) {
+  std::string s;
+  for (const auto& l : lines) s += (s.empty() ? "" : "\n") + l;
+  return s;
 }
 
 double end_time(const Trajectory& t) {
@@ -140,7 +211,9 @@ svg::Chart make_top_view(const PlotInput& in) {
   c.x.label = "x, forward at start (m)";
   c.y.label = "y, left (m)";
   c.equal_axes = true;
-  double xlo = 1e300, xhi = -1e300, ylo = 1e300, yhi = -1e300;
+  const FittedAxes fit = fit_axes(in, {0, 1});
+  c.note = join_lines(fit.notes);
+  const double xlo = fit.range[0].lo, xhi = fit.range[0].hi, ylo = fit.range[1].lo, yhi = fit.range[1].hi;
   for (const Styled& s : styled(in)) {
     svg::Series ser;
     ser.label = s.t->label;
@@ -148,12 +221,6 @@ svg::Chart make_top_view(const PlotInput& in) {
     for (const auto& p : s.t->traj->p_W_root) {
       ser.x.push_back(p.x());
       ser.y.push_back(p.y());
-      if (p.allFinite()) {
-        xlo = std::min(xlo, p.x());
-        xhi = std::max(xhi, p.x());
-        ylo = std::min(ylo, p.y());
-        yhi = std::max(yhi, p.y());
-      }
     }
     c.series.push_back(std::move(ser));
   }
@@ -169,20 +236,19 @@ svg::Chart make_top_view(const PlotInput& in) {
     c.series.push_back(std::move(start));
     c.series.push_back(std::move(end));
   }
-  // At least half a metre each way: millimetres of sway while standing must not look like a walk.
-  constexpr double kMinSpan_m = 0.5;
+  // The fitted range, at least kMinSpan_m wide; equal axes then widen one of them to the panel's aspect.
   auto widen = [](svg::Axis& axis, double lo, double hi) {
-    if (hi >= lo && hi - lo < kMinSpan_m) {
-      axis.min = (lo + hi - kMinSpan_m) / 2;
-      axis.max = (lo + hi + kMinSpan_m) / 2;
-    }
+    if (!(hi >= lo)) return;
+    const double span = std::max(hi - lo, kMinSpan_m) * 1.04;  // a little air around the path
+    axis.min = (lo + hi - span) / 2;
+    axis.max = (lo + hi + span) / 2;
   };
   widen(c.x, xlo, xhi);
   widen(c.y, ylo, yhi);
   // Height from the path's aspect, so that equal axes do not leave the panel mostly empty.
   const double dx = std::max(xhi - xlo, kMinSpan_m), dy = std::max(yhi - ylo, kMinSpan_m);
   const double plot_w = svg::kColumnWidthPt - 50;
-  c.height_pt = std::clamp(plot_w * dy / dx, 90.0, 260.0) + 70;
+  c.height_pt = std::clamp(plot_w * dy / dx, 90.0, 260.0) + 70 + kNoteLinePt * static_cast<double>(fit.notes.size());
   return c;
 }
 
@@ -192,6 +258,16 @@ std::vector<svg::Chart> make_displacement_charts(const PlotInput& in) {
   constexpr std::array<const char*, 3> kAxis = {"x", "y", "z"};
   for (int a = 0; a < 3; ++a) {
     svg::Chart c;
+    const FittedAxes fit = fit_axes(in, {a});  // each axis on its own: INT may be far off in one only
+    c.note = join_lines(fit.notes);
+    const Extent& r = fit.range[static_cast<std::size_t>(a)];
+    if (r.valid()) {
+      // Centimetres of sway stay centimetres: at least 0.1 m of range.
+      double lo = std::min(r.lo, (r.lo + r.hi) / 2 - 0.05), hi = std::max(r.hi, (r.lo + r.hi) / 2 + 0.05);
+      svg::expand_to_nice(lo, hi, c.y.max_ticks);
+      c.y.min = lo;
+      c.y.max = hi;
+    }
     c.title = a == 0 ? "Displacement per axis" : "";
     c.legend = a == 0;
     c.x.label = a == 2 ? "time (s)" : "";
@@ -205,7 +281,7 @@ std::vector<svg::Chart> make_displacement_charts(const PlotInput& in) {
       for (const auto& p : s.t->traj->p_W_root) ser.y.push_back(p[a]);
       c.series.push_back(std::move(ser));
     }
-    c.height_pt = a == 0 ? 118 : (a == 2 ? 92 : 78);
+    c.height_pt = (a == 0 ? 118 : (a == 2 ? 92 : 78)) + kNoteLinePt * static_cast<double>(fit.notes.size());
     charts.push_back(std::move(c));
   }
   return charts;
@@ -339,6 +415,7 @@ svg::Figure make_result_figure(const PlotInput& in, const PlotOptions& options) 
       f.charts[i].x.min = t0;
       f.charts[i].x.max = t1;
       f.charts[i].x.max_ticks = 7;
+      f.charts[i].time_cursor = options.time_cursor;
     }
   }
   return f;

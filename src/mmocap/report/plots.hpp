@@ -45,6 +45,7 @@ struct PlotOptions {
   // Derivation of f_z from heights: central differences over samples this far apart (s), at least one
   // sample; the positions' 1 um resolution then stays below 0.1 m/s^2 of noise at 1 kHz.
   double derive_span_s = 0.01;
+  bool time_cursor = false;  // every time panel gets a cursor for a page's playback (svg::Chart::time_cursor)
 };
 
 // The four panels as one figure, one journal column wide. Throws std::invalid_argument when the estimate is

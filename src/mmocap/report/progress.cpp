@@ -31,6 +31,7 @@ void Progress::begin(std::string_view stage, std::size_t total) {
   total_ = total;
   done_ = 0;
   if (!callback_) return;
+  stage_start_s_ = now();
   // A new stage is news: report it now, whatever the interval (begin() is called a handful of times a job).
   last_report_s_ = -1e300;
   next_check_ = std::min(next_check_, stride_);
@@ -55,18 +56,44 @@ void Progress::check() {
   if (t - last_report_s_ < min_interval_s_) return;
   last_report_s_ = t;
   reported_ = true;
-  callback_(ProgressUpdate{stage_, done_, total_, t - start_s_, false});
+  callback_(ProgressUpdate{stage_, done_, total_, t - start_s_, false, t - stage_start_s_});
 }
 
 void Progress::finish() {
   if (!callback_ || !reported_) return;
-  callback_(ProgressUpdate{stage_, done_, total_, now() - start_s_, true});
+  const double t = now();
+  callback_(ProgressUpdate{stage_, done_, total_, t - start_s_, true, t - stage_start_s_});
 }
+
+namespace {
+
+std::string rate_text(double per_s) {
+  if (per_s >= 1e6) return fmt::format("{:.1f} M/s", per_s / 1e6);
+  if (per_s >= 1e3) return fmt::format("{:.1f} k/s", per_s / 1e3);
+  return fmt::format("{:.1f}/s", per_s);
+}
+
+std::string duration_text(double s) {
+  if (s < 60) return fmt::format("{:.1f} s", s);
+  const auto whole = static_cast<long>(s + 0.5);
+  return fmt::format("{} min {:02d} s", whole / 60, whole % 60);
+}
+
+}  // namespace
 
 std::string progress_line(const ProgressUpdate& u) {
   if (u.total > 0) {
-    const double pct = 100.0 * static_cast<double>(std::min(u.done, u.total)) / static_cast<double>(u.total);
-    return fmt::format("{} {:3.0f}% ({:.1f} s)", u.stage, pct, u.elapsed_s);
+    constexpr std::size_t kBar = 20;
+    const std::size_t done = std::min(u.done, u.total);
+    const double share = static_cast<double>(done) / static_cast<double>(u.total);
+    const auto filled = static_cast<std::size_t>(share * kBar);
+    std::string line = fmt::format("{} [{}{}] {:3.0f}%", u.stage, std::string(filled, '#'), std::string(kBar - filled, ' '),
+                                   100.0 * share);
+    if (u.stage_elapsed_s >= 0.2 && done > 0) {
+      const double rate = static_cast<double>(done) / u.stage_elapsed_s;
+      line += fmt::format(" {}, {} left", rate_text(rate), duration_text(static_cast<double>(u.total - done) / rate));
+    }
+    return line;
   }
   return fmt::format("{} {} ({:.1f} s)", u.stage, u.done, u.elapsed_s);
 }

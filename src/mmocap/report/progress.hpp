@@ -19,6 +19,7 @@ struct ProgressUpdate {
   std::size_t total = 0;   // units in this stage (0: unknown)
   double elapsed_s = 0;    // since the Progress was made (the whole job, not the stage)
   bool finished = false;   // the last update of the job (finish()): a printer clears its line
+  double stage_elapsed_s = 0;  // since this stage began: with done, the rate and the time left
 };
 
 using ProgressCallback = std::function<void(const ProgressUpdate&)>;
@@ -58,6 +59,7 @@ class Progress {
   double min_interval_s_ = 0.1;
   std::chrono::steady_clock::time_point start_{};
   double start_s_ = 0;
+  double stage_start_s_ = 0;
   double last_report_s_ = -1e300;
   double last_check_s_ = 0;
   std::string stage_;
@@ -69,7 +71,10 @@ class Progress {
   bool reported_ = false;
 };
 
-// "estimating  42% (12.3 s)" or, with no total, "reading 120000 (3.1 s)": one line without a newline.
+// One line without a newline. With a total, a bar, the share done, the rate (units a second, in this stage)
+// and the time left at that rate, once the stage has run for 0.2 s:
+//   "estimating [########            ]  42% 12.0 k/s, 1.4 s left"
+// with no total, the count and the time so far: "reading 120000 (3.1 s)".
 std::string progress_line(const ProgressUpdate& update);
 
 }  // namespace mmocap

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <numbers>
 
 #include "mmocap/pipeline/parameters.hpp"
@@ -119,6 +120,33 @@ std::vector<double> calc_pelvis_vertical_force(const Recording& rec, const Traje
     f.push_back((q_WS * pelvis->samples[i].acc_S).z());  // NaN stays NaN: a dropped sample breaks the line
   }
   return f;
+}
+
+std::string recording_title(const RecordingSummary& s) {
+  std::filesystem::path p(s.source);
+  if (p.filename().empty()) p = p.parent_path();  // "dir/"
+  std::string file = p.filename().string();
+  // A folder of per-sensor files (an Xsens export) is named with its parent, "neura-s02/rawimu-mt".
+  std::error_code ec;
+  if (std::filesystem::is_directory(p, ec) && !p.parent_path().filename().empty()) {
+    file = (p.parent_path().filename() / p.filename()).string();
+  }
+  return fmt::format("{}: {:.1f} s at {:.0f} Hz", file.empty() ? s.source : file, s.duration_s, s.rate_hz);
+}
+
+std::string alignment_caption(const evaluation::Metrics& est, const evaluation::Metrics& paper,
+                              const evaluation::Metrics& int_baseline) {
+  const auto deg = [](double rad) { return rad * 180.0 / std::numbers::pi; };
+  const auto& a = est.alignment;
+  std::string s = fmt::format(
+      "Alignment {}, as in the evaluation table: the truth is drawn on the estimate's axes, shifted by "
+      "[{:.3f}, {:.3f}, {:.3f}] m",
+      evaluation::name(a.kind), -a.offset_m.x(), -a.offset_m.y(), -a.offset_m.z());
+  if (a.kind == evaluation::Alignment::start_yaw) s += fmt::format(" and turned by {:.1f}\u00B0 about z", -deg(a.yaw_rad));
+  s += fmt::format("; INT and the paper's method are each laid over the truth by their own fit (yaw {:.1f}\u00B0 "
+                   "and {:.1f}\u00B0 against the estimate's {:.1f}\u00B0).",
+                   deg(int_baseline.alignment.yaw_rad), deg(paper.alignment.yaw_rad), deg(a.yaw_rad));
+  return s;
 }
 
 Table evaluation_table(const std::vector<MethodMetrics>& rows) {

@@ -12,6 +12,7 @@
 #include "mmocap/evaluation/metrics.hpp"
 #include "mmocap/pipeline/estimate.hpp"
 #include "mmocap/report/html_report.hpp"
+#include "mmocap/report/recording_summary.hpp"
 
 namespace mmocap::report {
 
@@ -33,6 +34,15 @@ struct MethodMetrics {
   std::string method;  // "paper", "INT"
   evaluation::Metrics metrics;
 };
+
+// The page's and the figure's title: the recording's file (or folder) name, its duration and its rate,
+// "S02-Trial-Walk-1.csv: 62.3 s at 100 Hz".
+std::string recording_title(const RecordingSummary& summary);
+
+// What the figure's caption says of the alignment: how the truth was moved onto the estimate's axes (by the
+// estimate's alignment) and that the other methods are laid over the truth each by its own, as in the table.
+std::string alignment_caption(const evaluation::Metrics& estimate, const evaluation::Metrics& paper,
+                              const evaluation::Metrics& int_baseline);
 
 // Per-axis RMSE (m), horizontal and 3D RMSE, end error, phase and support agreement: one row per method.
 Table evaluation_table(const std::vector<MethodMetrics>& rows);

@@ -257,9 +257,10 @@ void render_chart(fmt::memory_buffer& out, const Chart& c, double top, double wi
     y += kTitleFontPt + 1;
     text(out, 4, y, c.title, kTitleFontPt, "start", R"( font-weight="bold")");
   }
-  if (!c.note.empty()) {
+  for (std::size_t b = 0, e = 0; !c.note.empty() && b <= c.note.size(); b = e + 1) {
+    e = std::min(c.note.find('\n', b), c.note.size());
     y += kTickFontPt + 1.5;
-    text(out, 4, y, c.note, kTickFontPt, "start", R"( font-style="italic" fill="#333333")");
+    text(out, 4, y, std::string_view(c.note).substr(b, e - b), kTickFontPt, "start", R"( font-style="italic" fill="#333333")");
   }
   const auto entries = legend_entries(c);
   const auto rows = legend_rows(entries, width - 12);
@@ -356,6 +357,13 @@ void render_chart(fmt::memory_buffer& out, const Chart& c, double top, double wi
     }
   }
   fmt::format_to(it, "</g>\n");
+  if (c.time_cursor) {
+    fmt::format_to(it,
+                   R"(<line class="mmocap-cursor" data-t0="{}" data-t1="{}" data-x0="{}" data-x1="{}" x1="{}" y1="{}" )"
+                   R"(x2="{}" y2="{}" stroke="#CC79A7" stroke-width="1.2" visibility="hidden"/>)",
+                   m.x0, m.x1, num(m.px0), num(m.px1), num(m.px0), num(m.py0), num(m.px0), num(m.py1));
+    out.push_back('\n');
+  }
   // Event labels at the top inside the frame; a label that would overprint one already placed is left out (its
   // line stays), so that a burst of events does not turn into a smear of text.
   std::vector<std::array<double, 2>> placed;

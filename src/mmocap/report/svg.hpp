@@ -99,7 +99,7 @@ struct Axis {
 
 struct Chart {
   std::string title;     // drawn above the plot ("" = none)
-  std::string note;      // a line of small text under the title (e.g. "derived from z")
+  std::string note;      // small text under the title (e.g. "derived from z"), one line per newline
   Axis x, y;
   bool equal_axes = false;  // one metre on x is as long as one metre on y (the plot area is shrunk to fit)
   std::vector<Band> bands;
@@ -108,6 +108,10 @@ struct Chart {
   std::vector<LegendEntry> extra_legend;  // entries beyond the series' (e.g. band colours)
   bool legend = true;
   double height_pt = 150;  // the whole panel, title and axis labels included
+  // A vertical cursor line, hidden, for a page's script to move along x (the report's playback): a <line
+  // class="mmocap-cursor"> with data-t0/data-t1 (the data range of x) and data-x0/data-x1 (where those lie in
+  // the SVG's user units).
+  bool time_cursor = false;
 };
 
 // A figure: charts stacked top to bottom at the same width.
