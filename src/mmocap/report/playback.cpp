@@ -209,10 +209,24 @@ const char* playback_script() {
   var camera = new THREE.PerspectiveCamera(40, width / height, 0.05, 500);
   camera.up.set(0, 0, 1);
   var floorZ = data.floor / 1000;
-  var grid = new THREE.GridHelper(40, 80, 0x999999, 0xcfcfcf);  // 0.5 m squares
-  grid.rotation.x = Math.PI / 2;
-  grid.position.z = floorZ;
-  scene.add(grid);
+  // The floor: 0.5 m squares over the walk's extent and 2 m around it.
+  (function () {
+    var lo = [Infinity, Infinity], hi = [-Infinity, -Infinity];
+    for (var f = 0; f < data.n; ++f) {
+      for (var a = 0; a < 2; ++a) {
+        var v = data.est[f * P * 3 + a] / 1000;
+        lo[a] = Math.min(lo[a], v);
+        hi[a] = Math.max(hi[a], v);
+      }
+    }
+    var x0 = Math.floor(lo[0] / 0.5) * 0.5 - 2, x1 = Math.ceil(hi[0] / 0.5) * 0.5 + 2;
+    var y0 = Math.floor(lo[1] / 0.5) * 0.5 - 2, y1 = Math.ceil(hi[1] / 0.5) * 0.5 + 2;
+    var pts = [];
+    for (var x = x0; x <= x1 + 1e-9; x += 0.5) pts.push(new THREE.Vector3(x, y0, floorZ), new THREE.Vector3(x, y1, floorZ));
+    for (var y = y0; y <= y1 + 1e-9; y += 0.5) pts.push(new THREE.Vector3(x0, y, floorZ), new THREE.Vector3(x1, y, floorZ));
+    scene.add(new THREE.LineSegments(new THREE.BufferGeometry().setFromPoints(pts),
+                                     new THREE.LineBasicMaterial({color: 0xc8c8c8})));
+  })();
 
   function point(arr, frame, k) {
     var i = (frame * P + k) * 3;
@@ -292,7 +306,7 @@ const char* playback_script() {
 
   var controls = new THREE.OrbitControls(camera, renderer.domElement);
   var start = point(data.est, 0, 0);
-  camera.position.set(start.x - 2.6, start.y - 2.2, start.z + 0.9);
+  camera.position.set(start.x - 1.9, start.y - 1.7, start.z + 0.5);
   controls.target.copy(start);
   controls.update();
 
