@@ -17,6 +17,7 @@ struct Signals {
   double foot_acc = g;
   double foot_gyr = 0.0;
   double height = 0.96;
+  std::array<double, 2> contact_z{-0.96, -0.96};  // left, right contact relative to the root
 };
 
 // Runs the detector at `rate` Hz for `duration` s with signals given as functions of time.
@@ -33,6 +34,7 @@ std::vector<Phase> run(double rate, double duration, const std::function<Signals
     in.foot_acc_norm_mps2 = {s.foot_acc, s.foot_acc};
     in.foot_gyr_norm_radps = {s.foot_gyr, s.foot_gyr};
     in.root_height_m = s.height;
+    in.contact_z_m = s.contact_z;
     out.push_back(det.update(in));
   }
   return out;
@@ -157,6 +159,62 @@ TEST_P(GaitPatternAtRate, ADipShorterThanAFlightIsNoJump) {
   EXPECT_EQ(det2.jumps(), 1u);
   label_short_flights(time, jumped, GaitPatternParams{}.min_flight_s);
   EXPECT_EQ(jumped[static_cast<std::size_t>(1.05 * rate)], Phase::flight);
+}
+
+// Ground contacts of `contact_s` alternating with flights of `flight_s`, from t = 1 s, `n` of them. `foot(k)`
+// is the foot that carries contact k (-1: both). A foot off the ground is 0.1 m up and reads 3 m/s^2.
+Signals bounces(double t, int n, double contact_s, double flight_s, const std::function<int(int)>& foot) {
+  Signals s;
+  const double period = contact_s + flight_s;
+  const double u = t - 1.0;
+  const int k = static_cast<int>(std::floor(u / period));
+  if (u < 0 || k >= n) return s;
+  const double v = u - k * period;
+  if (v < contact_s) {
+    s.root_z = g + 1.5 * g * std::sin(std::numbers::pi * v / contact_s);
+    s.foot_gyr = 3.0;
+    const int f = foot(k);
+    for (int side = 0; side < 2; ++side) {
+      if (f >= 0 && f != side) {
+        s.contact_z[static_cast<std::size_t>(side)] = -0.86;
+      }
+    }
+    s.foot_acc = g + 4.0;
+  } else {
+    s.root_z = 0.0;
+    s.foot_acc = 3.0;
+    s.foot_gyr = 3.0;
+    s.contact_z = {-0.90, -0.90};
+    const int next = foot(k + 1);
+    if (next >= 0) s.contact_z[static_cast<std::size_t>(next)] = -0.93;  // the landing foot reaches down first
+  }
+  return s;
+}
+
+TEST(GaitPattern, HopsInQuickSuccessionAreEachAJump) {
+  // Two-footed hops: each landing takes off again after 0.25 s on the ground, without standing in between.
+  GaitPatternDetector det;
+  const auto phases = run(100, 5.0, [](double t) { return bounces(t, 6, 0.25, 0.2, [](int) { return -1; }); }, det);
+  EXPECT_EQ(det.jumps(), 6u);
+  for (Phase p : phases) EXPECT_NE(p, Phase::run);
+}
+
+TEST(GaitPattern, HoppingOnOneLegIsJumpsNotRunning) {
+  GaitPatternDetector det;
+  const auto phases = run(100, 5.0, [](double t) { return bounces(t, 6, 0.25, 0.2, [](int) { return 0; }); }, det);
+  EXPECT_EQ(det.jumps(), 6u);
+  for (Phase p : phases) EXPECT_NE(p, Phase::run);
+}
+
+TEST(GaitPattern, RunningIsRunAndNoJump) {
+  // Single supports on alternating feet with flights between: running strides, no jump.
+  GaitPatternDetector det;
+  const auto phases = run(100, 6.0, [](double t) { return bounces(t, 10, 0.22, 0.12, [](int k) { return k % 2; }); }, det);
+  EXPECT_EQ(det.jumps(), 1u);  // the last flight, onto both feet (a leap into standing)
+  std::size_t runs = 0;
+  for (std::size_t i = 150; i < 380; ++i) runs += phases[i] == Phase::run ? 1 : 0;
+  EXPECT_GT(runs, 200u);  // from the first stride's touch-down on, stance and flight alike
+  EXPECT_NE(phases[590], Phase::run);
 }
 
 TEST(GaitPattern, NaNInputsHoldTheLastValues) {

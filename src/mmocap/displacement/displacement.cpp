@@ -36,7 +36,7 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
     const Eigen::Vector3d c_now = kinematics::calc_sole_point(*model_, *in.q_WB, pose.leg(s), s, k);
     pos_ -= c_now - prev_.leg(s).contact;  // eq. 10 with the contact point in the chain
     const bool on_floor = in.phase == Phase::walk || in.phase == Phase::stand || in.phase == Phase::squat ||
-                          in.phase == Phase::landing;
+                          in.phase == Phase::landing || in.phase == Phase::run;
     if (on_floor && p_.floor_time_constant_s > 0 && dt > 0) {
       const double gain = std::min(1.0, dt / p_.floor_time_constant_s);
       pos_.z() += gain * (floor_z_ - pose.leg(s).contact.z() - pos_.z());

@@ -36,6 +36,7 @@ Phase GaitPatternDetector::update(const GaitInput& raw) {
   in.f_W_root_z_mps2 = finite_or(in.f_W_root_z_mps2, started_ ? last_.f_W_root_z_mps2 : p_.gravity_mps2);
   in.root_height_m = finite_or(in.root_height_m, last_.root_height_m);
   for (std::size_t s = 0; s < 2; ++s) {
+    in.contact_z_m[s] = finite_or(in.contact_z_m[s], last_.contact_z_m[s]);
     in.foot_acc_norm_mps2[s] = finite_or(in.foot_acc_norm_mps2[s], started_ ? last_.foot_acc_norm_mps2[s] : p_.gravity_mps2);
     in.foot_gyr_norm_radps[s] = finite_or(in.foot_gyr_norm_radps[s], last_.foot_gyr_norm_radps[s]);
   }
@@ -70,15 +71,27 @@ Phase GaitPatternDetector::update(const GaitInput& raw) {
   // confirms it as a flight the first time every foot is off the ground at once. A candidate that ends
   // unconfirmed was a squat (or a stumble) with the feet down: no jump.
   const bool root_free = a < p_.flight_acc_mps2;
+  if (mode_ != Mode::flight && a > g) loaded_ = true;
+  auto lower_of = [](const GaitInput& x) { return x.contact_z_m[0] <= x.contact_z_m[1] ? Side::left : Side::right; };
+  const Side lower = lower_of(in);
+  auto on_one_foot = [&](const GaitInput& x) { return std::abs(x.contact_z_m[0] - x.contact_z_m[1]) > p_.run_gap_m; };
+  const bool one_foot = on_one_foot(in);
+  auto take_off = [&] {
+    events_.take_off = true;
+    confirmed_ = false;
+    counted_ = false;
+    loaded_ = false;
+    takeoff_side_ = lower_of(last_);  // the foot that carried the last stance frame
+    takeoff_single_ = one_foot || on_one_foot(last_);  // the last stance frame, or this one
+    enter(Mode::flight);
+  };
   switch (mode_) {
     case Mode::ground:
     case Mode::push:
       if (root_free) {
         if (mode_ == Mode::ground) events_.begin_of_jump = true;  // no falling edge was seen: BoJ is now
         if (mode_ == Mode::push) phase_ = Phase::jump;
-        events_.take_off = true;
-        confirmed_ = false;
-        enter(Mode::flight);
+        take_off();
       } else if (mode_ == Mode::ground && t <= armed_until_ && slope < p_.fall_slope_mps3) {
         events_.begin_of_jump = true;
         enter(Mode::push);
@@ -89,22 +102,43 @@ Phase GaitPatternDetector::update(const GaitInput& raw) {
     case Mode::flight:
       if (!confirmed_ && feet_off) {
         confirmed_ = true;
-        ++jumps_;
+        counted_ = !running_;  // a running stride is no jump; the landing tells which it was
+        if (counted_) ++jumps_;
       }
       if (a > p_.land_acc_mps2 || slope > p_.rise_slope_mps3) {
         if (confirmed_ && t - mode_since_ >= p_.min_flight_s - 1e-9) {
           events_.end_of_jump = true;
-          enter(Mode::landing);
+          // A running stride: from one foot, the other in the air, onto the other foot.
+          running_ = takeoff_single_ && one_foot && lower != takeoff_side_;
+          if (running_ == counted_) {
+            jumps_ = running_ ? jumps_ - 1 : jumps_ + 1;
+            counted_ = !running_;
+          }
+          enter(running_ ? Mode::run : Mode::landing);
         } else {
           // The feet never left the ground (a fast squat), or too briefly to be a flight (a foot spinning on
           // the floor): no jump. label_short_flights() takes the label back offline.
-          if (confirmed_) --jumps_;
+          if (counted_) --jumps_;
           enter(Mode::ground);
         }
       }
       break;
-    case Mode::landing: {
+    case Mode::landing:
+    case Mode::run: {
       const double dur = t - mode_since_;
+      if (root_free && loaded_) {
+        events_.begin_of_jump = true;  // a rebound: the stance since touch-down was the push-off
+        take_off();
+        break;
+      }
+      if (mode_ == Mode::run) {
+        if (dur > p_.run_stance_max_s) {  // a stance too long for running: the runner walks or stops
+          running_ = false;
+          enter(Mode::ground);
+          last_moving_ = t;
+        }
+        break;
+      }
       const bool settled = any_still && std::abs(a - g) < p_.foot_band_mps2;
       const bool upright = in.root_height_m >= stand_height_ - p_.stand_tolerance_m;
       if (dur >= p_.landing_min_s && ((settled && upright) || dur >= p_.landing_max_s)) {
@@ -119,9 +153,10 @@ Phase GaitPatternDetector::update(const GaitInput& raw) {
     case Mode::push: phase_ = Phase::jump; break;
     case Mode::flight:
       // Unconfirmed, the stretch keeps the label it began with (push-off, or the ground phase it fell from).
-      if (confirmed_) phase_ = Phase::flight;
+      if (confirmed_) phase_ = running_ ? Phase::run : Phase::flight;
       break;
     case Mode::landing: phase_ = Phase::landing; break;
+    case Mode::run: phase_ = Phase::run; break;
     case Mode::ground:
       if (t - last_moving_ < p_.walk_hold_s) {
         phase_ = Phase::walk;

@@ -24,6 +24,13 @@
 // and the root lower than its standing height by squat_depth_m), jump = push-off from BoJ to take-off, flight,
 // landing from EoJ until the feet are still and the root is back up within stand_tolerance_m of its standing
 // height (the body has straightened out of the landing's crouch), or landing_max_s has passed.
+// Rebounds: a landing that has carried the body (the root's force above g) may take off again at once (hops,
+// rope jumps, running): the next flight starts from the landing as from the ground.
+// Running: a stride is a flight that leaves from one foot, the other one in the air (its contact run_gap_m
+// above the take-off foot's at take-off), and lands on the other foot (the lower contact at touch-down, the
+// first one again run_gap_m higher). Hops leave from and land on the same foot or on both. After a running stride the phase is `run`
+// (stance and flights) until a stance lasts longer than run_stance_max_s or a flight is a hop; a running
+// stride's flight is no jump (jumps() does not count it).
 // Offline, label_countermovements() extends the push-off back over the countermovement before each flight.
 
 #include <array>
@@ -54,6 +61,8 @@ struct GaitPatternParams {
   double still_gyr_radps = 1.0;     // ... and |omega| below this
   double walk_hold_s = 0.6;         // walking while a foot moved within this, s
   double squat_depth_m = 0.10;      // root this much below its standing height with still feet: squat
+  double run_gap_m = 0.03;          // a stance is on one foot when the other contact is this much higher, m
+  double run_stance_max_s = 0.5;    // running ends with a stance longer than this, s
 };
 
 struct GaitInput {
@@ -62,6 +71,7 @@ struct GaitInput {
   std::array<double, 2> foot_acc_norm_mps2{};  // |f_S| of each foot's sensor, indexed by Side
   std::array<double, 2> foot_gyr_norm_radps{}; // |omega_S| of each foot's sensor
   double root_height_m = 0.0;                  // root above the lower contact point, from the chain
+  std::array<double, 2> contact_z_m{};         // each foot's contact point relative to the root, W z, m
 };
 
 struct GaitEvents {
@@ -81,13 +91,14 @@ class GaitPatternDetector {
   // The root is in free fall (a flight, or a candidate the feet have not yet confirmed): the displacement
   // integrates the root's acceleration while this holds.
   bool airborne() const { return mode_ == Mode::flight; }
+  bool running() const { return running_; }  // the last flight was a running stride
   bool in_flight() const { return mode_ == Mode::flight && confirmed_; }  // a confirmed flight
   // The root's standing height above the lower contact: the first frame's, then followed (stand_track_s) while
   // the phase is `stand`, so that the chain's slow height drift is not taken for a squat. m
   double stand_height_m() const { return stand_height_; }
 
  private:
-  enum class Mode { ground, push, flight, landing };
+  enum class Mode { ground, push, flight, landing, run };
   static constexpr std::size_t kRing = 64;  // past samples of the root's force kept for the slope
 
   double slope_over_window(double t, double value) const;
@@ -100,6 +111,11 @@ class GaitPatternDetector {
   std::size_t jumps_ = 0;
   bool started_ = false;
   bool confirmed_ = false;
+  bool loaded_ = false;           // since touch-down the root's force has been above g (a rebound may follow)
+  bool running_ = false;          // the last confirmed flight was a running stride
+  bool counted_ = false;          // the current flight is counted in jumps_
+  bool takeoff_single_ = false;   // the current flight left from one foot (the other run_gap_m higher)
+  Side takeoff_side_ = Side::left;  // the lower contact at take-off
   GaitInput last_{};
   double armed_until_ = -1e300;
   double mode_since_ = 0.0;

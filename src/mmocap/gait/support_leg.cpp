@@ -102,7 +102,12 @@ const SupportOutput& SupportDetector::update(const SupportInput& raw) {
   last_rel_move_ = rel_move;
   if (in.airborne) {
     after_flight_ = true;
+    landed_ = false;
     swung_ = {false, false};
+  } else if (after_flight_ && !landed_ && std::abs(dz) > p_.one_foot_landing_m) {
+    // Touch-down on one foot, the other far higher (a runner's is up behind): the lower one has landed.
+    landed_ = true;
+    switch_to(dz < 0 ? Side::right : Side::left, t);
   } else if (settled && !planted && swung_[other_i]) {
     switch_to(other_side, t);  // heel strike
   } else if (planted) {

@@ -34,6 +34,9 @@
 //        within foot_band_mps2 of g (it can carry the weight) and the chain has it lower (Sup_b). A foot
 //        carrying the body does not accelerate at a g; a support foot that pivots on its ball (a dancer's
 //        turn: CMU 131_01's kick) is not inertially still, so stepping off alone does not see that case;
+//      * at the first frame after a flight whose contacts differ in height by more than one_foot_landing_m the
+//        support passes to the lower foot: the one that has landed (a runner's other foot is far up behind; the
+//        gate's swing memory does not reach across a flight). Two feet landing together keep the rule below;
 //      * eqs. 4-7 choose between two planted feet at the first frame, after a flight, and after
 //        calm_s of standing; they never overturn a heel-strike hand-over.
 //  - Double support is reported (Support::both) while the other foot is planted and both feet are inertially
@@ -66,6 +69,7 @@ struct SupportParams {
   double double_still = 0.6;       // double support is reported when both feet are planted and this still
   double thrown_acc_mps2 = 9.81;   // support foot's | |f| - g | above this over still_window_s: it is thrown ...
   double foot_band_mps2 = 2.5;     // ... and the support passes to a lower other foot with | |f| - g | below this
+  double one_foot_landing_m = 0.03;  // after a flight, contacts this far apart in height: a landing on the lower foot
 };
 
 struct SupportInput {
@@ -101,6 +105,7 @@ class SupportDetector {
   SupportOutput out_;
   bool started_ = false;
   bool after_flight_ = false;
+  bool landed_ = true;  // since the flight, a one-footed touch-down has handed the support to the lower foot
   bool ever_swung_ = false;
   SupportInput last_{};
   std::array<bool, 2> swung_{};

@@ -59,6 +59,7 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
     sin.contact_z_m[index(s)] = out_.pose.leg(s).contact.z();
   }
   gin.root_height_m = -std::min(sin.contact_z_m[0], sin.contact_z_m[1]);
+  gin.contact_z_m = sin.contact_z_m;
   if (started_) {
     // Each contact's motion over the frame, the same material sole point at both ends.
     std::array<Eigen::Vector3d, 2> d;
@@ -95,8 +96,11 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
     feet[i].p_W_chain = out_.p_W_root + kinematics::calc_segment_point(out_.pose, q_WB, foot(s), p_B_foot_sensor_[i]);
     foot_ins_[i].update(time_s, q_WB_foot * q_BS_[index(foot(s))], f.acc_S, f.gyr_S, feet[i].p_W_chain);
     feet[i].standing = foot_ins_[i].standing();
-    feet[i].flew = flew_since_stood_[i] || gait_.airborne();
-    flew_since_stood_[i] = feet[i].standing ? gait_.airborne() : feet[i].flew;
+    // A jump's landing re-bases the strapdown; a running stride's does not (each stance would, and running
+    // would lose the feet's strides).
+    const bool flew = flew_since_stood_[i] || gait_.airborne();
+    feet[i].flew = flew && !gait_.running();
+    flew_since_stood_[i] = feet[i].standing ? gait_.airborne() : flew;
     feet[i].p_W_ins = foot_ins_[i].position();
     feet[i].epoch = foot_ins_[i].epoch();
   }
