@@ -40,7 +40,7 @@ TEST(BvhMode, ReproducesTheClipsRootPath) {
   };
   for (const Clip& c : {Clip{"cmu_16_15_walk.bvh", {}, 2.0, 40.0, 0},
                         Clip{"cmu_131_01_start_walk_stop_meters.bvh", {}, 2.0, 40.0, 1},
-                        Clip{"cmu_16_35_run.bvh", {}, 3.0, 250.0, 1}, Clip{"cmu_09_03_run.bvh", 125, 3.0, 250.0, 1},
+                        Clip{"cmu_16_35_run.bvh", {}, 3.0, 250.0, 0}, Clip{"cmu_09_03_run.bvh", 125, 3.0, 250.0, 1},
                         Clip{"cmu_16_06_forward_jump.bvh", {}, 1.0, 250.0, 2},
                         Clip{"cmu_83_45_hop_forward.bvh", {}, 0.3, 250.0, 10}}) {
     const std::string path = std::string(MMOCAP_SHARED_DATA) + "/bvh/" + c.file;
@@ -64,10 +64,12 @@ TEST(BvhMode, ReproducesTheClipsRootPath) {
       ref.push_back(0.5 * (w[legs[0].hip].p_W + w[legs[1].hip].p_W));
       if (f == 0) left = w[legs[0].hip].p_W - w[legs[1].hip].p_W;
     }
-    // Single-frame glitches (one in each run, a few in the jumps) are replaced by their neighbours' mean.
+    // Single-frame glitches (one in 09_03 and in 131_01, a few in the jumps) are replaced by their neighbours'
+    // mean.
     const auto glitches = bvh_glitch_frames(ref, clip.frame_time_s);
     for (std::size_t f : glitches) ref[f] = 0.5 * (ref[f - 1] + ref[f + 1]);
     EXPECT_LE(glitches.size(), c.max_glitches) << c.file;
+    for (std::size_t f : glitches) std::printf("%s: glitch at frame %zu (of the clip used)\n", c.file, f);
     const double heading = std::atan2(left.y(), left.x()) - 0.5 * std::numbers::pi;
     const Eigen::AngleAxisd yaw(-heading, Eigen::Vector3d::UnitZ());
     const double D = clip.time_s(clip.frame_count() - 1), ease = bvh_ease_s(D);

@@ -52,7 +52,7 @@ inline constexpr double kBvhGlitch_mps2 = 60.0;  // a hip midpoint thrown out an
 
 // Single-frame capture glitches in a path sampled every frame_time_s (the hip midpoint, metres): frames whose
 // second difference exceeds kBvhGlitch_mps2 with both neighbours' pointing the other way by more than a quarter
-// of its size (the point thrown out and back in one frame, as in 16_35 at frame 126 and 09_03 at 110).
+// of its size (the point thrown out and back in one frame, as in 09_03 at frame 110 of the file).
 // A real impact changes the velocity once and does not come back. The simulator replaces such a frame's joints
 // by their neighbours' mean.
 std::vector<std::size_t> bvh_glitch_frames(const std::vector<Eigen::Vector3d>& p_m, double frame_time_s);
