@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "mmocap/displacement/foot_ins.hpp"
 #include "mmocap/evaluation/jumps.hpp"
 #include "mmocap/evaluation/metrics.hpp"
@@ -177,6 +179,37 @@ TEST(Simulated, FootStrapdownFollowsTheTrueFootAroundTheCircle) {
   }
   EXPECT_GT(standing, s.recording.size() / 4);
   EXPECT_LT(worst, 0.05);
+}
+
+// A body file whose thighs' and shanks' frames face backward at the calibration pose (each turned by 180 degrees
+// about its own z: the chain, which uses their z, is the same body). The per-sensor heading alone swings those
+// legs the wrong way round, and a backward walk comes out forward (seed 1: 4.5 m horizontal RMSE); the joints'
+// check turns them back within the first steps. With the frames as they should be it changes nothing.
+TEST(Simulated, LegFramesFacingBackwardAtTheStartAreTurnedRoundByTheJoints) {
+  sim::SimulationConfig cfg;
+  cfg.scenario = sim::Scenario::walk_backward;
+  cfg.seed = 2;
+  cfg.noise = sim::NoisePreset::mems;
+  const sim::Simulation s = sim::simulate(cfg);
+  Body turned = s.measured_body;
+  const Eigen::Quaterniond q_turned_B(Eigen::AngleAxisd(-std::numbers::pi, Eigen::Vector3d::UnitZ()));
+  for (Segment seg : {Segment::thigh_l, Segment::thigh_r, Segment::shank_l, Segment::shank_r}) {
+    SensorMounting& m = turned.sensor(seg);
+    m.q_BS = q_turned_B * *m.q_BS;
+    m.p_B_sensor = q_turned_B * sensor_position(s.measured_body, seg);
+  }
+  EstimateOptions unchecked;
+  unchecked.params.joint_heading.max_agree_rad = 4.0;  // off
+  const double plain = evaluation::evaluate(estimate_both(s.recording, s.measured_body).zupt, s.truth).rmse_horizontal_m;
+  const double before =
+      evaluation::evaluate(estimate_both(s.recording, turned, unchecked).zupt, s.truth).rmse_horizontal_m;
+  const double after = evaluation::evaluate(estimate_both(s.recording, turned).zupt, s.truth).rmse_horizontal_m;
+  const double plain_unchecked =
+      evaluation::evaluate(estimate_both(s.recording, s.measured_body, unchecked).zupt, s.truth).rmse_horizontal_m;
+  EXPECT_GT(before, 1.0);
+  EXPECT_LT(after, 0.15);
+  EXPECT_DOUBLE_EQ(plain, plain_unchecked);
+  EXPECT_LT(plain, 0.05);
 }
 
 }  // namespace

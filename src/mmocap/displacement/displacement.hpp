@@ -54,6 +54,9 @@ class PatternAwareDisplacement {
       : model_(&model), p_(params) {}
   // The root's displacement in W at this frame; 0 at the first frame.
   const Eigen::Vector3d& update(const DisplacementInput& in);
+  // The chain's pose changed by more than the body moved (a segment's heading was turned): the next update
+  // differences the contacts from `pose`, so the root does not move by the change.
+  void rebase(const kinematics::BodyPose& pose) { prev_ = pose; }
   const Eigen::Vector3d& position() const { return pos_; }
   const Eigen::Vector3d& velocity() const { return vel_; }  // filtered on the ground, integrated in flight
 

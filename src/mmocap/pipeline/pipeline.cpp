@@ -18,7 +18,7 @@ Pipeline::Pipeline(const Body& body, const std::array<Eigen::Quaterniond, kSegme
       anchoring_(params.foot_anchoring) {}
 
 const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientations& q_WB,
-                                    const std::array<const ImuSample*, kSegmentCount>& imu) {
+                                    const std::array<const ImuSample*, kSegmentCount>& imu, bool headings_turned) {
   const double dt = started_ ? time_s - t_prev_ : 0.0;
   out_.pose = kinematics::calc_body_pose(model_, q_WB);
 
@@ -59,7 +59,7 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
     sin.contact_z_m[index(s)] = out_.pose.leg(s).contact.z();
   }
   gin.root_height_m = -std::min(sin.contact_z_m[0], sin.contact_z_m[1]);
-  if (started_) {
+  if (started_ && !headings_turned) {
     // Each contact's motion over the frame, the same material sole point at both ends.
     std::array<Eigen::Vector3d, 2> d;
     for (Side s : kSides) {
@@ -83,6 +83,7 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
   din.phase = out_.phase;
   din.airborne = gait_.airborne();
   din.anchor = out_.anchor;
+  if (headings_turned) disp_.rebase(out_.pose);
   out_.p_W_root = disp_.update(din);
   out_.p_W_root_int = int_.update(time_s, a_W_sensor);
 

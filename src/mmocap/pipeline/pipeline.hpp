@@ -15,6 +15,7 @@
 #include "mmocap/gait/gait_pattern.hpp"
 #include "mmocap/gait/support_leg.hpp"
 #include "mmocap/kinematics/body_kinematics.hpp"
+#include "mmocap/kinematics/joint_heading.hpp"
 
 namespace mmocap::pipeline {
 
@@ -24,6 +25,7 @@ enum class Method { paper, int_baseline, zupt };
 
 struct PipelineParams {
   kinematics::HeadingReference heading = kinematics::HeadingReference::per_sensor;  // E -> W per sensor
+  kinematics::JointHeadingParams joint_heading;  // the joints' check of those headings (streaming estimator)
   kinematics::SoleParams sole;
   gait::GaitPatternParams gait;
   gait::SupportParams support;
@@ -59,8 +61,10 @@ class Pipeline {
   Pipeline& operator=(const Pipeline&) = delete;
 
   // One frame: segment orientations q_WB and the seven sensors' samples (in S), in kSegments order.
+  // headings_turned: some segment's heading was turned since the last frame (kinematics::JointHeadingCheck), so
+  // the chain's contacts are not differenced across it (the root does not move by the turn).
   const FrameOutput& update(double time_s, const kinematics::Orientations& q_WB,
-                            const std::array<const ImuSample*, kSegmentCount>& imu);
+                            const std::array<const ImuSample*, kSegmentCount>& imu, bool headings_turned = false);
   const FrameOutput& output() const { return out_; }
   const gait::GaitPatternDetector& gait_detector() const { return gait_; }
 

@@ -14,7 +14,7 @@ std::array<CkfFilter, kSegmentCount> make_filters(const CkfParams& ckf, bool use
 StreamingEstimator::StreamingEstimator(const Body& body, const std::array<Eigen::Quaterniond, kSegmentCount>& q_BS,
                                        const PipelineParams& params, const CkfParams& ckf, bool use_mag)
     : q_BS_(q_BS), heading_(params.heading), filters_(make_filters(ckf, use_mag)), pipeline_(body, q_BS, params),
-      acc_compensation_(params.acc_compensation) {
+      heading_check_(body, q_BS, params.joint_heading), acc_compensation_(params.acc_compensation) {
   for (Segment seg : kSegments) p_B_sensor_[index(seg)] = sensor_position(body, seg);
 }
 
@@ -60,10 +60,19 @@ const FrameOutput* StreamingEstimator::update(double time_s, const std::array<co
   }
   if (!all) return nullptr;
   if (!q_WE_) {
-    q_WE_ = kinematics::calc_headings_W_from_E(q_ES_, q_BS_, heading_);
+    q_WE_pose_ = kinematics::calc_headings_W_from_E(q_ES_, q_BS_, heading_);
+    q_WE_ = q_WE_pose_;
+  }
+  for (std::size_t s = 0; s < kSegmentCount; ++s) q_WS_pose_[s] = q_WE_pose_[s] * q_ES_[s];
+  const bool turned = heading_check_.update(dt, q_WS_pose_, imu);
+  if (turned) {
+    for (std::size_t s = 0; s < kSegmentCount; ++s) {
+      const Eigen::AngleAxisd turn(heading_check_.correction_rad()[s], Eigen::Vector3d::UnitZ());
+      (*q_WE_)[s] = Eigen::Quaterniond(turn) * q_WE_pose_[s];
+    }
   }
   kinematics::calc_segment_orientations(q_ES_, q_BS_, *q_WE_, q_WB_);
-  const FrameOutput& f = pipeline_.update(time_s, q_WB_, imu);
+  const FrameOutput& f = pipeline_.update(time_s, q_WB_, imu, turned);
   if (acc_compensation_) push_sensor_positions(time_s, f);
   return &f;
 }

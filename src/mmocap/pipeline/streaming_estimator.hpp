@@ -5,7 +5,9 @@
 // W is fixed at the first frame at which every filter has an orientation, the calibration pose: each sensor's
 // earth frame is turned so that its segment faces +X there (kinematics::calc_headings_W_from_E), and the root's
 // displacement is 0 there. Frames before
-// that have no estimate (update() returns nullptr).
+// that have no estimate (update() returns nullptr). From then on the joints check those headings
+// (kinematics::JointHeadingCheck): a segment the first steps show to be turned from its neighbour by more than
+// a quarter turn has its earth frame turned by what the joints say, from that frame on.
 //
 // With PipelineParams::acc_compensation (off by default; docs/METHOD.md, "Acceleration compensation") each
 // filter gets its accelerometer sample minus that sensor's own acceleration as the chain and the displacement
@@ -15,6 +17,7 @@
 #include <array>
 #include <optional>
 
+#include "mmocap/kinematics/joint_heading.hpp"
 #include "mmocap/orientation/ckf.hpp"
 #include "mmocap/pipeline/pipeline.hpp"
 
@@ -30,6 +33,7 @@ class StreamingEstimator {
   const FrameOutput* update(double time_s, const std::array<const ImuSample*, kSegmentCount>& imu);
   const kinematics::Orientations& q_WB() const { return q_WB_; }
   const Pipeline& pipeline() const { return pipeline_; }
+  const kinematics::JointHeadingCheck& heading_check() const { return heading_check_; }
 
  private:
   void compensate(const std::array<const ImuSample*, kSegmentCount>& imu);
@@ -42,6 +46,9 @@ class StreamingEstimator {
   std::array<Eigen::Quaterniond, kSegmentCount> q_ES_;
   kinematics::Orientations q_WB_;
   std::optional<std::array<Eigen::Quaterniond, kSegmentCount>> q_WE_;
+  std::array<Eigen::Quaterniond, kSegmentCount> q_WE_pose_;  // by the calibration pose alone
+  kinematics::JointHeadingCheck heading_check_;
+  std::array<Eigen::Quaterniond, kSegmentCount> q_WS_pose_;  // this frame's q_WS by the calibration pose
   bool started_ = false;
   double t_prev_ = 0.0;
   bool acc_compensation_ = false;

@@ -1,0 +1,116 @@
+#include "mmocap/kinematics/joint_heading.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace mmocap::kinematics {
+
+JointHeadingCheck::JointHeadingCheck(const Body& body, const std::array<Eigen::Quaterniond, kSegmentCount>& q_BS,
+                                     const JointHeadingParams& params)
+    : p_(params) {
+  for (Segment seg : kSegments) {
+    z_S_[index(seg)] = q_BS[index(seg)].conjugate() * Eigen::Vector3d::UnitZ();
+  }
+  y_S_pelvis_ = q_BS[index(Segment::pelvis)].conjugate() * Eigen::Vector3d::UnitY();
+  // A joint's position in its parent's frame B; the child's origin is the joint itself.
+  auto r_S = [&](Segment seg, const Eigen::Vector3d& p_B_joint) -> Eigen::Vector3d {
+    return q_BS[index(seg)].conjugate() * (p_B_joint - sensor_position(body, seg));
+  };
+  std::size_t j = 0;
+  for (Side s : kSides) {
+    const Leg& leg = body.leg(s);
+    joints_[j++] = {Segment::pelvis, thigh(s), r_S(Segment::pelvis, hip_in_pelvis(body, s)),
+                    r_S(thigh(s), Eigen::Vector3d::Zero())};
+    joints_[j++] = {thigh(s), shank(s), r_S(thigh(s), {0.0, 0.0, -leg.thigh_length_m}),
+                    r_S(shank(s), Eigen::Vector3d::Zero())};
+    joints_[j++] = {shank(s), foot(s), r_S(shank(s), {0.0, 0.0, -leg.shank_length_m}),
+                    r_S(foot(s), Eigen::Vector3d::Zero())};
+  }
+}
+
+bool JointHeadingCheck::update_hip(std::size_t j, double dt, const std::array<Eigen::Quaterniond, kSegmentCount>& q_WS,
+                                   const std::array<bool, kSegmentCount>& ok) {
+  const Segment t = joints_[j].child;
+  const Segment sh = joints_[j + 1].child;
+  // The knee must have told the shank's frame from the thigh's first (its turn, applied_[j + 1]).
+  if (decided_[j] || !decided_[j + 1] || !ok[index(sh)] || !(dt > 0)) return false;
+  const Eigen::Vector3d z_W_thigh = q_WS[index(t)] * z_S_[index(t)];
+  const Eigen::Vector3d z_W_shank =
+      Eigen::AngleAxisd(applied_[j + 1], Eigen::Vector3d::UnitZ()) * (q_WS[index(sh)] * z_S_[index(sh)]);
+  const Eigen::Vector3d bend = z_W_thigh.cross(z_W_shank);  // along the knee's axis, |.| = sin(knee angle)
+  if (bend.norm() < std::sin(p_.min_knee_rad)) return false;
+  // + where the knee flexes backwards, as knees do, in the pelvis' frame; - where the leg is turned round.
+  const double b = bend.dot(q_WS[index(Segment::pelvis)] * y_S_pelvis_);
+  const std::size_t side = j / 3;
+  bend_sum_[side] += b * dt;
+  bend_norm_[side] += std::abs(b) * dt;
+  if (bend_norm_[side] < p_.min_bend_evidence_s || std::abs(bend_sum_[side]) < p_.min_coherence * bend_norm_[side]) {
+    return false;
+  }
+  decided_[j] = true;
+  applied_[j] = bend_sum_[side] < 0 ? std::numbers::pi : 0.0;
+  return true;
+}
+
+bool JointHeadingCheck::update(double dt, const std::array<Eigen::Quaterniond, kSegmentCount>& q_WS,
+                               const std::array<const ImuSample*, kSegmentCount>& imu) {
+  if (p_.max_agree_rad >= std::numbers::pi) return false;  // off
+  const bool first = !started_ || !(dt > 0);
+  std::array<bool, kSegmentCount> ok{};
+  for (std::size_t i = 0; i < kSegmentCount; ++i) ok[i] = imu[i]->has_inertial() && q_WS[i].coeffs().allFinite();
+  // The horizontal specific force of a point r (in S) fixed to sensor i's segment, in W.
+  auto horizontal = [&](Segment seg, const Eigen::Vector3d& r_S) -> Eigen::Vector2d {
+    const std::size_t i = index(seg);
+    const Eigen::Vector3d& w = imu[i]->gyr_S;
+    const Eigen::Vector3d alpha = first ? Eigen::Vector3d::Zero() : Eigen::Vector3d((w - omega_prev_S_[i]) / dt);
+    const Eigen::Vector3d f = imu[i]->acc_S + alpha.cross(r_S) + w.cross(w.cross(r_S));
+    return (q_WS[i] * f).head<2>();
+  };
+  const double k = first ? 1.0 : 1.0 - std::exp(-dt / p_.highpass_s);
+  bool decided_now = false;
+  for (std::size_t j = 0; j < kJoints; ++j) {
+    const Joint& jt = joints_[j];
+    if (!ok[index(jt.parent)] || !ok[index(jt.child)]) continue;
+    if (jt.parent == Segment::pelvis) decided_now = update_hip(j, dt, q_WS, ok) || decided_now;
+    const std::array<Eigen::Vector2d, 2> h = {horizontal(jt.parent, jt.r_S_parent),
+                                              horizontal(jt.child, jt.r_S_child)};
+    std::array<std::complex<double>, 2> z;
+    for (std::size_t m = 0; m < 2; ++m) {
+      lp_[j][m] += k * (h[m] - lp_[j][m]);
+      const Eigen::Vector2d hp = h[m] - lp_[j][m];
+      z[m] = {hp.x(), hp.y()};
+    }
+    // Only motion counts: standing's sway and the filters' noise are a few tenths of a m/s^2 and can look
+    // coherent for seconds.
+    const double w = std::abs(z[0]) * std::abs(z[1]);
+    if (first || decided_[j] || w < p_.min_product_m2ps4) continue;
+    sum_[j] += z[0] * std::conj(z[1]) * dt;
+    norm_[j] += w * dt;
+    if (norm_[j] >= p_.min_evidence && joint_coherence(j) >= p_.min_coherence) {
+      decided_[j] = true;
+      decided_now = true;
+      const double delta = joint_delta_rad(j);
+      // The calibration pose says which way the segment's frame lies up to its front and back; the joint says
+      // which of the two.
+      applied_[j] = std::abs(delta) > p_.max_agree_rad ? std::numbers::pi : 0.0;
+    }
+  }
+  for (std::size_t i = 0; i < kSegmentCount; ++i) {
+    if (ok[i]) omega_prev_S_[i] = imu[i]->gyr_S;
+  }
+  started_ = true;
+  if (!decided_now) return false;
+  // Down each leg: a segment whose joint has decided follows its parent's correction and the joint's turn; one
+  // whose joint has not keeps its own calibration-pose heading (0).
+  bool changed = false;
+  for (std::size_t j = 0; j < kJoints; ++j) {
+    const double parent = joints_[j].parent == Segment::pelvis ? 0.0 : correction_[index(joints_[j].parent)];
+    const double c = decided_[j] ? parent + applied_[j] : 0.0;
+    double& out = correction_[index(joints_[j].child)];
+    changed = changed || c != out;
+    out = c;
+  }
+  return changed;
+}
+
+}  // namespace mmocap::kinematics
