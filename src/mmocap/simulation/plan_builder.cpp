@@ -122,6 +122,7 @@ double PlanBuilder::ready_height() const {
                                         root_xy_, q, settled_ ? kReadyKnee : 0.0);
   const double zr = hip_height_for_knee(Side::right, foot_on_ground(footprint_[1], 0.0, sole_r).p_W_ankle,
                                         root_xy_, q, settled_ ? kReadyKnee : 0.0);
+  if (lifted_) return *lifted_ == Side::left ? zr : zl;
   return std::min(zl, zr);
 }
 
@@ -242,7 +243,9 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
   } else {
     const double u1 = std::min(0.6 * s_nom, L);
     us.push_back(u1);
-    const int n = static_cast<int>(std::lround((L - u1) / s_nom));
+    // Running: the steps that speed up and slow down (below) are 2.45 steps short in all; more steps keep the
+    // others at the nominal length, so the run keeps its speed once under way.
+    const int n = static_cast<int>(std::lround((L - u1) / s_nom + (running ? 2.45 : 0.0)));
     if (n > 0) {
       std::vector<double> inc(static_cast<std::size_t>(n));
       double sum = 0.0;
@@ -468,6 +471,7 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
   // Flight knots (acceleration exactly -g) keep their derivatives; the others get theirs from their neighbours.
   auto is_flight = [](const Knot& k) { return k.a == -kGravity; };
   std::vector<std::pair<double, double>> flights;
+  std::vector<std::size_t> flight_steps;  // the step whose heel strike ends each flight
   auto fill_z = [&](const std::vector<Knot>& kk) {
     std::vector<Knot> filled = fill_derivatives(kk);
     for (std::size_t i = 1; i + 1 < kk.size(); ++i) {
@@ -489,6 +493,7 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
         kr.push_back({to_prev, z_hs, v_up, -kGravity});
         kr.push_back({st.t_hs, z_hs, -v_up, -kGravity});
         flights.emplace_back(to_prev, st.t_hs);
+        flight_steps.push_back(k);
       } else {
         kr.push_back({st.t_hs, z_hs, 0.0, 0.0});
       }
@@ -676,9 +681,11 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
   plan_.pelvis_roll.add(t_end, 0.0, 0.0, 0.0);
 
   add_phase(t_w, Phase::walk);
-  for (const auto& [a, b] : flights) {
-    add_phase(a, Phase::flight);
-    add_phase(b, Phase::walk);
+  if (!flight_steps.empty()) {
+    // Running from the heel strike before the first flight to the one after the stance that follows the last:
+    // single supports alternating with flights. The first and last steps (double supports) are walking.
+    add_phase(steps[flight_steps.front() - 1].t_hs, Phase::run);
+    add_phase(steps[std::min(flight_steps.back() + 1, N - 1)].t_hs, Phase::walk);
   }
   add_phase(t_end, Phase::stand);
   t_ = t_end;
@@ -696,7 +703,7 @@ void PlanBuilder::jump(const JumpParams& J) {
   const double z_r = ready_height();
   const Eigen::Vector2d x0 = root_xy_;
   const double t0 = t_;
-  const double t1 = t0 + 0.5;
+  const double t1 = t0 + J.countermovement_s;
   constexpr double w_to = -8.0;  // plantar flexion rate at take-off, rad/s
   const double roll_to = deg(-35.0), roll_td = deg(-25.0);
   // Heel off late enough that the roll reaches take-off monotonically (see monotone_rate).
@@ -708,6 +715,7 @@ void PlanBuilder::jump(const JumpParams& J) {
   std::array<SoleProfile, 2> sole{make_sole(body_.leg(Side::left).foot), make_sole(body_.leg(Side::right).foot)};
   double z_to = 1e9;
   for (Side side : kSides) {
+    if (side == lifted_) continue;
     const Eigen::Vector3d ankle = foot_on_ground(footprint_[index(side)], roll_to, sole[index(side)]).p_W_ankle;
     z_to = std::min(z_to, hip_height_for_knee(side, ankle, x0 + o2 * f, q_level, deg(35.0)));
   }
@@ -717,10 +725,15 @@ void PlanBuilder::jump(const JumpParams& J) {
   const double z_bottom = z_r - J.landing_depth_m;
   double ahead = 0.15 * vh;
   double z_td = 0.0, t_abs = 0.2;
+  // Each foot's landing footprint relative to its take-off one: d_land along the heading, feet_apart_m outward.
+  const Eigen::Vector2d left_dir(-f.y(), f.x());
+  auto apart = [&](Side side) { return (side == Side::left ? 1.0 : -1.0) * J.feet_apart_m * left_dir; };
   for (int iter = 0; iter < 3; ++iter) {
     z_td = 1e9;
     for (Side side : kSides) {
-      Footprint fp = footprint_[index(side)];  // translation does not change the relative geometry
+      if (side == lifted_) continue;
+      Footprint fp = footprint_[index(side)];  // translation along the heading does not change the geometry
+      fp.ground_W += apart(side);
       const Eigen::Vector3d ankle = foot_on_ground(fp, roll_td, sole[index(side)]).p_W_ankle;
       z_td = std::min(z_td, hip_height_for_knee(side, ankle, x0 - ahead * f, q_level, deg(45.0)));
     }
@@ -733,9 +746,20 @@ void PlanBuilder::jump(const JumpParams& J) {
   const double v_td = vz - g * tau_f;
   const double t3 = t2 + tau_f;
   const double t4 = t3 + t_abs;
-  const double t5 = t4 + 0.7;
+  const double t5 = t4 + J.recovery_s;
   const double x_td = o2 + vh * tau_f;
   const double d_land = x_td + ahead;
+  // The ready stance over the landing footprints (lower than before when the feet land further apart).
+  double z_end = z_r;
+  if (J.feet_apart_m != 0.0) {
+    const auto saved_fp = footprint_;
+    const Eigen::Vector2d saved_xy = root_xy_;
+    for (Side side : kSides) footprint_[index(side)].ground_W += d_land * f + apart(side);  // (not one-legged)
+    root_xy_ = x0 + d_land * f;
+    z_end = ready_height();
+    footprint_ = saved_fp;
+    root_xy_ = saved_xy;
+  }
 
   // Root.
   auto add_xy = [&](double tt, double along, double v_along, double a_along) {
@@ -753,7 +777,7 @@ void PlanBuilder::jump(const JumpParams& J) {
   plan_.root_z.add(t2, z_to + so, vz, -g);
   plan_.root_z.add(t3, z_td + so, v_td, -g);
   plan_.root_z.add(t4, z_bottom + so, 0.0, 6.0);
-  plan_.root_z.add(t5, z_r + so, 0.0, 0.0);
+  plan_.root_z.add(t5, z_end + so, 0.0, 0.0);
   plan_.pelvis_pitch.add(t1, 0.30, 0.0, 0.0);
   plan_.pelvis_pitch.add(t2, 0.02, 0.0, 0.0);
   plan_.pelvis_pitch.add(t3, 0.02, 0.0, 0.0);
@@ -771,9 +795,13 @@ void PlanBuilder::jump(const JumpParams& J) {
   const Eigen::Vector3d v_root_to(vh * f.x(), vh * f.y(), vz), v_root_td(vh * f.x(), vh * f.y(), v_td);
   for (Side side : kSides) {
     auto& line = plan_.feet[index(side)];
+    if (side == lifted_) {  // held up, relative to the root: it comes along
+      footprint_[index(side)].ground_W += d_land * f;
+      continue;
+    }
     FootInterval& takeoff = line.back();
     Footprint fp_land = footprint_[index(side)];
-    fp_land.ground_W += d_land * f;
+    fp_land.ground_W += d_land * f + apart(side);
     const Eigen::Vector3d off = q_level * hip_in_pelvis(body_, side);
     const SoleProfile& so_ = sole[index(side)];
     add_if_after(takeoff.roll, {t2 - t_ho_offset, 0.0, 0.0, 0.0});
@@ -808,7 +836,12 @@ void PlanBuilder::jump(const JumpParams& J) {
     const Eigen::Vector3d rel_ext = rel_to + 0.5 * t_ext * relv_to;
     Eigen::Vector3d rel_mid = 0.5 * (rel_ext + rel_pre);
     rel_mid.z() += 0.06;
-    const double tm0 = t2 + t_ext, tm1 = tm0 + 0.25 * tau_f, tm2 = t3 - t_pre - 0.25 * tau_f, tm3 = t3 - t_pre;
+    const double tm0 = t2 + t_ext, tm3 = t3 - t_pre;
+    double tm1 = tm0 + 0.25 * tau_f, tm2 = tm3 - 0.25 * tau_f;
+    if (tm2 - tm1 < 0.01 * tau_f) {  // short flights: the extension and the pull-up take half of it
+      tm1 = tm0 + (tm3 - tm0) / 3.0;
+      tm2 = tm3 - (tm3 - tm0) / 3.0;
+    }
     FootInterval fl;
     fl.t_begin_s = t2;
     fl.mode = FootInterval::Mode::free;
@@ -866,6 +899,68 @@ void PlanBuilder::squat(double depth_m, double down_s, double up_s) {
   add_phase(t2, Phase::stand);
   plan_.duration_s = std::max(plan_.duration_s, t2);
   t_ = t2;
+}
+
+void PlanBuilder::shift_over(std::optional<Side> stance, double duration_s) {
+  add_rest_knots(t_);
+  const Eigen::Vector2d left_dir(-std::sin(heading_), std::cos(heading_));
+  const Eigen::Vector2d centre = 0.5 * (footprint_[0].ground_W + footprint_[1].ground_W);
+  root_xy_ = centre + (stance ? (*stance == Side::left ? 0.4 : -0.4) * body_.hip_width_m : 0.0) * left_dir;
+  const double so = settled_ ? plan_.settle_drop_m : 0.0;
+  t_ += duration_s;
+  plan_.root_x.add(t_, root_xy_.x(), 0.0, 0.0);
+  plan_.root_y.add(t_, root_xy_.y(), 0.0, 0.0);
+  plan_.root_z.add(t_, ready_height() + so, 0.0, 0.0);
+  add_rest_knots(t_);
+  add_phase(t_ - duration_s, Phase::stand);
+}
+
+void PlanBuilder::move_free_foot(Side side, const Eigen::Vector3d& rel_end, double pitch_end, double duration_s) {
+  add_rest_knots(t_);
+  const FootState now = foot_state(plan_, body_, side, t_);
+  const Eigen::Vector3d root(plan_.root_x.value(t_), plan_.root_y.value(t_), root_height(plan_, t_));
+  FootInterval iv;
+  iv.t_begin_s = t_;
+  iv.mode = FootInterval::Mode::free;
+  iv.relative_to_root = true;
+  const Eigen::Vector3d rel0 = now.p_W_ankle - root;
+  for (int ax = 0; ax < 3; ++ax) {
+    Track& tr = ax == 0 ? iv.x : (ax == 1 ? iv.y : iv.z);
+    tr.add(t_, rel0[ax], 0.0, 0.0);
+    tr.add(t_ + duration_s, rel_end[ax], 0.0, 0.0);
+  }
+  iv.heading = Track(footprint_[index(side)].heading_rad);
+  const FootInterval& prev = plan_.feet[index(side)].back();
+  iv.pitch.add(t_, prev.mode == FootInterval::Mode::free ? prev.pitch.value(t_) : 0.0, 0.0, 0.0);
+  iv.pitch.add(t_ + duration_s, pitch_end, 0.0, 0.0);
+  plan_.feet[index(side)].push_back(iv);
+  t_ += duration_s;
+  add_rest_knots(t_);
+}
+
+void PlanBuilder::hop_one_leg(Side stance, int count, const JumpParams& params) {
+  if (!settled_) settle();
+  add_phase(t_, Phase::stand);
+  const Side up = other(stance);
+  const Eigen::Vector2d f(std::cos(heading_), std::sin(heading_));
+  // The pelvis over the standing foot, then the other foot lifted behind with the knee bent.
+  shift_over(stance, 0.8);
+  const Eigen::Vector3d root(root_xy_.x(), root_xy_.y(), root_height(plan_, t_));
+  const SoleProfile sole = make_sole(body_.leg(up).foot);
+  const Eigen::Vector3d ground = foot_on_ground(footprint_[index(up)], 0.0, sole).p_W_ankle - root;
+  const Eigen::Vector3d held = ground + Eigen::Vector3d(-0.15 * f.x(), -0.15 * f.y(), 0.22);
+  move_free_foot(up, held, deg(-20.0), 0.5);
+  lifted_ = up;
+  for (int i = 0; i < count; ++i) jump(params);
+  lifted_.reset();
+  // Down beside the standing foot (it came along with the hops), then the pelvis back between the feet.
+  const Eigen::Vector2d left_dir(-f.y(), f.x());
+  footprint_[index(up)].ground_W =
+      footprint_[index(stance)].ground_W + (up == Side::left ? 1.0 : -1.0) * body_.hip_width_m * left_dir;
+  const Eigen::Vector3d root_now(plan_.root_x.value(t_), plan_.root_y.value(t_), root_height(plan_, t_));
+  move_free_foot(up, foot_on_ground(footprint_[index(up)], 0.0, sole).p_W_ankle - root_now, 0.0, 0.5);
+  plan_.feet[index(up)].push_back(stance_interval(t_, footprint_[index(up)]));
+  shift_over(std::nullopt, 0.8);
 }
 
 MotionPlan PlanBuilder::finish(double duration_s) {
