@@ -57,6 +57,30 @@ void relabel_offline(EstimatePair& out, const std::vector<double>& depth_m, cons
   out.int_baseline.phase = out.zupt.phase = out.paper.phase;
 }
 
+// The joints' check of the calibration-pose headings (kinematics::JointHeadingCheck) over the whole recording;
+// offline, a segment it turns round is turned from the first frame on.
+void check_headings(const Recording& rec, const Body& body, const std::array<Eigen::Quaterniond, kSegmentCount>& q_BS,
+                    const kinematics::JointHeadingParams& params, std::vector<kinematics::Orientations>& q_WB) {
+  const auto series = require_body_sensors(rec);
+  kinematics::JointHeadingCheck check(body, q_BS, params);
+  std::array<Eigen::Quaterniond, kSegmentCount> q_WS;
+  std::array<const ImuSample*, kSegmentCount> imu{};
+  bool turned = false;
+  for (std::size_t i = 0; i < q_WB.size(); ++i) {
+    for (std::size_t s = 0; s < kSegmentCount; ++s) {
+      q_WS[s] = q_WB[i][s] * q_BS[s];
+      imu[s] = &series[s]->samples[i];
+    }
+    turned = check.update(i > 0 ? rec.time_s[i] - rec.time_s[i - 1] : 0.0, q_WS, imu) || turned;
+  }
+  if (!turned) return;
+  for (auto& frame : q_WB) {
+    for (std::size_t s = 0; s < kSegmentCount; ++s) {
+      frame[s] = Eigen::Quaterniond(Eigen::AngleAxisd(check.correction_rad()[s], Eigen::Vector3d::UnitZ())) * frame[s];
+    }
+  }
+}
+
 }  // namespace
 
 std::array<Eigen::Quaterniond, kSegmentCount> require_mountings(const Body& body, const std::string& source) {
@@ -142,8 +166,9 @@ EstimatePair estimate_both(const Recording& rec, const Body& body, const Estimat
       q_ES[s] = estimate_orientation(rec.time_s, series[s]->samples, cfg);
       if (options.progress != nullptr) options.progress->advance();
     }
-    const auto q_WB = calc_orientations_W(q_ES, q_BS, options.params.heading);
+    auto q_WB = calc_orientations_W(q_ES, q_BS, options.params.heading);
     if (q_WB.empty()) throw InputError(rec.source + ": no sample gives every sensor an orientation");
+    check_headings(rec, body, q_BS, options.params.joint_heading, q_WB);
     return estimate_both_with_orientations(rec, body, q_WB, options);
   }
   auto est = std::make_unique<StreamingEstimator>(body, q_BS, options.params, options.orientation.ckf,
