@@ -62,6 +62,21 @@ TEST(HtmlReport, EscapesEverythingAndIsWellFormed) {
   expect_self_contained(html);
 }
 
+TEST(HtmlReport, ScriptsAreInlineAtTheEndAndThePolicyAllowsOnlyThem) {
+  HtmlReport page("p");
+  page.section("s");
+  page.markup("<div id=\"x\"></div>");
+  EXPECT_THAT(page.render(), Not(HasSubstr("script-src"))) << "no script, no permission";
+  page.script("var a = 1;");
+  page.paragraph("after");
+  const std::string html = page.render();
+  EXPECT_THAT(html, HasSubstr("script-src 'unsafe-inline'"));
+  EXPECT_THAT(html, Not(HasSubstr(" src=")));
+  EXPECT_LT(html.find("after"), html.find("<script>var a = 1;</script>")) << "scripts run once the page is there";
+  EXPECT_EQ(test::xml_problem(html), "");
+  EXPECT_THROW(page.script("x = '</script>';"), std::invalid_argument);
+}
+
 TEST(HtmlReport, ResultReportHasEverySection) {
   const Trajectory truth = test::synthetic_walk();
   test::SyntheticOptions o;
@@ -94,6 +109,7 @@ TEST(HtmlReport, ResultReportHasEverySection) {
   m.phase_agreement = 0.95;
   r.evaluation = evaluation_table({{"paper", m}, {"INT", m}});
   r.settings = settings_rows(pipeline::EstimateOptions{});
+  r.strides = Table{"Strides", {"stride", "length (m)"}, {{"1", "1.25"}}, ""};
   const std::string html = make_result_report(r);
   EXPECT_EQ(test::xml_problem(html), "");
   expect_self_contained(html);
@@ -106,7 +122,8 @@ TEST(HtmlReport, ResultReportHasEverySection) {
   EXPECT_THAT(html, HasSubstr(std::string("mmocap ") + MMOCAP_VERSION));
   // Sections in the order a reader wants them: the figures first, then how good, then what went in.
   EXPECT_LT(html.find("id=\"result\""), html.find("id=\"evaluation\""));
-  EXPECT_LT(html.find("id=\"evaluation\""), html.find("id=\"recording\""));
+  EXPECT_LT(html.find("id=\"evaluation\""), html.find("id=\"strides\""));
+  EXPECT_LT(html.find("id=\"strides\""), html.find("id=\"recording\""));
   EXPECT_LT(html.find("id=\"recording\""), html.find("id=\"settings\""));
 }
 

@@ -2,6 +2,7 @@
 
 #include "mmocap/report/plots.hpp"
 
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -96,6 +97,37 @@ TEST(Plots, SupportFromContactsWhereThereIsNoSupportColumn) {
   EXPECT_EQ(support_labels(t), (std::vector<Support>{Support::both, Support::left, Support::right, Support::none}));
   t.contact[1].clear();
   EXPECT_TRUE(support_labels(t).empty());
+}
+
+TEST(Plots, AxesFitTheEstimateAndTruthAndAFarCurveIsClippedWithANote) {
+  // The circle of radius 2 m: x from 0 to 2, y from 0 to 4. The paper's method 0.2 m off joins the range; INT
+  // 30 m off along x is clipped, and the notes say how far it went, on the panels where it went.
+  const Trajectory truth = test::synthetic_walk();
+  const Trajectory est = test::synthetic_walk({.offset_m = Eigen::Vector3d(0.1, 0.0, 0.0)});
+  const Trajectory paper = test::synthetic_walk({.offset_m = Eigen::Vector3d(0.0, 0.2, 0.0)});
+  const Trajectory integ = test::synthetic_walk({.offset_m = Eigen::Vector3d(30.0, 0.0, 0.0)});
+  PlotInput in;
+  in.estimate = {"estimate", &est};
+  in.truth = PlotTrajectory{"truth", &truth};
+  in.compare = {{"INT", &integ}, {"paper", &paper}};
+  double lo = 1e9, hi = -1e9;
+  for (const auto& p : integ.p_W_root) lo = std::min(lo, p.x()), hi = std::max(hi, p.x());
+  const std::string note = fmt::format("INT clipped: it reaches x {:.1f} to {:.1f} m", lo, hi);
+  const svg::Chart top = make_top_view(in);
+  ASSERT_TRUE(top.x.min && top.x.max && top.y.min && top.y.max);
+  EXPECT_LT(*top.x.max, 2.5) << "INT's 30 m are not in the range";
+  EXPECT_LE(*top.x.min, -0.8);
+  EXPECT_GE(*top.y.max, 4.2) << "the paper's 0.2 m offset is";
+  EXPECT_EQ(top.note, note);
+  const auto axes = make_displacement_charts(in);
+  EXPECT_EQ(axes[0].note, note);
+  EXPECT_EQ(axes[1].note, "") << "INT is near in y";
+  ASSERT_TRUE(axes[0].y.max.has_value());
+  EXPECT_LE(*axes[0].y.max, 3.0) << "2.1 m widened to a nice tick, far from INT's 30 m";
+  // Without the far curve nothing is clipped, and the panels are a note's line shorter.
+  in.compare = {{"paper", &paper}};
+  EXPECT_EQ(make_top_view(in).note, "");
+  EXPECT_NEAR(axes[0].height_pt - make_displacement_charts(in)[0].height_pt, 9.5, 1e-9);
 }
 
 TEST(Plots, ResultFigureHasTheFourPanels) {
