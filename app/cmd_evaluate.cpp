@@ -73,11 +73,14 @@ void add_evaluate_command(CLI::App& app) {
     const auto align = evaluation::find_alignment(c->align);
     if (!align) throw InputError("--align: expected none, start or start+yaw, got '" + c->align + "'");
     if (!c->plot.empty()) check_can_write(c->plot, c->force);  // refuse before the work, not after
-    print_metrics(*c, evaluation::evaluate(est, truth, *align));
+    const evaluation::Metrics m = evaluation::evaluate(est, truth, *align);
+    print_metrics(*c, m);
     if (!c->plot.empty()) {
+      // The truth drawn on the estimate's axes, as the numbers above laid them over each other.
+      const Trajectory truth_drawn = evaluation::unaligned(truth, m.alignment);
       report::PlotInput in;
       in.estimate = {"estimate", &est};
-      in.truth = report::PlotTrajectory{"truth", &truth};
+      in.truth = report::PlotTrajectory{"truth", &truth_drawn};
       if (c->traj_format == "csv") in.f_z_mps2 = report::read_vertical_force_column(c->estimate_path);
       for (const auto& path : report::write_figure_files(report::make_result_figure(in), c->plot, c->force)) {
         fmt::print("plot        {}\n", path);
