@@ -4,11 +4,12 @@
 // ten times a second (the library's Progress throttles), cleared when the job is done. The environment variable
 // MMOCAP_PROGRESS_AFTER_S sets that second (tests set 0 to see the line on a short job).
 
-#include "mmocap/report/progress.hpp"
+#include "mmocap/core/progress.hpp"
 
 namespace mmocap::cli {
 
-// A Progress that prints to the terminal, or a silent one where stderr is not a terminal or CI is set.
-Progress make_terminal_progress();
+// A Progress that prints to the terminal, or a silent one where stderr is not a terminal, CI is set or `quiet`
+// (a command's --quiet) is asked for.
+Progress make_terminal_progress(bool quiet = false);
 
 }  // namespace mmocap::cli
