@@ -50,6 +50,7 @@ void run_estimate(const EstimateConfig& c) {
   // A body file without some mountings: calibrate them from the recording (its still start and first steps).
   const Body body = complete_mountings(read_body_json(c.body), rec);
   const Trajectory traj = pipeline::estimate(rec, body, opt);
+  pipeline::require_finite_positions(traj, "estimate of " + rec.source);
   progress.begin("writing", 0);
   write_trajectory_csv(traj, c.output, WriteOptions{c.force});
   progress.finish();

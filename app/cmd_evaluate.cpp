@@ -11,6 +11,7 @@
 #include "mmocap/evaluation/metrics.hpp"
 #include "mmocap/io/output_file.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
+#include "mmocap/pipeline/estimate.hpp"
 #include "mmocap/report/figure_files.hpp"
 #include "mmocap/report/plots.hpp"
 
@@ -73,7 +74,13 @@ void add_evaluate_command(CLI::App& app) {
     const auto align = evaluation::find_alignment(c->align);
     if (!align) throw InputError("--align: expected none, start or start+yaw, got '" + c->align + "'");
     if (!c->plot.empty()) check_can_write(c->plot, c->force);  // refuse before the work, not after
-    print_metrics(*c, evaluation::evaluate(est, truth, *align));
+    pipeline::require_finite_positions(est, c->estimate_path);
+    const evaluation::Metrics metrics = evaluation::evaluate(est, truth, *align);
+    if (!std::isfinite(metrics.rmse_3d_m)) {
+      throw InputError(c->estimate_path + ": no error could be computed against " + c->truth_path +
+                       " (no common finite samples)");
+    }
+    print_metrics(*c, metrics);
     if (!c->plot.empty()) {
       report::PlotInput in;
       in.estimate = {"estimate", &est};

@@ -83,7 +83,7 @@ void run_simulate(const SimulateArgs& a) {
   const auto noise = sim::find_noise_preset(a.noise);
   if (!noise) throw InputError("--noise: expected ideal, mems or consumer, got '" + a.noise + "'");
   if (!(a.rate_hz > 0.0 && a.rate_hz <= 10000.0)) throw InputError("--rate: expected a rate in (0, 10000] Hz");
-  if (a.duration_s < 0.0) throw InputError("--duration: expected a duration in seconds >= 0");
+  if (!(a.duration_s >= 0.0 && std::isfinite(a.duration_s))) throw InputError("--duration: expected a duration in seconds >= 0");
   if (a.duration_s > 0.0 && a.duration_s < sim::kCalibrationStill_s + 1.0) {
     throw InputError(fmt::format("--duration: expected at least {} s (the calibration stance comes first)",
                                  sim::kCalibrationStill_s + 1.0));

@@ -84,6 +84,13 @@ TEST(Cli, EstimateParamNamesWhatIsWrong) {
   const auto report = test::run_cli("report " + rec + " --body b.json -o r.html --param nope=1");
   EXPECT_EQ(report.exit_code, 1);
   EXPECT_THAT(report.output, ::testing::HasSubstr("--param: unknown parameter 'nope'"));
+  // A value the stage cannot work with (it used to give an all-NaN trajectory and exit 0).
+  for (const char* bad : {"0", "nan", "-1"}) {
+    const auto r = test::run_cli("estimate " + rec + " --body b.json -o t.csv --param ckf.acc_noise=" + bad);
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_THAT(r.output, ::testing::HasSubstr("--param: ckf.acc_noise = "));
+    EXPECT_THAT(r.output, ::testing::HasSubstr("expected a finite number in (0, inf)"));
+  }
 }
 
 }  // namespace

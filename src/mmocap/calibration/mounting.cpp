@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "mmocap/core/error.hpp"
+#include "mmocap/core/parameter_range.hpp"
 #include "mmocap/core/rotation_math.hpp"
 
 namespace mmocap {
@@ -119,7 +121,25 @@ Eigen::Quaterniond q_BS_from_axes(const Eigen::Vector3d& x_S, const Eigen::Vecto
 
 }  // namespace
 
+void validate(const MountingCalibrationParams& p, const std::string& where) {
+  constexpr ParameterRange kLean{-std::numbers::pi / 2, std::numbers::pi / 2, true, true};
+  check_parameter(where, "still.max_gyro_rad_s", p.still.max_gyro_rad_s, kPositive);
+  check_parameter(where, "still.max_acc_deviation_m_s2", p.still.max_acc_deviation_m_s2, kPositive);
+  check_parameter(where, "still.window_s", p.still.window_s, kPositive);
+  check_parameter(where, "still.min_duration_s", p.still.min_duration_s, kPositive);
+  check_parameter(where, "still.gravity_m_s2", p.still.gravity_m_s2, kPositive);
+  check_parameter(where, "walk_window_s", p.walk_window_s, kPositive);
+  check_parameter(where, "min_walk_s", p.min_walk_s, kPositive);
+  check_parameter(where, "min_axis_dominance", p.min_axis_dominance, kNonNegative);
+  check_parameter(where, "min_travel_m", p.min_travel_m, kNonNegative);
+  check_parameter(where, "thigh_stance_pitch_rad", p.thigh_stance_pitch_rad, kLean);
+  check_parameter(where, "shank_stance_pitch_rad", p.shank_stance_pitch_rad, kLean);
+  check_parameter(where, "zupt_max_gyro_rad_s", p.zupt_max_gyro_rad_s, kPositive);
+  check_parameter(where, "zupt_max_acc_deviation_m_s2", p.zupt_max_acc_deviation_m_s2, kPositive);
+}
+
 MountingCalibration calibrate_mountings(const Recording& rec, const MountingCalibrationParams& params) {
+  validate(params, "MountingCalibrationParams");
   const auto sensors = require_body_sensors(rec);
   const auto still = find_initial_still_period(rec, params.still);
   if (!still) {

@@ -26,6 +26,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "mmocap/calibration/still_period.hpp"
 #include "mmocap/core/body.hpp"
@@ -79,6 +80,10 @@ struct MountingCalibration {
 // Needs the seven body sensors, a still start (find_initial_still_period) and at least min_walk_s of walking
 // after it. Throws InputError naming the recording and the sensor for each of these.
 MountingCalibration calibrate_mountings(const Recording& rec, const MountingCalibrationParams& params = {});
+
+// Throws InputError naming `where`, the first parameter that is NaN, infinite or out of its range, and the range
+// (calibrate_mountings runs it first).
+void validate(const MountingCalibrationParams& params, const std::string& where);
 
 // The body with every sensor's q_BS set from the calibration (positions kept).
 Body with_mountings(const Body& body, const MountingCalibration& calibration);

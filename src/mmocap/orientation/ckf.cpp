@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "mmocap/core/rotation_math.hpp"
+#include "mmocap/orientation/estimate.hpp"
 
 namespace mmocap {
 
@@ -29,7 +30,9 @@ CkfParams body_worn_ckf_params() {
 }
 
 CkfFilter::CkfFilter(const CkfParams& params, EarthFrame frame, bool use_mag)
-    : params_(params), q_EN_(q_frame_nwu(frame)), use_mag_(use_mag) {}
+    : params_(params), q_EN_(q_frame_nwu(frame)), use_mag_(use_mag) {
+  validate(params, "CkfParams");
+}
 
 Eigen::Matrix3d CkfFilter::attitude_covariance_E() const {
   const Eigen::Matrix3d R_EN = q_EN_.toRotationMatrix();

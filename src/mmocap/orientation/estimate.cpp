@@ -1,10 +1,12 @@
 #include "mmocap/orientation/estimate.hpp"
 
 #include <array>
+#include <numbers>
 #include <stdexcept>
 #include <utility>
 
 #include "mmocap/core/error.hpp"
+#include "mmocap/core/parameter_range.hpp"
 #include "mmocap/core/rotation_math.hpp"
 
 namespace mmocap {
@@ -120,42 +122,45 @@ template <class P>
 struct Field {
   std::string_view name;
   double P::*member;
+  ParameterRange range;  // the values the filter works with
 };
 
+constexpr ParameterRange kDipAngle{0.0, std::numbers::pi, false, true};  // a dip difference, rad
+
 constexpr std::array kCkfFields = {
-    Field<CkfParams>{"gyr_noise", &CkfParams::gyr_noise},
-    Field<CkfParams>{"gyr_scale_noise", &CkfParams::gyr_scale_noise},
-    Field<CkfParams>{"bias_noise", &CkfParams::bias_noise},
-    Field<CkfParams>{"bias_sigma_init", &CkfParams::bias_sigma_init},
-    Field<CkfParams>{"bias_clip", &CkfParams::bias_clip},
-    Field<CkfParams>{"max_step", &CkfParams::max_step},
-    Field<CkfParams>{"tau_acc", &CkfParams::tau_acc},
-    Field<CkfParams>{"acc_noise", &CkfParams::acc_noise},
-    Field<CkfParams>{"acc_dev_scale", &CkfParams::acc_dev_scale},
-    Field<CkfParams>{"acc_gate", &CkfParams::acc_gate},
-    Field<CkfParams>{"gravity", &CkfParams::gravity},
-    Field<CkfParams>{"mag_noise", &CkfParams::mag_noise},
-    Field<CkfParams>{"mag_current_tau", &CkfParams::mag_current_tau},
-    Field<CkfParams>{"mag_ref_tau", &CkfParams::mag_ref_tau},
-    Field<CkfParams>{"mag_norm_th", &CkfParams::mag_norm_th},
-    Field<CkfParams>{"mag_dip_th", &CkfParams::mag_dip_th},
-    Field<CkfParams>{"mag_new_time", &CkfParams::mag_new_time},
-    Field<CkfParams>{"mag_new_first_time", &CkfParams::mag_new_first_time},
-    Field<CkfParams>{"mag_new_min_gyr", &CkfParams::mag_new_min_gyr},
-    Field<CkfParams>{"mag_min_undisturbed_time", &CkfParams::mag_min_undisturbed_time},
-    Field<CkfParams>{"rest_min_time", &CkfParams::rest_min_time},
-    Field<CkfParams>{"rest_filter_tau", &CkfParams::rest_filter_tau},
-    Field<CkfParams>{"rest_th_gyr", &CkfParams::rest_th_gyr},
-    Field<CkfParams>{"rest_th_acc", &CkfParams::rest_th_acc},
-    Field<CkfParams>{"bias_sigma_rest", &CkfParams::bias_sigma_rest},
-    Field<CkfParams>{"init_still_time", &CkfParams::init_still_time},
-    Field<CkfParams>{"init_tilt_sigma", &CkfParams::init_tilt_sigma},
-    Field<CkfParams>{"init_heading_sigma", &CkfParams::init_heading_sigma},
+    Field<CkfParams>{"gyr_noise", &CkfParams::gyr_noise, kPositive},
+    Field<CkfParams>{"gyr_scale_noise", &CkfParams::gyr_scale_noise, kNonNegative},
+    Field<CkfParams>{"bias_noise", &CkfParams::bias_noise, kNonNegative},
+    Field<CkfParams>{"bias_sigma_init", &CkfParams::bias_sigma_init, kNonNegative},
+    Field<CkfParams>{"bias_clip", &CkfParams::bias_clip, kNonNegative},
+    Field<CkfParams>{"max_step", &CkfParams::max_step, kPositive},
+    Field<CkfParams>{"tau_acc", &CkfParams::tau_acc, kNonNegative},
+    Field<CkfParams>{"acc_noise", &CkfParams::acc_noise, kPositive},
+    Field<CkfParams>{"acc_dev_scale", &CkfParams::acc_dev_scale, kPositive},
+    Field<CkfParams>{"acc_gate", &CkfParams::acc_gate, kPositive},
+    Field<CkfParams>{"gravity", &CkfParams::gravity, kPositive},
+    Field<CkfParams>{"mag_noise", &CkfParams::mag_noise, kPositive},
+    Field<CkfParams>{"mag_current_tau", &CkfParams::mag_current_tau, kPositive},
+    Field<CkfParams>{"mag_ref_tau", &CkfParams::mag_ref_tau, kPositive},
+    Field<CkfParams>{"mag_norm_th", &CkfParams::mag_norm_th, kPositive},
+    Field<CkfParams>{"mag_dip_th", &CkfParams::mag_dip_th, kDipAngle},
+    Field<CkfParams>{"mag_new_time", &CkfParams::mag_new_time, kNonNegative},
+    Field<CkfParams>{"mag_new_first_time", &CkfParams::mag_new_first_time, kNonNegative},
+    Field<CkfParams>{"mag_new_min_gyr", &CkfParams::mag_new_min_gyr, kNonNegative},
+    Field<CkfParams>{"mag_min_undisturbed_time", &CkfParams::mag_min_undisturbed_time, kNonNegative},
+    Field<CkfParams>{"rest_min_time", &CkfParams::rest_min_time, kNonNegative},
+    Field<CkfParams>{"rest_filter_tau", &CkfParams::rest_filter_tau, kPositive},
+    Field<CkfParams>{"rest_th_gyr", &CkfParams::rest_th_gyr, kPositive},
+    Field<CkfParams>{"rest_th_acc", &CkfParams::rest_th_acc, kPositive},
+    Field<CkfParams>{"bias_sigma_rest", &CkfParams::bias_sigma_rest, kPositive},
+    Field<CkfParams>{"init_still_time", &CkfParams::init_still_time, kNonNegative},
+    Field<CkfParams>{"init_tilt_sigma", &CkfParams::init_tilt_sigma, kPositive},
+    Field<CkfParams>{"init_heading_sigma", &CkfParams::init_heading_sigma, kPositive},
 };
 
 constexpr std::array kMadgwickFields = {
-    Field<MadgwickParams>{"beta", &MadgwickParams::beta},
-    Field<MadgwickParams>{"max_step", &MadgwickParams::max_step},
+    Field<MadgwickParams>{"beta", &MadgwickParams::beta, kNonNegative},
+    Field<MadgwickParams>{"max_step", &MadgwickParams::max_step, kPositive},
 };
 
 template <class P, std::size_t N>
@@ -164,6 +169,7 @@ void set_field(P& params, const std::array<Field<P>, N>& fields, std::string_vie
   std::string names;
   for (const auto& f : fields) {
     if (f.name == name) {
+      check_parameter(where, std::string(filter) + "." + std::string(name), value, f.range);
       params.*f.member = value;
       return;
     }
@@ -173,7 +179,19 @@ void set_field(P& params, const std::array<Field<P>, N>& fields, std::string_vie
              "unknown " + std::string(filter) + " parameter '" + std::string(name) + "': expected one of " + names);
 }
 
+template <class P, std::size_t N>
+void validate_fields(const P& params, const std::array<Field<P>, N>& fields, const std::string& where,
+                     std::string_view filter) {
+  for (const auto& f : fields) check_parameter(where, std::string(filter) + "." + std::string(f.name), params.*f.member, f.range);
+}
+
 }  // namespace
+
+void validate(const CkfParams& params, const std::string& where) { validate_fields(params, kCkfFields, where, "ckf"); }
+
+void validate(const MadgwickParams& params, const std::string& where) {
+  validate_fields(params, kMadgwickFields, where, "madgwick");
+}
 
 void set_parameter(OrientationConfig& config, std::string_view name, double value, const std::string& where) {
   if (config.filter == FilterKind::ckf) {

@@ -40,8 +40,14 @@ std::vector<Eigen::Quaterniond> estimate_orientation(const std::vector<double>& 
                                                      const OrientationConfig& config);
 
 // Sets one parameter of the chosen filter by its field name in CkfParams / MadgwickParams (SI units, as
-// documented there). Throws InputError naming `where`, the name and the valid names.
+// documented there). Throws InputError naming `where`, the name and the valid names, or the parameter and its
+// allowed range where `value` is NaN, infinite or outside it.
 void set_parameter(OrientationConfig& config, std::string_view name, double value, const std::string& where);
+
+// Throws InputError naming `where`, the first parameter out of its range ("ckf.acc_noise") and the range. The
+// filters' constructors run these, so parameters filled in code are checked as `--param` is.
+void validate(const CkfParams& params, const std::string& where);
+void validate(const MadgwickParams& params, const std::string& where);
 
 // "ckf" / "madgwick".
 FilterKind parse_filter_kind(std::string_view text, const std::string& where);

@@ -3,11 +3,14 @@
 #include <cmath>
 
 #include "mmocap/core/rotation_math.hpp"
+#include "mmocap/orientation/estimate.hpp"
 
 namespace mmocap {
 
 MadgwickFilter::MadgwickFilter(const MadgwickParams& params, EarthFrame frame, bool use_mag)
-    : params_(params), q_EN_(q_frame_nwu(frame)), use_mag_(use_mag) {}
+    : params_(params), q_EN_(q_frame_nwu(frame)), use_mag_(use_mag) {
+  validate(params, "MadgwickParams");
+}
 
 void MadgwickFilter::set_state(const Eigen::Quaterniond& q_ES) {
   q_NS_ = (q_EN_.conjugate() * q_ES).normalized();

@@ -1,6 +1,7 @@
 #include "mmocap/pipeline/estimate.hpp"
 
 #include <algorithm>
+#include <fmt/format.h>
 #include <memory>
 #include <string>
 
@@ -175,6 +176,15 @@ EstimatePair estimate_both(const Recording& rec, const Body& body, const Estimat
 Trajectory estimate(const Recording& rec, const Body& body, const EstimateOptions& options) {
   EstimatePair both = estimate_both(rec, body, options);
   return std::move(both.of(options.method));
+}
+
+void require_finite_positions(const Trajectory& traj, const std::string& source) {
+  for (std::size_t i = 0; i < traj.size(); ++i) {
+    if (traj.p_W_root[i].allFinite()) continue;
+    throw InputError(fmt::format("{}: the root position at sample {} (t = {:.3f} s) is not finite: the estimate "
+                                 "diverged (check the parameters and the samples near that time)",
+                                 source, i + 1, traj.time_s[i]));
+  }
 }
 
 }  // namespace mmocap::pipeline

@@ -1,6 +1,7 @@
 #pragma once
 // Offline drivers: the streaming pipeline run frame by frame over a whole recording.
 
+#include <string>
 #include <vector>
 
 #include "mmocap/core/body.hpp"
@@ -55,6 +56,10 @@ EstimatePair estimate_both_with_orientations(const Recording& rec, const Body& b
 // The whole method on a recording: orientation filters, then the streaming pipeline frame by frame. Samples
 // before every filter has an orientation hold the start (displacement 0, phase stand).
 Trajectory estimate(const Recording& rec, const Body& body, const EstimateOptions& options = {});
+
+// Throws InputError naming `source` and the first sample (number and time) whose root position is not finite:
+// the commands run it before they write or score a trajectory, so that none exits 0 with NaN in its output.
+void require_finite_positions(const Trajectory& traj, const std::string& source);
 EstimatePair estimate_both(const Recording& rec, const Body& body, const EstimateOptions& options = {});
 
 // Segment orientations q_WB per sample from the sensors' q_ES (NaN before a filter's first estimate: those

@@ -1,8 +1,10 @@
 #include "mmocap/pipeline/parameters.hpp"
 
 #include <array>
+#include <numbers>
 
 #include "mmocap/core/error.hpp"
+#include "mmocap/core/parameter_range.hpp"
 
 namespace mmocap::pipeline {
 
@@ -12,125 +14,133 @@ struct Field {
   std::string_view name;
   double& (*get)(PipelineParams&);
   std::string_view note;  // what it is, and its unit
+  ParameterRange range;   // the values the stage works with
 };
+
+constexpr double kPi = std::numbers::pi;
+constexpr ParameterRange kOpenUnit{0.0, 1.0, false, false};         // a fraction strictly inside (0, 1)
+constexpr ParameterRange kHalfUnit{0.0, 0.5, true, true};           // a band around 0.5
+constexpr ParameterRange kTwoStillness{0.0, 2.0, true, true};       // a sum of two stillnesses, each in [0, 1]
+constexpr ParameterRange kHalfTurn{0.0, kPi, true, true};           // an angle up to half a turn, rad
+constexpr ParameterRange kPositiveHalfTurn{0.0, kPi, false, true};  // a step angle, rad
 
 constexpr std::array kFields = {
     Field{"sole.heel_radius_m", [](PipelineParams& p) -> double& { return p.sole.heel_radius_m; },
-          "radius of the heel arc, m"},
+          "radius of the heel arc, m", kNonNegative},
     Field{"sole.heel_flat_offset_m", [](PipelineParams& p) -> double& { return p.sole.heel_flat_offset_m; },
-          "the heel arc meets the flat sole this far in front of the heel tip, m"},
+          "the heel arc meets the flat sole this far in front of the heel tip, m", kNonNegative},
     Field{"sole.forefoot_radius_m", [](PipelineParams& p) -> double& { return p.sole.forefoot_radius_m; },
-          "radius of the forefoot arc, m"},
+          "radius of the forefoot arc, m", kNonNegative},
     Field{"sole.ball_fraction", [](PipelineParams& p) -> double& { return p.sole.ball_fraction; },
-          "the forefoot arc meets the flat sole here, fraction of heel -> toe tip"},
+          "the forefoot arc meets the flat sole here, fraction of heel -> toe tip", kOpenUnit},
     Field{"sole.heel_arc_max_rad", [](PipelineParams& p) -> double& { return p.sole.heel_arc_max_rad; },
-          "the heel arc is sampled up to this roll (toe up), rad"},
+          "the heel arc is sampled up to this roll (toe up), rad", kHalfTurn},
     Field{"sole.forefoot_arc_max_rad", [](PipelineParams& p) -> double& { return p.sole.forefoot_arc_max_rad; },
-          "the forefoot arc up to this roll (heel up), rad"},
+          "the forefoot arc up to this roll (heel up), rad", kHalfTurn},
     Field{"sole.step_rad", [](PipelineParams& p) -> double& { return p.sole.step_rad; },
-          "sample spacing along both arcs, rad"},
+          "sample spacing along both arcs, rad", kPositiveHalfTurn},
     Field{"gait.gravity_mps2", [](PipelineParams& p) -> double& { return p.gait.gravity_mps2; },
-          "g"},
+          "g", kPositive},
     Field{"gait.arm_acc_mps2", [](PipelineParams& p) -> double& { return p.gait.arm_acc_mps2; },
-          "root's vertical specific force that arms the jump search (paper: 15 m/s^2)"},
+          "root's vertical specific force that arms the jump search (paper: 15 m/s^2)", kPositive},
     Field{"gait.arm_hold_s", [](PipelineParams& p) -> double& { return p.gait.arm_hold_s; },
-          "how long an arming stays valid, s"},
+          "how long an arming stays valid, s", kPositive},
     Field{"gait.fall_slope_mps3", [](PipelineParams& p) -> double& { return p.gait.fall_slope_mps3; },
-          "falling edge: slope below this (paper: -5 m/s^2 per sample at 100 Hz)"},
+          "falling edge: slope below this (paper: -5 m/s^2 per sample at 100 Hz)", kNegative},
     Field{"gait.rise_slope_mps3", [](PipelineParams& p) -> double& { return p.gait.rise_slope_mps3; },
-          "rising edge at landing (paper: +7 and +10 m/s^2 per sample at 100 Hz)"},
+          "rising edge at landing (paper: +7 and +10 m/s^2 per sample at 100 Hz)", kPositive},
     Field{"gait.edge_window_s", [](PipelineParams& p) -> double& { return p.gait.edge_window_s; },
-          "the slope is the change over this window (two samples at 100 Hz)"},
+          "the slope is the change over this window (two samples at 100 Hz)", kPositive},
     Field{"gait.flight_acc_mps2", [](PipelineParams& p) -> double& { return p.gait.flight_acc_mps2; },
-          "flight: root's vertical specific force below this (free fall reads 0)"},
+          "flight: root's vertical specific force below this (free fall reads 0)", kPositive},
     Field{"gait.land_acc_mps2", [](PipelineParams& p) -> double& { return p.gait.land_acc_mps2; },
-          "end of flight: root's vertical specific force above this"},
+          "end of flight: root's vertical specific force above this", kPositive},
     Field{"gait.foot_band_mps2", [](PipelineParams& p) -> double& { return p.gait.foot_band_mps2; },
-          "e of the paper: a foot with | |f| - g | < e may be on the ground"},
+          "e of the paper: a foot with | |f| - g | < e may be on the ground", kPositive},
     Field{"gait.push_max_s", [](PipelineParams& p) -> double& { return p.gait.push_max_s; },
-          "a push-off that does not take off within this is no jump, s"},
+          "a push-off that does not take off within this is no jump, s", kPositive},
     Field{"gait.min_flight_s", [](PipelineParams& p) -> double& { return p.gait.min_flight_s; },
-          "an airborne stretch shorter than this is no flight, s"},
+          "an airborne stretch shorter than this is no flight, s", kNonNegative},
     Field{"gait.landing_max_s", [](PipelineParams& p) -> double& { return p.gait.landing_max_s; },
-          "the landing phase ends at the latest after this, s"},
+          "the landing phase ends at the latest after this, s", kPositive},
     Field{"gait.landing_min_s", [](PipelineParams& p) -> double& { return p.gait.landing_min_s; },
-          "and lasts at least this, s"},
+          "and lasts at least this, s", kNonNegative},
     Field{"gait.still_acc_mps2", [](PipelineParams& p) -> double& { return p.gait.still_acc_mps2; },
-          "a foot is still when | |f| - g | is below this ..."},
+          "a foot is still when | |f| - g | is below this ...", kPositive},
     Field{"gait.still_gyr_radps", [](PipelineParams& p) -> double& { return p.gait.still_gyr_radps; },
-          "... and |omega| below this"},
+          "... and |omega| below this", kPositive},
     Field{"gait.walk_hold_s", [](PipelineParams& p) -> double& { return p.gait.walk_hold_s; },
-          "walking while a foot moved within this, s"},
+          "walking while a foot moved within this, s", kPositive},
     Field{"gait.squat_depth_m", [](PipelineParams& p) -> double& { return p.gait.squat_depth_m; },
-          "root this much below its standing height with still feet: squat"},
+          "root this much below its standing height with still feet: squat", kPositive},
     Field{"gait.stand_tolerance_m", [](PipelineParams& p) -> double& { return p.gait.stand_tolerance_m; },
-          "landing ends once the root is back within this of its standing height, m"},
+          "landing ends once the root is back within this of its standing height, m", kPositive},
     Field{"gait.stand_track_s", [](PipelineParams& p) -> double& { return p.gait.stand_track_s; },
-          "the standing height follows the chain's root height while standing and near it, s"},
+          "the standing height follows the chain's root height while standing and near it, s", kPositive},
     Field{"support.gravity_mps2", [](PipelineParams& p) -> double& { return p.support.gravity_mps2; },
-          ""},
+          "", kPositive},
     Field{"support.sigma_acc_mps2", [](PipelineParams& p) -> double& { return p.support.sigma_acc_mps2; },
-          "stillness falls to 0.6 at this | |f| - g |"},
+          "stillness falls to 0.6 at this | |f| - g |", kPositive},
     Field{"support.sigma_gyr_radps", [](PipelineParams& p) -> double& { return p.support.sigma_gyr_radps; },
-          "... and at this |omega|"},
+          "... and at this |omega|", kPositive},
     Field{"support.still_min", [](PipelineParams& p) -> double& { return p.support.still_min; },
-          "s_l + s_r below this: the inertial vote is neutral (0.5)"},
+          "s_l + s_r below this: the inertial vote is neutral (0.5)", kTwoStillness},
     Field{"support.height_tie_m", [](PipelineParams& p) -> double& { return p.support.height_tie_m; },
-          "contact heights this close are a tie for Sup_b"},
+          "contact heights this close are a tie for Sup_b", kNonNegative},
     Field{"support.tie_band", [](PipelineParams& p) -> double& { return p.support.tie_band; },
-          "|Sup_all - 0.5| below this keeps the previous leg"},
+          "|Sup_all - 0.5| below this keeps the previous leg", kHalfUnit},
     Field{"support.planted_window_s", [](PipelineParams& p) -> double& { return p.support.planted_window_s; },
-          "window of the relative contact motion, s"},
+          "window of the relative contact motion, s", kPositive},
     Field{"support.planted_move_m", [](PipelineParams& p) -> double& { return p.support.planted_move_m; },
-          "the other contact moved less than this relative to the support's: planted"},
+          "the other contact moved less than this relative to the support's: planted", kPositive},
     Field{"support.swing_move_m", [](PipelineParams& p) -> double& { return p.support.swing_move_m; },
-          "... more than this: it swings"},
+          "... more than this: it swings", kPositive},
     Field{"support.settle_move_m", [](PipelineParams& p) -> double& { return p.support.settle_move_m; },
-          "a swung foot whose relative motion stopped falling below this has landed, m"},
+          "a swung foot whose relative motion stopped falling below this has landed, m", kPositive},
     Field{"support.still_switch", [](PipelineParams& p) -> double& { return p.support.still_switch; },
-          "stepping off: other foot's stillness above this ..."},
+          "stepping off: other foot's stillness above this ...", kUnitInterval},
     Field{"support.moving_switch", [](PipelineParams& p) -> double& { return p.support.moving_switch; },
-          "... and the support foot's below this"},
+          "... and the support foot's below this", kUnitInterval},
     Field{"support.calm_s", [](PipelineParams& p) -> double& { return p.support.calm_s; },
-          "both feet planted this long: eqs. 4-7 may choose again, s"},
+          "both feet planted this long: eqs. 4-7 may choose again, s", kNonNegative},
     Field{"support.double_still", [](PipelineParams& p) -> double& { return p.support.double_still; },
-          "double support when both feet are planted and this still"},
+          "double support when both feet are planted and this still", kUnitInterval},
     Field{"support.thrown_acc_mps2", [](PipelineParams& p) -> double& { return p.support.thrown_acc_mps2; },
-          "support foot's | |f| - g | above this over the stillness window: it is thrown off the ground"},
+          "support foot's | |f| - g | above this over the stillness window: it is thrown off the ground", kPositive},
     Field{"support.foot_band_mps2", [](PipelineParams& p) -> double& { return p.support.foot_band_mps2; },
-          "... and a lower other foot with | |f| - g | below this takes over"},
+          "... and a lower other foot with | |f| - g | below this takes over", kPositive},
     Field{"support.still_window_s", [](PipelineParams& p) -> double& { return p.support.still_window_s; },
-          "stillness is the smallest over this trailing window, s"},
+          "stillness is the smallest over this trailing window, s", kPositive},
     Field{"displacement.floor_time_constant_s", [](PipelineParams& p) -> double& { return p.displacement.floor_time_constant_s; },
-          "vertical pull towards the floor; <= 0 turns it off, s"},
+          "vertical pull towards the floor; <= 0 turns it off, s", kFinite},
     Field{"displacement.velocity_bandwidth_hz", [](PipelineParams& p) -> double& { return p.displacement.velocity_bandwidth_hz; },
-          "complementary filter that gives the take-off velocity, Hz"},
+          "complementary filter that gives the take-off velocity, Hz", kPositive},
     Field{"foot_ins.max_gyro_rad_s", [](PipelineParams& p) -> double& { return p.foot_ins.max_gyro_rad_s; },
-          "a foot sample is still below this |omega|, rad/s"},
+          "a foot sample is still below this |omega|, rad/s", kPositive},
     Field{"foot_ins.max_acc_deviation_m_s2", [](PipelineParams& p) -> double& { return p.foot_ins.max_acc_deviation_m_s2; },
-          "... and with | |f| - g | below this, m/s^2"},
+          "... and with | |f| - g | below this, m/s^2", kPositive},
     Field{"foot_ins.min_still_s", [](PipelineParams& p) -> double& { return p.foot_ins.min_still_s; },
-          "still this long in a row: the foot stands, s"},
+          "still this long in a row: the foot stands, s", kPositive},
     Field{"foot_ins.max_swing_s", [](PipelineParams& p) -> double& { return p.foot_ins.max_swing_s; },
-          "a longer swing is not trusted (the strapdown restarts), s"},
+          "a longer swing is not trusted (the strapdown restarts), s", kPositive},
     Field{"foot_ins.gravity_time_constant_s", [](PipelineParams& p) -> double& { return p.foot_ins.gravity_time_constant_s; },
-          "exponential mean of |f| while standing (the foot's own g), s"},
+          "exponential mean of |f| while standing (the foot's own g), s", kPositive},
     Field{"foot_anchoring.drift_m_per_sqrt_s", [](PipelineParams& p) -> double& { return p.foot_anchoring.drift_m_per_sqrt_s; },
-          "random walk of the chain's horizontal error beyond the scale state, m/sqrt(s)"},
+          "random walk of the chain's horizontal error beyond the scale state, m/sqrt(s)", kNonNegative},
     Field{"foot_anchoring.bias_prior_m", [](PipelineParams& p) -> double& { return p.foot_anchoring.bias_prior_m; },
-          "prior std of each leg's root -> foot bias, m"},
+          "prior std of each leg's root -> foot bias, m", kPositive},
     Field{"foot_anchoring.scale_prior", [](PipelineParams& p) -> double& { return p.foot_anchoring.scale_prior; },
-          "prior std of the chain's step scale error, 1"},
+          "prior std of the chain's step scale error, 1", kPositive},
     Field{"foot_anchoring.scale_per_sqrt_s", [](PipelineParams& p) -> double& { return p.foot_anchoring.scale_per_sqrt_s; },
-          "its random walk, 1/sqrt(s)"},
+          "its random walk, 1/sqrt(s)", kNonNegative},
     Field{"foot_anchoring.foot_heading_prior_rad", [](PipelineParams& p) -> double& { return p.foot_anchoring.foot_heading_prior_rad; },
-          "prior std of each foot strapdown's heading error, rad (0: off)"},
+          "prior std of each foot strapdown's heading error, rad (0: off)", kNonNegative},
     Field{"foot_anchoring.observation_m", [](PipelineParams& p) -> double& { return p.foot_anchoring.observation_m; },
-          "std of one standing sample's disagreement, m"},
+          "std of one standing sample's disagreement, m", kPositive},
     Field{"foot_anchoring.gate_chi2", [](PipelineParams& p) -> double& { return p.foot_anchoring.gate_chi2; },
-          "normalised innovation squared above this is not believed (2 dof)"},
+          "normalised innovation squared above this is not believed (2 dof)", kPositive},
     Field{"foot_anchoring.min_stance_s", [](PipelineParams& p) -> double& { return p.foot_anchoring.min_stance_s; },
-          "a stance younger than this does not teach the step scale, s"},
+          "a stance younger than this does not teach the step scale, s", kNonNegative},
 };
 
 const Field* find_field(std::string_view name) {
@@ -151,6 +161,7 @@ std::string names_list() {
 void set_parameter(PipelineParams& params, std::string_view name, double value, const std::string& where) {
   const Field* f = find_field(name);
   if (!f) fail_input(where, 0, "unknown parameter '" + std::string(name) + "': expected one of " + names_list());
+  check_parameter(where, name, value, f->range);
   f->get(params) = value;
 }
 
@@ -165,13 +176,19 @@ void set_parameter(EstimateOptions& options, std::string_view name, double value
     fail_input(where, 0, "unknown parameter '" + std::string(name) + "': expected ckf.NAME (the orientation "
                          "filters'; an unknown one lists them), " + names_list());
   }
+  check_parameter(where, name, value, f->range);
   f->get(options.params) = value;
+}
+
+void validate(const PipelineParams& params, const std::string& where) {
+  PipelineParams copy = params;
+  for (const auto& f : kFields) check_parameter(where, f.name, f.get(copy), f.range);
 }
 
 std::vector<Parameter> parameters(const PipelineParams& params) {
   PipelineParams copy = params;
   std::vector<Parameter> out;
-  for (const auto& f : kFields) out.push_back({std::string(f.name), f.get(copy), std::string(f.note)});
+  for (const auto& f : kFields) out.push_back({std::string(f.name), f.get(copy), std::string(f.note), f.range});
   return out;
 }
 

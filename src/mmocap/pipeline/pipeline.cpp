@@ -2,11 +2,20 @@
 
 #include <cmath>
 
+#include "mmocap/pipeline/parameters.hpp"
+
 namespace mmocap::pipeline {
+
+namespace {
+const PipelineParams& validated(const PipelineParams& params) {
+  validate(params, "PipelineParams");
+  return params;
+}
+}  // namespace
 
 Pipeline::Pipeline(const Body& body, const std::array<Eigen::Quaterniond, kSegmentCount>& q_BS,
                    const PipelineParams& params)
-    : params_(params),
+    : params_(validated(params)),
       model_(kinematics::make_kinematic_model(body, params.sole)),
       q_BS_(q_BS),
       p_S_root_pelvis_(-sensor_position(body, Segment::pelvis)),
