@@ -9,7 +9,9 @@
 #include <random>
 #include <vector>
 
+#include "mmocap/pipeline/estimate.hpp"
 #include "mmocap/pipeline/streaming_estimator.hpp"
+#include "mmocap/simulation/simulate.hpp"
 
 namespace {
 
@@ -54,5 +56,34 @@ void BM_StreamingEstimator(benchmark::State& state) {
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_StreamingEstimator);
+
+// A simulated 100 Hz walk (mems sensor errors) fed frame by frame, as a live capture would: the contract of
+// pipeline/streaming_estimator.hpp asks for <= 50 us per frame on one core (the frame budget at 100 Hz is 10 ms).
+void BM_StreamingEstimatorSimulatedWalk(benchmark::State& state) {
+  mmocap::sim::SimulationConfig cfg;
+  cfg.scenario = mmocap::sim::Scenario::walk_line;
+  cfg.noise = mmocap::sim::NoisePreset::mems;
+  cfg.options.duration_s = 30.0;
+  const mmocap::sim::Simulation s = mmocap::sim::simulate(cfg);
+  const auto series = mmocap::require_body_sensors(s.recording);
+  const mmocap::pipeline::EstimateOptions o;
+  mmocap::pipeline::StreamingEstimator est(s.measured_body, mmocap::pipeline::require_mountings(s.measured_body, "body"),
+                                           o.params, o.orientation.ckf, o.orientation.use_mag);
+  std::array<const ImuSample*, kSegmentCount> imu{};
+  std::size_t i = 0;
+  for (auto _ : state) {
+    for (std::size_t k = 0; k < kSegmentCount; ++k) imu[k] = &series[k]->samples[i];
+    benchmark::DoNotOptimize(est.update(s.recording.time_s[i], imu));
+    if (++i == s.recording.size()) {  // start the recording again
+      state.PauseTiming();
+      est.reset();
+      i = 0;
+      state.ResumeTiming();
+    }
+  }
+  state.counters["us_per_frame"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_StreamingEstimatorSimulatedWalk);
 
 }  // namespace

@@ -1,5 +1,10 @@
 #include "mmocap/pipeline/streaming_estimator.hpp"
 
+#include <cmath>
+#include <fmt/format.h>
+
+#include "mmocap/core/error.hpp"
+
 namespace mmocap::pipeline {
 
 namespace {
@@ -9,13 +14,28 @@ std::array<CkfFilter, kSegmentCount> make_filters(const CkfParams& ckf, bool use
           CkfFilter(ckf, EarthFrame::nwu, use_mag), CkfFilter(ckf, EarthFrame::nwu, use_mag),
           CkfFilter(ckf, EarthFrame::nwu, use_mag)};
 }
+
+// The sample a missing sensor stands for: a dropped one (NaN everywhere), as a recording's dropped row.
+const ImuSample kDropped{};
 }  // namespace
 
 StreamingEstimator::StreamingEstimator(const Body& body, const std::array<Eigen::Quaterniond, kSegmentCount>& q_BS,
                                        const PipelineParams& params, const CkfParams& ckf, bool use_mag)
-    : q_BS_(q_BS), heading_(params.heading), filters_(make_filters(ckf, use_mag)), pipeline_(body, q_BS, params),
+    : body_(body), params_(params), ckf_(ckf), use_mag_(use_mag), q_BS_(q_BS), heading_(params.heading),
+      filters_(make_filters(ckf, use_mag)), pipeline_(std::make_unique<Pipeline>(body, q_BS, params)),
       acc_compensation_(params.acc_compensation) {
   for (Segment seg : kSegments) p_B_sensor_[index(seg)] = sensor_position(body, seg);
+}
+
+void StreamingEstimator::reset() { *this = StreamingEstimator(body_, q_BS_, params_, ckf_, use_mag_); }
+
+std::array<SensorDiagnostics, kSegmentCount> StreamingEstimator::diagnostics() const {
+  std::array<SensorDiagnostics, kSegmentCount> out;
+  for (std::size_t s = 0; s < kSegmentCount; ++s) {
+    const CkfState& st = filters_[s].state();
+    out[s] = {st.initialised, st.b_S, st.rest, st.mag_disturbed, st.mag_ref_norm > 0, dropped_[s]};
+  }
+  return out;
 }
 
 void StreamingEstimator::compensate(const std::array<const ImuSample*, kSegmentCount>& imu) {
@@ -47,10 +67,23 @@ void StreamingEstimator::push_sensor_positions(double time_s, const FrameOutput&
   if (hist_n_ < 3) ++hist_n_;
 }
 
-const FrameOutput* StreamingEstimator::update(double time_s, const std::array<const ImuSample*, kSegmentCount>& imu) {
+const FrameOutput* StreamingEstimator::update(double time_s, const std::array<const ImuSample*, kSegmentCount>& in) {
+  if (!std::isfinite(time_s)) {
+    throw InputError(fmt::format("StreamingEstimator::update: frame time {} s is not finite", time_s));
+  }
+  if (started_ && !(time_s > t_prev_)) {
+    throw InputError(fmt::format("StreamingEstimator::update: frame time {} s is not after the previous frame's {} s "
+                                 "(time must increase)", time_s, t_prev_));
+  }
+  std::array<const ImuSample*, kSegmentCount> imu;
+  for (std::size_t s = 0; s < kSegmentCount; ++s) {
+    imu[s] = in[s] ? in[s] : &kDropped;
+    if (!imu[s]->has_inertial()) ++dropped_[s];
+  }
   const double dt = started_ ? time_s - t_prev_ : 0.0;
   started_ = true;
   t_prev_ = time_s;
+  ++frames_;
   bool all = true;
   if (acc_compensation_) compensate(imu);
   for (std::size_t s = 0; s < kSegmentCount; ++s) {
@@ -63,7 +96,7 @@ const FrameOutput* StreamingEstimator::update(double time_s, const std::array<co
     q_WE_ = kinematics::calc_headings_W_from_E(q_ES_, q_BS_, heading_);
   }
   kinematics::calc_segment_orientations(q_ES_, q_BS_, *q_WE_, q_WB_);
-  const FrameOutput& f = pipeline_.update(time_s, q_WB_, imu);
+  const FrameOutput& f = pipeline_->update(time_s, q_WB_, imu);
   if (acc_compensation_) push_sensor_positions(time_s, f);
   return &f;
 }
