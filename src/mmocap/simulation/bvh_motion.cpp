@@ -372,7 +372,9 @@ class BvhMotion final : public ExternalMotion {
   static constexpr double kMinFlight_s = 0.05;     // a flight lasts at least this long ...
   static constexpr double kBallisticTol = 3.0;     // ... with the root's vertical acceleration within this of -g
                                                    // (m/s^2, median over the interval: the low-pass blurs its
-                                                   // ends; the hip midpoint is not the centre of mass)
+                                                   // ends; the hip midpoint is not the centre of mass) ...
+  static constexpr double kBallisticMeanTol = 4.0;  // ... or its mean within this (a runner's hips swing about
+                                                    // -g by 5-15 m/s^2 within a flight; a body carried reads ~0)
   static constexpr double kWalkSpeed = 0.15;       // root horizontal speed (m/s) above which the body walks
   static constexpr double kMinPhase_s = 0.3;       // walking and standing stretches last at least this long
   static constexpr double kRunGap_s = 0.5;         // flights this close, with one foot down between: running
@@ -428,9 +430,15 @@ class BvhMotion final : public ExternalMotion {
       }
       std::size_t j = i;
       std::vector<double> dev;
-      for (; j < nf && !on[0][j] && !on[1][j]; ++j) dev.push_back(std::abs(a_z[j] + kGravity));
+      double sum_a = 0.0;
+      for (; j < nf && !on[0][j] && !on[1][j]; ++j) {
+        dev.push_back(std::abs(a_z[j] + kGravity));
+        sum_a += a_z[j];
+      }
       std::nth_element(dev.begin(), dev.begin() + static_cast<long>(dev.size() / 2), dev.end());
-      const bool ballistic = static_cast<double>(j - i) * dt >= kMinFlight_s && dev[dev.size() / 2] < kBallisticTol;
+      const double mean_dev = std::abs(sum_a / static_cast<double>(j - i) + kGravity);
+      const bool ballistic = static_cast<double>(j - i) * dt >= kMinFlight_s &&
+                             (dev[dev.size() / 2] < kBallisticTol || mean_dev < kBallisticMeanTol);
       for (std::size_t k = i; k < j; ++k) {
         if (ballistic) {
           flight[k] = true;
@@ -578,7 +586,7 @@ std::vector<std::size_t> bvh_glitch_frames(const std::vector<Eigen::Vector3d>& p
     const Eigen::Vector3d a = second(f - 1), b = second(f), c = second(f + 1);
     const double n = b.norm();
     if (n < kBvhGlitch_mps2) continue;
-    // Out and back: the neighbours' second differences point the other way, each about half as large.
+    // Out and back: the neighbours' second differences point the other way (half as large for a pure spike).
     const bool out_and_back = a.dot(b) < -0.25 * n * n && c.dot(b) < -0.25 * n * n;
     if (out_and_back) out.push_back(f);
   }
@@ -613,7 +621,7 @@ MotionPlan bvh_motion_plan(const std::string& path, Body& body, std::optional<do
   const double mpu = options.metres_per_unit.value_or(0.0) > 0.0 ? *options.metres_per_unit
                                                                     : infer_metres_per_unit(clip, legs);
   const int up = options.up_axis.value_or(0) != 0 ? *options.up_axis : infer_up_axis(clip, legs);
-  const std::size_t first = options.start_frame.value_or(first_frame_is_tpose(clip, legs, mpu) ? 1 : 0);
+  const std::size_t first = options.start_frame ? *options.start_frame : (first_frame_is_tpose(clip, legs, mpu) ? 1 : 0);
   clip = bvh_frames(clip, first, options.end_frame.value_or(clip.frame_count()));
   const BvhAxes axes{up == 2 ? Eigen::Quaterniond::Identity() : q_zup_from_yup(), mpu};
   auto motion = std::make_shared<BvhMotion>(clip, axes, legs);
