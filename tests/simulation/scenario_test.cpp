@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "mmocap/core/physics.hpp"
 #include "mmocap/simulation/plan_builder.hpp"
 #include "mmocap/simulation/scenarios.hpp"
 #include "mmocap/simulation/simulate.hpp"
@@ -58,7 +59,7 @@ Summary run_scenario(Scenario s, ScenarioOptions o = {}, std::uint64_t seed = 3)
     const BodyState a = evaluate(r.plan, r.body, t - h), b = evaluate(r.plan, r.body, t + h);
     if (airborne && !a.contact[0] && !a.contact[1] && !b.contact[0] && !b.contact[1]) {
       const double a_z = (a.p_W_root.z() - 2.0 * st.p_W_root.z() + b.p_W_root.z()) / (h * h);
-      r.worst_ballistic = std::max(r.worst_ballistic, std::abs(a_z + kGravity));
+      r.worst_ballistic = std::max(r.worst_ballistic, std::abs(a_z + kGravity_mps2));
     }
   }
   r.end = evaluate(r.plan, r.body, r.plan.duration_s).p_W_root - start;

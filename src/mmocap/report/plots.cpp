@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mmocap/core/physics.hpp"
 #include "mmocap/core/recording.hpp"
 #include "mmocap/io/csv_reader.hpp"
 
@@ -14,7 +15,6 @@ namespace mmocap::report {
 
 namespace {
 
-constexpr double kGravity_mps2 = 9.81;  // |g_W| (docs/CONVENTIONS.md)
 // At least half a metre each way in the top view: millimetres of sway while standing must not look like a walk.
 constexpr double kMinSpan_m = 0.5;
 constexpr double kNoteLinePt = 9.5;  // one line of a chart's note (svg.cpp draws it 8 pt + 1.5)

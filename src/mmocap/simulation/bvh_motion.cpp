@@ -432,11 +432,11 @@ class BvhMotion final : public ExternalMotion {
       std::vector<double> dev;
       double sum_a = 0.0;
       for (; j < nf && !on[0][j] && !on[1][j]; ++j) {
-        dev.push_back(std::abs(a_z[j] + kGravity));
+        dev.push_back(std::abs(a_z[j] + kGravity_mps2));
         sum_a += a_z[j];
       }
       std::nth_element(dev.begin(), dev.begin() + static_cast<long>(dev.size() / 2), dev.end());
-      const double mean_dev = std::abs(sum_a / static_cast<double>(j - i) + kGravity);
+      const double mean_dev = std::abs(sum_a / static_cast<double>(j - i) + kGravity_mps2);
       const bool ballistic = static_cast<double>(j - i) * dt >= kMinFlight_s &&
                              (dev[dev.size() / 2] < kBallisticTol || mean_dev < kBallisticMeanTol);
       for (std::size_t k = i; k < j; ++k) {
