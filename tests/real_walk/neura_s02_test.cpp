@@ -64,13 +64,19 @@ TEST(NeuraS02, ReanchoredOnTheFeetBeatsXsensMvn) {
 
 TEST(NeuraS02, PerSensorHeadingIsWhatMakesTheChainWork) {
   // The floor turns each leg sensor's magnetometer heading by its own constant: one common earth frame (the
-  // pelvis') puts those turns into the legs.
+  // pelvis') puts those turns into the legs. The joints' heading check (kinematics/joint_heading.hpp) turns back
+  // the one that is more than a quarter turn off (the left shank's, 177 deg), not the feet's 50 deg.
   pipeline::EstimateOptions common;
   common.params.heading = kinematics::HeadingReference::pelvis;
+  pipeline::EstimateOptions common_unchecked = common;
+  common_unchecked.params.joint_heading.max_agree_rad = 4.0;  // off
   const double per_sensor = horizontal_rmse(pipeline::estimate(walk().rec, walk().body));
-  const double pelvis = horizontal_rmse(pipeline::estimate(walk().rec, walk().body, common));
-  std::printf("paper method: per-sensor heading %.3f m, pelvis heading for all %.3f m\n", per_sensor, pelvis);
+  const double pelvis = horizontal_rmse(pipeline::estimate(walk().rec, walk().body, common_unchecked));
+  const double pelvis_checked = horizontal_rmse(pipeline::estimate(walk().rec, walk().body, common));
+  std::printf("paper method: per-sensor heading %.3f m, pelvis heading for all %.3f m (%.3f m with the joints' check)\n",
+              per_sensor, pelvis, pelvis_checked);
   EXPECT_LT(per_sensor, 0.5 * pelvis);
+  EXPECT_LT(pelvis_checked, 0.5 * pelvis);
 }
 
 }  // namespace
