@@ -5,8 +5,8 @@
 #include <string>
 
 #include "mmocap/core/error.hpp"
+#include "mmocap/core/progress.hpp"
 #include "mmocap/pipeline/streaming_estimator.hpp"
-#include "mmocap/report/progress.hpp"
 
 namespace mmocap::pipeline {
 
