@@ -18,7 +18,7 @@ TEST(PipelineParameters, SetByName) {
   EXPECT_EQ(p.foot_ins.max_gyro_rad_s, 0.7);
   EXPECT_EQ(p.displacement.floor_time_constant_s, 0.0);
   EXPECT_EQ(p.foot_anchoring.drift_m_per_sqrt_s, PipelineParams{}.foot_anchoring.drift_m_per_sqrt_s);
-  EXPECT_EQ(parameter_names().size(), 61u);
+  EXPECT_EQ(parameter_names().size(), 68u);
   EXPECT_EQ(parameters(p).size(), parameter_names().size());
   // Every name reads back what was set, in parameters()' listing.
   for (const auto& n : parameter_names()) set_parameter(p, n, 1.25, "--param");

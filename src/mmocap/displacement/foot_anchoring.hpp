@@ -27,17 +27,16 @@
 // psi the pelvis' heading (psi_0 at the first frame), noise observation_m per sample. An observation whose
 // normalised innovation squared exceeds gate_chi2 is not used; if it is the first of a stance, the swing before
 // it went wrong (a hard landing that saturated the sensor, a slip), and that foot's strapdown is re-based so
-// that it has no innovation there, as it is after a restart (FootIns::epoch) and after a flight (a jump's
-// landing is too hard a test for the strapdown; in the simulator's jumps its landings are off by centimetres
-// where the chain's are not).
+// that it has no innovation there, as it is after a restart (FootIns::epoch). A flight's landing is an
+// ordinary stance: re-basing after every flight (the rule until issue 12) threw away what the strapdowns saw
+// through hops, rope jumps and runs, and the gate catches a landing that went wrong (docs/METHOD.md).
 // The step scale s learns only from a stance that has lasted min_stance_s: a foot that stands for a few samples
 // and moves on was rolling or sliding, not at rest, so the swing that ended there did not end (or start) at zero
 // velocity and its stride is off by centimetres. Early in a walk one such stride, a third of a metre from the
 // start, reads as steps 10 % long, and s carries that over every metre after it (cmu_16_15: its feet stand by
 // the strapdown's test once, for 40 ms, in 4.3 m; zupt X 0.105 m against the paper's method's 0.072 m before,
 // 0.076 m after). d and b_k still read those samples (131_01 needs them: skipping them costs it 1 cm). A stance
-// whose strapdown was re-based at its start carries no stride and is exempt (the simulated forward jumps'
-// landings). The gain's s row is zeroed there, so P is updated in Joseph form.
+// whose strapdown was re-based at its start carries no stride and is exempt. The gain's s row is zeroed there, so P is updated in Joseph form.
 
 #include <Eigen/Core>
 #include <array>
@@ -66,7 +65,6 @@ struct FootObservation {
   Eigen::Vector3d p_W_ins = Eigen::Vector3d::Zero();  // the foot sensor by its strapdown, m
   Eigen::Vector3d p_W_chain = Eigen::Vector3d::Zero();  // the same point by the chain: root + root -> sensor, m
   std::uint32_t epoch = 0;                             // FootIns::epoch
-  bool flew = false;  // the body was airborne since this foot last stood: its landing re-bases the strapdown
 };
 
 class FootAnchoring {

@@ -97,11 +97,6 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
     feet[i].p_W_chain = out_.p_W_root + kinematics::calc_segment_point(out_.pose, q_WB, foot(s), p_B_foot_sensor_[i]);
     foot_ins_[i].update(time_s, q_WB_foot * q_BS_[index(foot(s))], f.acc_S, f.gyr_S, feet[i].p_W_chain);
     feet[i].standing = foot_ins_[i].standing();
-    // A jump's landing re-bases the strapdown; a running stride's does not (each stance would, and running
-    // would lose the feet's strides).
-    const bool flew = flew_since_stood_[i] || gait_.airborne();
-    feet[i].flew = flew && !gait_.running();
-    flew_since_stood_[i] = feet[i].standing ? gait_.airborne() : flew;
     feet[i].p_W_ins = foot_ins_[i].position();
     feet[i].epoch = foot_ins_[i].epoch();
   }

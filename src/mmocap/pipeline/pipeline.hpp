@@ -79,7 +79,6 @@ class Pipeline {
   displacement::IntegrationBaseline int_;
   std::array<displacement::FootIns, 2> foot_ins_;       // left, right
   std::array<Eigen::Vector3d, 2> p_B_foot_sensor_;      // each foot sensor in its foot frame, m
-  std::array<bool, 2> flew_since_stood_{};
   displacement::FootAnchoring anchoring_;
   FrameOutput out_;
   bool started_ = false;
