@@ -10,7 +10,7 @@
 #include "mmocap/pipeline/pipeline.hpp"
 
 namespace mmocap {
-class Progress;  // report/progress.hpp
+class Progress;  // core/progress.hpp
 }  // namespace mmocap
 
 namespace mmocap::pipeline {
