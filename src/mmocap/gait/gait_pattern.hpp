@@ -27,10 +27,10 @@
 // Rebounds: a landing that has carried the body (the root's force above g) may take off again at once (hops,
 // rope jumps, running): the next flight starts from the landing as from the ground.
 // Running: a stride is a flight that leaves from one foot, the other one in the air (its contact run_gap_m
-// above the take-off foot's at take-off), and lands on the other foot (the lower contact at touch-down, the
-// first one again run_gap_m higher). Hops leave from and land on the same foot or on both. After a running stride the phase is `run`
-// (stance and flights) until a stance lasts longer than run_stance_max_s or a flight is a hop; a running
-// stride's flight is no jump (jumps() does not count it).
+// above the take-off foot's at the last stance frame), and lands on the other foot (the lower contact at
+// touch-down, the first one again run_gap_m higher). Hops leave from and land on the same foot or on both.
+// After a running stride the phase is `run` (stance and flights) until a stance lasts longer than
+// run_stance_max_s or a flight is a hop; a running stride's flight is no jump (jumps() does not count it).
 // Offline, label_countermovements() extends the push-off back over the countermovement before each flight.
 
 #include <array>
