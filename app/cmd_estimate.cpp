@@ -1,16 +1,20 @@
-// mmocap estimate REC.csv --body BODY.json -o TRAJ.csv [--method paper|zupt|int]: where the root went.
+// mmocap estimate REC.csv [--body BODY.json] -o TRAJ.csv [--method paper|zupt|int]: where the root went (full
+// suit), or where each foot went (the feet alone, docs/METHOD.md "Feet alone").
 
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <optional>
 
 #include "commands.hpp"
 #include "mmocap/calibration/mounting.hpp"
 #include "mmocap/core/error.hpp"
+#include "mmocap/core/sensor_configuration.hpp"
 #include "mmocap/io/body_json.hpp"
 #include "mmocap/io/recording_input.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
 #include "mmocap/pipeline/estimate.hpp"
+#include "mmocap/pipeline/feet_estimate.hpp"
 #include "estimate_flags.hpp"
 #include "recording_options.hpp"
 
@@ -42,6 +46,27 @@ void run_estimate(const EstimateConfig& c) {
                                     : pipeline::Method::paper;
   opt.write_orientations = c.orientations;
   const Recording rec = read_recording_input(c.recording.input());
+  const SensorSet set = find_sensor_set(rec);
+  if (set.configuration == SensorConfiguration::unsupported) {
+    throw InputError(rec.source + ": can estimate " + what_can_be_estimated(set));
+  }
+  if (set.configuration != SensorConfiguration::full_suit) {
+    std::optional<Body> body;
+    if (!c.body.empty()) body = read_body_json(c.body);
+    const auto feet = pipeline::estimate_feet(rec, body ? &*body : nullptr, pipeline::feet_options(opt));
+    write_trajectory_csv(feet.trajectory, c.output, WriteOptions{c.force});
+    fmt::print("wrote {} ({} samples, {}: each foot's path from its own start)\n", c.output, feet.trajectory.size(),
+               describe(set));
+    for (Side side : kSides) {
+      if (!feet.trajectory.has_foot(side)) continue;
+      const Eigen::Vector3d& end = feet.trajectory.p_W_foot[index(side)].back();
+      fmt::print("  {} ends at [{:.3f}, {:.3f}, {:.3f}] m\n", name(foot(side)), end.x(), end.y(), end.z());
+    }
+    return;
+  }
+  if (c.body.empty()) {
+    throw InputError(rec.source + ": a full suit: --body BODY.json is needed (segment lengths for the chain)");
+  }
   // A body file without some mountings: calibrate them from the recording (its still start and first steps).
   const Body body = complete_mountings(read_body_json(c.body), rec);
   const Trajectory traj = pipeline::estimate(rec, body, opt);
@@ -64,8 +89,8 @@ void add_estimate_command(CLI::App& app) {
   add_recording_options(cmd, c->recording);
   cmd->add_option("--body", c->body,
                   "Body file with lengths and sensor mountings (*.body.json); mountings it lacks are calibrated "
-                  "from the recording")
-      ->required();
+                  "from the recording. Needed for the full suit; with the feet alone optional (it places the feet "
+                  "hip width apart and gives the foot sensors' mountings)");
   cmd->add_option("-o,--output", c->output, "Trajectory to write (*.traj.csv)")->required();
   cmd->add_option("--method", c->method,
                   "zupt: the paper's method re-anchored on the feet's zero-velocity strapdowns (not in the paper; the "

@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "recording_options.hpp"
+#include "mmocap/core/sensor_configuration.hpp"
 #include "mmocap/report/recording_summary.hpp"
 
 namespace mmocap::cli {
@@ -51,7 +52,13 @@ void add_info_command(CLI::App& app) {
                                          "samples, the still period at the start, value ranges");
   auto opts = std::make_shared<RecordingOptions>();
   add_recording_options(cmd, *opts);
-  cmd->callback([opts] { print_summary(summarize(opts->load())); });
+  cmd->callback([opts] {
+    const Recording rec = opts->load();
+    print_summary(summarize(rec));
+    const SensorSet set = find_sensor_set(rec);
+    fmt::print("configuration {}\n", describe(set));
+    fmt::print("can estimate  {}\n", what_can_be_estimated(set));
+  });
 }
 
 }  // namespace mmocap::cli

@@ -16,5 +16,6 @@ void add_reproduce_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 void add_export_bvh_command(CLI::App& app);
 void add_report_command(CLI::App& app);
+void add_gait_command(CLI::App& app);
 
 }  // namespace mmocap::cli

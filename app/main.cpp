@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   mmocap::cli::add_plot_command(app);
   mmocap::cli::add_export_bvh_command(app);
   mmocap::cli::add_report_command(app);
+  mmocap::cli::add_gait_command(app);
 
   try {
     app.parse(argc, argv);

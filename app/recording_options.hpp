@@ -19,8 +19,8 @@ struct RecordingOptions {
   RecordingInput input() const {
     RecordingInput in;
     in.paths = paths;
-    const auto f = format == "auto" ? guess_recording_format(paths) : find_recording_format(format);
-    if (!f) throw InputError("--format " + format + ": expected auto, csv or xsens-mt");
+    const auto f = format == "auto" ? guess_recording_format(paths, sensors_json) : find_recording_format(format);
+    if (!f) throw InputError("--format " + format + ": expected auto, csv, xsens-mt, csv-map, xio or gaitmap");
     in.format = *f;
     in.sensors_json = sensors_json;
     return in;
@@ -34,11 +34,14 @@ inline void add_recording_options(CLI::App* cmd, RecordingOptions& o) {
                   "files (--format xsens-mt --sensors SENSORS.json)")
       ->required();
   cmd->add_option("--format", o.format,
-                  "Recording format: auto (a folder or .txt files are xsens-mt, anything else csv), csv or xsens-mt")
-      ->check(CLI::IsMember({"auto", "csv", "xsens-mt"}))
+                  "Recording format: auto (a folder or .txt files are xsens-mt; x-io Gait-Tracking and gaitmap CSVs "
+                  "by their header; csv-map with a column map; anything else csv), csv, xsens-mt, csv-map (any CSV "
+                  "with --sensors MAP.json, docs/FORMATS-REAL.md), xio or gaitmap")
+      ->check(CLI::IsMember({"auto", "csv", "xsens-mt", "csv-map", "xio", "gaitmap"}))
       ->capture_default_str();
   cmd->add_option("--sensors", o.sensors_json,
-                  "SENSORS.json mapping sensor IDs or file names to segments (xsens-mt; docs/FORMATS-REAL.md)");
+                  "SENSORS.json mapping sensor IDs or file names to segments (xsens-mt), or a column map (csv-map); "
+                  "docs/FORMATS-REAL.md");
 }
 
 }  // namespace mmocap::cli

@@ -1,6 +1,6 @@
 #pragma once
 // A trajectory: the root's path in the world frame W, with the gait labels and segment orientations that go
-// with it. The same type holds an estimate (*.traj.csv) and a truth (*.truth.csv): their columns share names so
+// with it, and, where the feet were estimated on their own, each foot sensor's path. The same type holds an estimate (*.traj.csv) and a truth (*.truth.csv): their columns share names so
 // that one can be laid over the other (docs/FORMATS.md). Optional columns are empty vectors when absent.
 //
 // W (docs/CONVENTIONS.md): Z up, X the subject's forward direction at the start, Y left, origin at the root's
@@ -40,14 +40,18 @@ std::optional<Support> find_support(std::string_view text);
 
 struct Trajectory {
   std::vector<double> time_s;
-  std::vector<Eigen::Vector3d> p_W_root;  // metres
+  std::vector<Eigen::Vector3d> p_W_root;  // metres; empty when only the feet were estimated (no pelvis)
   std::vector<Phase> phase;               // empty when absent
   std::vector<Support> support;           // empty when absent
   std::array<std::vector<std::uint8_t>, 2> contact;  // contact_l, contact_r (0/1), indexed by Side; empty when absent
   std::array<std::vector<Eigen::Quaterniond>, kSegmentCount> q_WB;  // per segment; empty when absent
+  // Each foot sensor's origin in W (foot_l_p{x,y,z}, foot_r_p{x,y,z}), metres, indexed by Side; empty when absent.
+  std::array<std::vector<Eigen::Vector3d>, 2> p_W_foot;
 
   std::size_t size() const { return time_s.size(); }
   bool has_orientations() const;  // every segment has q_WB
+  bool has_root() const { return !p_W_root.empty(); }
+  bool has_foot(Side s) const { return !p_W_foot[index(s)].empty(); }
 };
 
 }  // namespace mmocap

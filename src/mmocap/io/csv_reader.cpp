@@ -31,7 +31,7 @@ std::string quoted(std::string_view s) {
 
 }  // namespace
 
-CsvReader::CsvReader(std::string path, std::string comment_prefix)
+CsvReader::CsvReader(std::string path, std::string comment_prefix, std::size_t header_rows)
     : path_(std::move(path)),
       comment_prefix_(comment_prefix.empty() ? std::string("#") : std::move(comment_prefix)),
       buffer_(kBlockSize) {
@@ -42,6 +42,7 @@ CsvReader::CsvReader(std::string path, std::string comment_prefix)
   if (ec) file_bytes_ = 0;
 
   std::string_view line;
+  std::vector<std::string> first_row;
   while (read_line(line)) {
     if (line.starts_with(comment_prefix_)) {
       comments_.emplace_back(trim(line.substr(comment_prefix_.size())));
@@ -49,21 +50,32 @@ CsvReader::CsvReader(std::string path, std::string comment_prefix)
     }
     if (trim(line).empty()) continue;
     split(line);
+    if (header_rows == 2 && first_row.empty()) {
+      for (const auto f : fields_) first_row.emplace_back(trim(f));
+      continue;
+    }
+    if (header_rows == 2 && fields_.size() != first_row.size()) {
+      fail("the second header line has " + std::to_string(fields_.size()) + " fields, the first " +
+           std::to_string(first_row.size()));
+    }
     for (std::size_t i = 0; i < fields_.size(); ++i) {
-      const std::string_view name = trim(fields_[i]);
+      const std::string name = header_rows == 2 ? first_row[i] + "/" + std::string(trim(fields_[i]))
+                                                : std::string(trim(fields_[i]));
       if (name.empty()) fail("empty column name in the header (column " + std::to_string(i + 1) + ")");
       for (std::size_t j = 0; j < header_.size(); ++j) {
         if (header_[j] == name) {
-          fail("duplicate column '" + std::string(name) + "' (columns " + std::to_string(j + 1) + " and " +
+          fail("duplicate column '" + name + "' (columns " + std::to_string(j + 1) + " and " +
                std::to_string(i + 1) + ")");
         }
       }
-      header_.emplace_back(name);
+      header_.push_back(name);
     }
     return;
   }
   fail_input(path_, 0,
-             comments_.empty() ? "empty file: expected a header line" : "no header line after the comments");
+             comments_.empty() && first_row.empty()
+                 ? "empty file: expected a header line"
+                 : (first_row.empty() ? "no header line after the comments" : "only one of the two header lines"));
 }
 
 CsvReader::~CsvReader() {

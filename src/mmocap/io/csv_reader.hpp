@@ -18,7 +18,10 @@ class CsvReader {
   // Opens the file and reads comments and the header. Throws InputError when the file cannot be opened, is
   // empty, or has no header line. Lines that start with `comment_prefix` (non-empty) are comments: "#" in the
   // project's files, "//" in vendor exports (Xsens MT Manager, the gait toolbox's Vicon and IMU CSVs).
-  explicit CsvReader(std::string path, std::string comment_prefix = "#");
+  //
+  // header_rows 2 (gaitmap's CSVs: sensor, then axis): the first two lines after the comments are the header,
+  // and a column is named "<first>/<second>" ("left_sensor/acc_x"); an empty first-row name is allowed there.
+  explicit CsvReader(std::string path, std::string comment_prefix = "#", std::size_t header_rows = 1);
   ~CsvReader();
   CsvReader(const CsvReader&) = delete;
   CsvReader& operator=(const CsvReader&) = delete;

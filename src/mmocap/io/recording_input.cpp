@@ -3,6 +3,9 @@
 #include <filesystem>
 
 #include "mmocap/core/error.hpp"
+#include "mmocap/io/foot_datasets.hpp"
+#include "mmocap/io/json_text.hpp"
+#include "mmocap/io/mapped_csv.hpp"
 #include "mmocap/io/recording_csv.hpp"
 #include "mmocap/io/xsens_mt.hpp"
 
@@ -11,18 +14,49 @@ namespace mmocap {
 std::optional<RecordingFormat> find_recording_format(std::string_view text) {
   if (text == "csv") return RecordingFormat::csv;
   if (text == "xsens-mt") return RecordingFormat::xsens_mt;
+  if (text == "csv-map") return RecordingFormat::csv_map;
+  if (text == "xio") return RecordingFormat::xio;
+  if (text == "gaitmap") return RecordingFormat::gaitmap;
   return std::nullopt;
 }
 
-RecordingFormat guess_recording_format(const std::vector<std::string>& paths) {
+RecordingFormat guess_recording_format(const std::vector<std::string>& paths, const std::string& sensors_json) {
   for (const std::string& p : paths) {
     std::error_code ec;
     if (std::filesystem::is_directory(p, ec) || std::filesystem::path(p).extension() == ".txt") {
       return RecordingFormat::xsens_mt;
     }
   }
+  if (!sensors_json.empty() && read_text_file(sensors_json).find("\"csv-columns\"") != std::string::npos) {
+    return RecordingFormat::csv_map;
+  }
+  if (paths.size() == 1) {
+    if (const auto d = sniff_foot_dataset(paths[0])) {
+      return *d == FootDataset::xio ? RecordingFormat::xio : RecordingFormat::gaitmap;
+    }
+  }
   return RecordingFormat::csv;
 }
+
+namespace {
+
+// The one CSV file a single-file format takes.
+const std::string& one_csv_file(const RecordingInput& input, std::string_view format) {
+  if (input.paths.size() != 1) {
+    throw InputError("a " + std::string(format) + " recording is one file; " + std::to_string(input.paths.size()) +
+                     " were given");
+  }
+  if (std::filesystem::is_directory(input.paths[0])) {
+    throw InputError(input.paths[0] + ": is a folder, not a " + std::string(format) + " recording");
+  }
+  if (!input.sensors_json.empty() && format != "csv-map") {
+    throw InputError(input.sensors_json + ": a sensor map is for --format xsens-mt or csv-map, not " +
+                     std::string(format));
+  }
+  return input.paths[0];
+}
+
+}  // namespace
 
 Recording read_recording_input(const RecordingInput& input) {
   if (input.paths.empty()) throw InputError("no recording given");
@@ -47,6 +81,13 @@ Recording read_recording_input(const RecordingInput& input) {
                          ": --format xsens-mt needs --sensors SENSORS.json (which sensor sits on which segment)");
       }
       return read_xsens_mt(input.paths, read_sensor_map_json(input.sensors_json)).recording;
+    case RecordingFormat::csv_map:
+      if (input.sensors_json.empty()) {
+        throw InputError(input.paths[0] + ": --format csv-map needs --sensors MAP.json (the column map)");
+      }
+      return read_mapped_csv(one_csv_file(input, "csv-map"), read_column_map_json(input.sensors_json));
+    case RecordingFormat::xio: return read_mapped_csv(one_csv_file(input, "xio"), xio_gait_tracking_map());
+    case RecordingFormat::gaitmap: return read_mapped_csv(one_csv_file(input, "gaitmap"), gaitmap_map());
   }
   throw InputError("unknown recording format");
 }

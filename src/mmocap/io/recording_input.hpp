@@ -15,19 +15,25 @@ namespace mmocap {
 enum class RecordingFormat : std::uint8_t {
   csv,       // docs/FORMATS.md, one file
   xsens_mt,  // MT Manager text exports: a folder, or one file per sensor, and a SENSORS.json
+  csv_map,   // any CSV with a column map (--sensors MAP.json, io/mapped_csv.hpp)
+  xio,       // x-io Gait-Tracking CSV (io/foot_datasets.hpp)
+  gaitmap,   // gaitmap's two-header-row CSV (io/foot_datasets.hpp)
 };
 
 struct RecordingInput {
   std::vector<std::string> paths;   // csv: exactly one file; xsens-mt: a folder or the export files
   RecordingFormat format = RecordingFormat::csv;
-  std::string sensors_json;         // xsens-mt: the sensor map (required there, refused for csv)
+  std::string sensors_json;         // xsens-mt: the sensor map; csv-map: the column map (required there, refused
+                                    // for the others)
 };
 
-// "csv", "xsens-mt"; none for anything else.
+// "csv", "xsens-mt", "csv-map", "xio", "gaitmap"; none for anything else.
 std::optional<RecordingFormat> find_recording_format(std::string_view text);
 
-// What "--format auto" means: xsens-mt for a folder or .txt files, csv for anything else.
-RecordingFormat guess_recording_format(const std::vector<std::string>& paths);
+// What "--format auto" means: xsens-mt for a folder or .txt files; for one file, xio or gaitmap when its first
+// line is theirs (io/foot_datasets.hpp); csv-map with a sensor map that is a column map ("format":
+// "csv-columns"); csv for anything else.
+RecordingFormat guess_recording_format(const std::vector<std::string>& paths, const std::string& sensors_json = "");
 
 // Throws InputError for a wrong combination (csv with several paths or a sensor map, xsens-mt without one) and
 // for anything the format's reader refuses.

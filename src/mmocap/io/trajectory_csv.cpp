@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <iterator>
+#include <optional>
 
 #include "mmocap/core/error.hpp"
 #include "mmocap/io/csv_reader.hpp"
@@ -13,6 +14,23 @@ namespace {
 
 constexpr std::array<std::string_view, 4> kQuatSuffix = {"_qw", "_qx", "_qy", "_qz"};
 constexpr std::array<std::string_view, 2> kContactNames = {"contact_l", "contact_r"};
+constexpr std::array<std::string_view, 3> kPosSuffix = {"_px", "_py", "_pz"};
+
+// The three columns <prefix>_p{x,y,z}: all found, or none (then npos); some of them is an error.
+std::optional<std::array<std::size_t, 3>> find_position_columns(const CsvReader& csv, std::string_view prefix) {
+  std::array<std::size_t, 3> cols{};
+  std::size_t found = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    cols[k] = csv.find_column(std::string(prefix) + std::string(kPosSuffix[k]));
+    found += cols[k] != CsvReader::npos ? 1 : 0;
+  }
+  if (found == 0) return std::nullopt;
+  if (found != 3) {
+    fail_input(csv.path(), 0,
+               "'" + std::string(prefix) + "' has only " + std::to_string(found) + " of the columns _px, _py, _pz");
+  }
+  return cols;
+}
 constexpr double kUnitTolerance = 1e-3;
 
 std::string allowed_phases() {
@@ -23,14 +41,27 @@ std::string allowed_phases() {
   return s;
 }
 
+template <typename It>
+void write_position(It it, const Eigen::Vector3d& p) {
+  fmt::format_to(it, ",{:.6f},{:.6f},{:.6f}", p.x(), p.y(), p.z());
+}
+
 }  // namespace
 
-Trajectory read_trajectory_csv(const std::string& path) {
+Trajectory read_trajectory_csv(const std::string& path, TrajectoryNeeds needs) {
   CsvReader csv(path);
   Trajectory traj;
   const std::size_t time_col = csv.require_column("time");
-  const std::array<std::size_t, 3> pos_cols = {csv.require_column("pelvis_px"), csv.require_column("pelvis_py"),
-                                               csv.require_column("pelvis_pz")};
+  const auto pos_cols = find_position_columns(csv, "pelvis");
+  std::array<std::optional<std::array<std::size_t, 3>>, 2> foot_cols;
+  for (Side side : kSides) foot_cols[index(side)] = find_position_columns(csv, name(foot(side)));
+  if (!pos_cols && (needs == TrajectoryNeeds::root || (!foot_cols[0] && !foot_cols[1]))) {
+    fail_input(path, 0,
+               needs == TrajectoryNeeds::root
+                   ? "missing columns pelvis_px, pelvis_py, pelvis_pz (the root's path)"
+                   : "missing columns pelvis_p{x,y,z}, foot_l_p{x,y,z} or foot_r_p{x,y,z}: expected the root's "
+                     "path or at least one foot's");
+  }
   const std::size_t phase_col = csv.find_column("phase");
   const std::size_t support_col = csv.find_column("support");
   std::array<std::size_t, 2> contact_cols{};
@@ -59,7 +90,15 @@ Trajectory read_trajectory_csv(const std::string& path) {
                " s is not after the previous sample's: time must be strictly increasing");
     }
     traj.time_s.push_back(t);
-    traj.p_W_root.emplace_back(csv.number(pos_cols[0]), csv.number(pos_cols[1]), csv.number(pos_cols[2]));
+    if (pos_cols) {
+      const auto& c = *pos_cols;
+      traj.p_W_root.emplace_back(csv.number(c[0]), csv.number(c[1]), csv.number(c[2]));
+    }
+    for (Side side : kSides) {
+      if (!foot_cols[index(side)]) continue;
+      const auto& c = *foot_cols[index(side)];
+      traj.p_W_foot[index(side)].emplace_back(csv.number(c[0]), csv.number(c[1]), csv.number(c[2]));
+    }
     if (phase_col != CsvReader::npos) {
       const auto p = find_phase(csv.field(phase_col));
       if (!p) {
@@ -112,10 +151,14 @@ void write_trajectory_csv(const Trajectory& traj, const std::string& path, const
   for (Side side : kSides) has_contact[index(side)] = traj.contact[index(side)].size() == n && n > 0;
   std::array<bool, kSegmentCount> has_quat{};
   for (Segment seg : kSegments) has_quat[index(seg)] = traj.q_WB[index(seg)].size() == n && n > 0;
+  const bool has_root = traj.p_W_root.size() == n && n > 0;
+  std::array<bool, 2> has_foot{};
+  for (Side side : kSides) has_foot[index(side)] = traj.p_W_foot[index(side)].size() == n && n > 0;
 
   OutputFile out(path, options.overwrite);
   auto it = std::back_inserter(out.buffer());
-  out.write("time,pelvis_px,pelvis_py,pelvis_pz");
+  out.write("time");
+  if (has_root) out.write(",pelvis_px,pelvis_py,pelvis_pz");
   if (has_phase) out.write(",phase");
   if (has_support) out.write(",support");
   for (Side side : kSides) {
@@ -125,11 +168,15 @@ void write_trajectory_csv(const Trajectory& traj, const std::string& path, const
     if (!has_quat[index(seg)]) continue;
     for (auto suffix : kQuatSuffix) fmt::format_to(it, ",{}{}", name(seg), suffix);
   }
+  for (Side side : kSides) {
+    if (!has_foot[index(side)]) continue;
+    for (auto suffix : kPosSuffix) fmt::format_to(it, ",{}{}", name(foot(side)), suffix);
+  }
   out.write("\n");
 
   for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3d& p = traj.p_W_root[i];
-    fmt::format_to(it, "{:.9f},{:.6f},{:.6f},{:.6f}", traj.time_s[i], p.x(), p.y(), p.z());
+    fmt::format_to(it, "{:.9f}", traj.time_s[i]);
+    if (has_root) write_position(it, traj.p_W_root[i]);
     if (has_phase) fmt::format_to(it, ",{}", name(traj.phase[i]));
     if (has_support) fmt::format_to(it, ",{}", name(traj.support[i]));
     for (Side side : kSides) {
@@ -139,6 +186,9 @@ void write_trajectory_csv(const Trajectory& traj, const std::string& path, const
       if (!has_quat[index(seg)]) continue;
       const Eigen::Quaterniond& q = traj.q_WB[index(seg)][i];
       fmt::format_to(it, ",{:.9f},{:.9f},{:.9f},{:.9f}", q.w(), q.x(), q.y(), q.z());
+    }
+    for (Side side : kSides) {
+      if (has_foot[index(side)]) write_position(it, traj.p_W_foot[index(side)][i]);
     }
     out.write("\n");
     out.flush_if_full();

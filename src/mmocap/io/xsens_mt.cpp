@@ -12,6 +12,7 @@
 
 #include "mmocap/core/error.hpp"
 #include "mmocap/io/csv_reader.hpp"
+#include "mmocap/io/json_text.hpp"
 
 namespace mmocap {
 
@@ -216,24 +217,6 @@ FileData read_file(const std::string& path, Segment segment) {
   return d;
 }
 
-json parse_json_text(const std::string& text, const std::string& source) {
-  try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    const auto pos = what.find("parse error");
-    throw InputError(source + ": invalid JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
-  }
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail_input(path, 0, "cannot open");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 std::string segment_list() {
   std::string s;
   for (Segment seg : kSegments) s += (s.empty() ? "" : ", ") + std::string(name(seg));
@@ -312,7 +295,7 @@ SensorMap parse_sensor_map_json(const std::string& text, const std::string& sour
   return map;
 }
 
-SensorMap read_sensor_map_json(const std::string& path) { return parse_sensor_map_json(read_text(path), path); }
+SensorMap read_sensor_map_json(const std::string& path) { return parse_sensor_map_json(read_text_file(path), path); }
 
 std::optional<std::string> xsens_device_id_from_filename(const std::string& path) {
   const std::string stem = stem_name(path);

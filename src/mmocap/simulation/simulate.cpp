@@ -196,6 +196,7 @@ Simulation simulate(const SimulationConfig& cfg) {
   tr.phase.resize(n);
   tr.support.resize(n);
   for (auto& c : tr.contact) c.resize(n);
+  for (auto& p : tr.p_W_foot) p.resize(n);
   for (auto& q : tr.q_WB) {
     q.resize(n);
     advise_huge_pages(q);
@@ -291,6 +292,7 @@ Simulation simulate(const SimulationConfig& cfg) {
     const bool l = st.contact[0], r = st.contact[1];
     tr.contact[0][i] = l ? 1 : 0;
     tr.contact[1][i] = r ? 1 : 0;
+    for (Side side : kSides) tr.p_W_foot[index(side)][i] = block_sensors[index(foot(side))][i % kBlock].p_W - root0;
     tr.support[i] = l && r ? Support::both : (l ? Support::left : (r ? Support::right : Support::none));
     for (std::size_t k = 0; k < kSegmentCount; ++k) {
       Eigen::Quaterniond q = st.q_WB[k];

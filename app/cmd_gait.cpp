@@ -1,0 +1,102 @@
+// mmocap gait REC [--body BODY.json] -o STRIDES.csv: one row per stride and foot (docs/GAIT.md), from the feet
+// alone or from the full suit's foot sensors, with the summary printed.
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <optional>
+
+#include "commands.hpp"
+#include "estimate_flags.hpp"
+#include "mmocap/core/error.hpp"
+#include "mmocap/core/sensor_configuration.hpp"
+#include "mmocap/gait/stride_summary.hpp"
+#include "mmocap/gait/strides.hpp"
+#include "mmocap/io/body_json.hpp"
+#include "mmocap/io/stride_csv.hpp"
+#include "mmocap/io/trajectory_csv.hpp"
+#include "mmocap/pipeline/feet_estimate.hpp"
+#include "recording_options.hpp"
+
+namespace mmocap::cli {
+
+namespace {
+
+struct GaitConfig {
+  RecordingOptions recording;
+  std::string body;
+  std::string output;
+  std::string trajectory;
+  bool force = false;
+  EstimateFlags flags;
+};
+
+std::string value_text(double v, std::string_view column) {
+  if (!std::isfinite(v)) return "-";
+  if (column == "turning_deg" || column == "cadence_spm") return fmt::format("{:.1f}", v);
+  return fmt::format("{:.3f}", v);
+}
+
+void print_summary(const std::vector<gait::Stride>& strides) {
+  std::size_t left = 0;
+  for (const auto& s : strides) left += s.foot == Side::left ? 1 : 0;
+  fmt::print("{} strides ({} left, {} right)\n", strides.size(), left, strides.size() - left);
+  fmt::print("{:<16} {:>9} {:>9} {:>7} {:>9} {:>9} {:>10}\n", "parameter", "mean", "SD", "CV %", "left", "right",
+             "asym. %");
+  for (const auto& p : gait::summarize_strides(strides)) {
+    fmt::print("{:<16} {:>9} {:>9} {:>7} {:>9} {:>9} {:>10}\n", p.name, value_text(p.mean, p.name),
+               value_text(p.sd, p.name), std::isfinite(p.cv) ? fmt::format("{:.1f}", 100 * p.cv) : "-",
+               value_text(p.mean_left, p.name), value_text(p.mean_right, p.name),
+               std::isfinite(p.asymmetry) ? fmt::format("{:.1f}", 100 * p.asymmetry) : "-");
+  }
+}
+
+void run_gait(const GaitConfig& c) {
+  for (const std::string& out : {c.output, c.trajectory}) {
+    if (!out.empty() && !c.force && std::filesystem::exists(out)) {
+      throw InputError(out + ": exists; pass --force to overwrite it");
+    }
+  }
+  const pipeline::EstimateOptions opt = c.flags.options();
+  const Recording rec = read_recording_input(c.recording.input());
+  const SensorSet set = find_sensor_set(rec);
+  if (!set.has(Segment::foot_l) && !set.has(Segment::foot_r)) {
+    throw InputError(rec.source + ": no foot sensor (foot_l, foot_r): the stride parameters come from the feet");
+  }
+  std::optional<Body> body;
+  if (!c.body.empty()) body = read_body_json(c.body);
+  const auto feet = pipeline::estimate_feet(rec, body ? &*body : nullptr, pipeline::feet_options(opt));
+  const auto strides = gait::find_strides(feet.trajectory, rec, feet.feet_apart_known);
+  write_strides_csv(strides, c.output, WriteOptions{c.force});
+  if (!c.trajectory.empty()) write_trajectory_csv(feet.trajectory, c.trajectory, WriteOptions{c.force});
+  fmt::print("wrote {} ({}, the foot sensors{})\n", c.output, describe(set),
+             feet.feet_apart_known ? "" : "; no stride width: the feet's start apart is known with --body");
+  for (Side side : kSides) {
+    if (!feet.trajectory.has_foot(side)) continue;
+    const auto& p = feet.trajectory.p_W_foot[index(side)];
+    const Eigen::Vector3d d = p.back() - p.front();
+    fmt::print("{}: ends {:.3f} m from its start ({:.3f} m horizontally)\n", name(foot(side)), d.norm(),
+               std::hypot(d.x(), d.y()));
+  }
+  print_summary(strides);
+}
+
+}  // namespace
+
+void add_gait_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("gait", "Stride parameters (length, width, times, cadence, speed, clearance, "
+                                         "turning) per stride and foot, from the feet alone or the full suit");
+  auto c = std::make_shared<GaitConfig>();
+  add_recording_options(cmd, c->recording);
+  cmd->add_option("--body", c->body,
+                  "Body file (*.body.json): places the feet hip width apart at the start (stride width) and gives "
+                  "the foot sensors' mountings; optional");
+  cmd->add_option("-o,--output", c->output, "Stride table to write (*.strides.csv, docs/FORMATS.md)")->required();
+  cmd->add_option("--trajectory", c->trajectory, "Also write the feet's paths (*.traj.csv)");
+  cmd->add_flag("--force", c->force, "Overwrite the outputs if they exist");
+  add_estimate_flags(cmd, c->flags);
+  cmd->callback([c] { run_gait(*c); });
+}
+
+}  // namespace mmocap::cli

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# The feet-alone targets of docs/GAIT.md, side by side with their baselines, rerunnable:
+#   1. x-io Gait-Tracking loops: distance from the start at the end (x-io's own: 0.082 m and 0.421 m)
+#   2. gaitmap's 2 x 20 m walk: stride length against the mocap heel, IC / TC against mocap events, path length
+#   3. simulated walks and runs (foot truth from the simulator): stride length error
+# Same parameters everywhere (the defaults). Usage: bash examples/feet/run.sh [BUILD_DIR]
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+root="$here/../.."
+mmocap="${1:-$root/build}/mmocap"
+data="$root/../shared/data/feet"
+out="$(mktemp -d)"
+trap 'rm -rf "$out"' EXIT
+
+echo "== x-io Gait-Tracking loops (one foot; the walk ends where it started)"
+for f in short long; do
+  base=$([ $f = short ] && echo 0.082 || echo 0.421)
+  line=$("$mmocap" gait "$data/xio-gait-tracking/${f}_walk.csv" -o "$out/$f.csv" | grep "ends")
+  echo "${f}_walk.csv: mmocap ${line#*: }; x-io's own: $base m"
+done
+
+echo "== gaitmap 2 x 20 m walk (both feet, mocap truth)"
+"$mmocap" gait "$data/gaitmap/imu_sample.csv" -o "$out/gaitmap.csv" > /dev/null
+python3 "$here/compare.py" gaitmap "$out/gaitmap.csv" "$data/gaitmap"
+
+echo "== simulated (mems noise, 200 Hz; the feet only), stride length against the simulator's foot truth"
+for scenario in walk-line walk-circle run; do
+  for seed in 1 2 3; do
+    "$mmocap" simulate "$scenario" --seed "$seed" --noise mems --rate 200 -o "$out/$scenario-$seed" > /dev/null
+    "$mmocap" gait "$out/$scenario-$seed.csv" -o "$out/$scenario-$seed.strides.csv" > /dev/null
+    echo -n "$scenario seed $seed: "
+    python3 "$here/compare.py" truth "$out/$scenario-$seed.strides.csv" "$out/$scenario-$seed.truth.csv" | cut -d: -f2-
+  done
+done

@@ -1,0 +1,198 @@
+#include "mmocap/pipeline/feet_estimate.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "mmocap/core/error.hpp"
+#include "mmocap/gait/strides.hpp"
+
+namespace mmocap::pipeline {
+
+namespace {
+
+struct FootRun {
+  std::vector<Eigen::Vector3d> p_E;
+  std::vector<Eigen::Quaterniond> q_ES;
+  std::vector<std::uint8_t> standing;
+};
+
+// The strapdown over the whole series, in the filter's frame E, with each swing's landing correction spread
+// over its samples.
+FootRun run_foot(const Recording& rec, const SensorSeries& series, const FeetOptions& options) {
+  const std::size_t n = rec.size();
+  OrientationConfig cfg = options.orientation;
+  cfg.use_mag = cfg.use_mag && series.has_mag_channels;
+  FootRun out;
+  out.q_ES = estimate_orientation(rec.time_s, series.samples, cfg);
+  out.p_E.assign(n, Eigen::Vector3d::Zero());
+  out.standing.assign(n, 1);
+  std::vector<Eigen::Vector3d> v(n, Eigen::Vector3d::Zero());
+  displacement::FootIns ins(options.foot_ins);
+  std::size_t last_stand = 0;  // the last standing sample
+  bool started = false;
+  std::size_t landings = 0, swings = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const ImuSample& s = series.samples[i];
+    const Eigen::Quaterniond& q = out.q_ES[i];
+    if (s.has_inertial() && q.coeffs().allFinite()) {
+      const bool was_standing = ins.standing();
+      const std::uint32_t epoch = ins.epoch();
+      ins.update(rec.time_s[i], q, s.acc_S, s.gyr_S);
+      if (started && ins.standing() && !was_standing) {
+        // Landing: the samples of the swing (last_stand, i) get the linearly growing share of its end velocity.
+        ++swings;
+        const std::size_t last = i - 1;
+        const double t0 = rec.time_s[last_stand];
+        const double T = rec.time_s[last] - t0;
+        if (ins.epoch() == epoch && T > 0) {
+          ++landings;
+          const Eigen::Vector3d rate = v[last] / T;
+          double moment = 0.0;
+          for (std::size_t j = last_stand + 1; j <= last; ++j) {
+            moment += (rec.time_s[j] - t0) * (rec.time_s[j] - rec.time_s[j - 1]);
+            out.p_E[j] -= rate * moment;
+          }
+        } else {
+          for (std::size_t j = last_stand + 1; j <= last; ++j) out.p_E[j] = out.p_E[last_stand];
+        }
+      }
+      started = true;
+    } else if (i > 0) {
+      out.p_E[i] = out.p_E[i - 1];
+      out.standing[i] = out.standing[i - 1];
+      v[i] = v[i - 1];
+      continue;
+    }
+    out.p_E[i] = ins.position();
+    v[i] = ins.velocity();
+    out.standing[i] = ins.standing() ? 1 : 0;
+    if (ins.standing()) last_stand = i;
+  }
+  if (!started) throw InputError(rec.source + ": " + series.name + ": no sample with accelerometer and gyroscope");
+  const bool moved = std::find(out.standing.begin(), out.standing.end(), 0) != out.standing.end();
+  if (moved && landings == 0) {
+    const auto& p = options.foot_ins;
+    throw InputError(fmt::format(
+        "{}: {}: the foot moves but never stands still ({} swing{} ended, none within {:.1f} s): there is no stance to "
+        "anchor its strapdown on. Still takes |gyr| < {} rad/s and ||acc| - g| < {} m/s^2 for {} s in a row "
+        "(foot_ins.max_gyro_rad_s, max_acc_deviation_m_s2, min_still_s); check the units (rad/s, m/s^2) and that "
+        "the sensor is on a foot",
+        rec.source, series.name, swings, swings == 1 ? "" : "s", p.max_swing_s, p.max_gyro_rad_s,
+        p.max_acc_deviation_m_s2, p.min_still_s));
+  }
+  return out;
+}
+
+// The heading of the foot's first stride in E (rad), or of its forward axis at the start.
+double start_heading_E(const FootRun& run, const Eigen::Quaterniond& q_SB, double min_stride_m) {
+  const std::size_t n = run.standing.size();
+  for (std::size_t i = 1; i < n; ++i) {
+    if (!run.standing[i]) continue;
+    const Eigen::Vector3d d = run.p_E[i] - run.p_E[0];
+    if (std::hypot(d.x(), d.y()) >= min_stride_m) return std::atan2(d.y(), d.x());
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!run.q_ES[i].coeffs().allFinite()) continue;
+    const Eigen::Vector3d x = run.q_ES[i] * (q_SB * Eigen::Vector3d::UnitX());
+    return std::atan2(x.y(), x.x());
+  }
+  return 0.0;
+}
+
+// stand / walk / run: a sample is moving within stand_margin_s of a swing of any foot; a moving sample inside a
+// stride (gait/strides.hpp) at run_min_speed_mps or faster is running, otherwise walking.
+std::vector<Phase> label_phases(const Trajectory& t, const Recording& rec, const FeetOptions& options) {
+  const std::size_t n = t.size();
+  std::vector<std::uint8_t> swinging(n, 0);
+  for (Side side : kSides) {
+    const auto& c = t.contact[index(side)];
+    if (c.empty()) continue;
+    for (std::size_t i = 0; i < n; ++i) swinging[i] = swinging[i] || !c[i] ? 1 : 0;
+  }
+  std::vector<std::uint8_t> moving(n, 0);
+  double last = -1e300;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (swinging[i]) last = t.time_s[i];
+    moving[i] = t.time_s[i] - last <= options.stand_margin_s ? 1 : 0;
+  }
+  last = 1e300;
+  for (std::size_t i = n; i-- > 0;) {
+    if (swinging[i]) last = t.time_s[i];
+    moving[i] = moving[i] || last - t.time_s[i] <= options.stand_margin_s ? 1 : 0;
+  }
+  std::vector<Phase> phase(n, Phase::stand);
+  for (std::size_t i = 0; i < n; ++i) phase[i] = moving[i] ? Phase::walk : Phase::stand;
+  for (const gait::Stride& s : gait::find_strides(t, rec)) {
+    if (!(s.speed_mps >= options.run_min_speed_mps)) continue;
+    const auto a = std::lower_bound(t.time_s.begin(), t.time_s.end(), s.start_s) - t.time_s.begin();
+    const auto b = std::upper_bound(t.time_s.begin(), t.time_s.end(), s.end_s) - t.time_s.begin();
+    for (auto i = a; i < b; ++i) {
+      if (moving[static_cast<std::size_t>(i)]) phase[static_cast<std::size_t>(i)] = Phase::run;
+    }
+  }
+  return phase;
+}
+
+}  // namespace
+
+FeetOptions feet_options(const EstimateOptions& suit) {
+  FeetOptions f;
+  f.foot_ins = suit.params.foot_ins;
+  f.orientation = suit.orientation;
+  f.orientation.use_mag = false;
+  f.orientation.offline = suit.smooth_orientation;
+  return f;
+}
+
+FeetEstimate estimate_feet(const Recording& rec, const Body* body, const FeetOptions& options) {
+  FeetEstimate out;
+  Trajectory& t = out.trajectory;
+  t.time_s = rec.time_s;
+  std::size_t feet = 0;
+  for (Side side : kSides) {
+    const SensorSeries* series = rec.find(name(foot(side)));
+    if (series == nullptr) continue;
+    ++feet;
+    const FootRun run = run_foot(rec, *series, options);
+    Eigen::Quaterniond q_SB = Eigen::Quaterniond::Identity();
+    if (body != nullptr && body->sensor(foot(side)).q_BS) q_SB = body->sensor(foot(side)).q_BS->normalized().conjugate();
+    const double psi = start_heading_E(run, q_SB, options.min_heading_stride_m);
+    const Eigen::Quaterniond q_WE(Eigen::AngleAxisd(-psi, Eigen::Vector3d::UnitZ()));
+    const double y0 = body != nullptr ? (side == Side::left ? 0.5 : -0.5) * body->hip_width_m : 0.0;
+    const Eigen::Vector3d start(0.0, y0, 0.0);
+    auto& p = t.p_W_foot[index(side)];
+    auto& q = t.q_WB[index(foot(side))];
+    p.resize(rec.size());
+    q.resize(rec.size());
+    std::size_t first_q = rec.size();
+    for (std::size_t i = 0; i < rec.size(); ++i) {
+      p[i] = q_WE * (run.p_E[i] - run.p_E[0]) + start;
+      if (run.q_ES[i].coeffs().allFinite()) {
+        q[i] = (q_WE * run.q_ES[i] * q_SB).normalized();
+        first_q = std::min(first_q, i);
+      } else {
+        q[i] = i > 0 ? q[i - 1] : Eigen::Quaterniond::Identity();
+      }
+    }
+    std::fill(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(std::min(first_q, rec.size())),
+              first_q < rec.size() ? q[first_q] : Eigen::Quaterniond::Identity());
+    t.contact[index(side)] = run.standing;
+  }
+  if (feet == 0) {
+    throw InputError(rec.source + ": no foot sensor: the feet's estimate needs a sensor named foot_l or foot_r");
+  }
+  if (feet == 2) {
+    t.support.resize(rec.size());
+    for (std::size_t i = 0; i < rec.size(); ++i) {
+      const bool l = t.contact[0][i] != 0, r = t.contact[1][i] != 0;
+      t.support[i] = l && r ? Support::both : (l ? Support::left : (r ? Support::right : Support::none));
+    }
+    out.feet_apart_known = body != nullptr;
+  }
+  t.phase = label_phases(t, rec, options);
+  return out;
+}
+
+}  // namespace mmocap::pipeline

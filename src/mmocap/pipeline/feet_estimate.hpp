@@ -1,0 +1,61 @@
+#pragma once
+// The feet on their own (one or both foot sensors, with or without the rest of the suit): each foot sensor's
+// path and orientation by its zero-velocity strapdown (displacement/foot_ins.hpp), and the gait labels that
+// the feet give: each foot's contact, the support leg (both feet), the phase (stand, walk, run). docs/METHOD.md,
+// "Feet alone".
+//
+// Frames and units (docs/CONVENTIONS.md): W has Z up; its X is the direction of the foot's first stride
+// (start-to-start of its first two stances at least min_heading_stride_m apart; without one, the foot's forward
+// axis at the start, projected), so that a foot sensor strapped on any way gives the walker's forward, and both
+// feet share the heading without a magnetometer. Each foot starts at the origin; with a body file the left
+// starts at +hip_width/2 on Y and the right at -hip_width/2 (standing side by side), which makes stride width
+// measurable. Positions in m, orientations q_WB of the foot (q_WS q_BS* with the body file's mounting, else the
+// sensor's own q_WS).
+//
+// Offline: each swing's velocity error at landing is spread over the swing's samples, growing linearly (the
+// same correction foot_ins.hpp applies at landing), so the written path has no jump at the landings.
+
+#include <optional>
+
+#include "mmocap/core/body.hpp"
+#include "mmocap/core/recording.hpp"
+#include "mmocap/core/trajectory.hpp"
+#include "mmocap/displacement/foot_ins.hpp"
+#include "mmocap/orientation/estimate.hpp"
+#include "mmocap/pipeline/estimate.hpp"
+
+namespace mmocap::pipeline {
+
+struct FeetOptions {
+  // The feet's orientation filter; without the magnetometer by default (the floor's steel bends the field at
+  // the feet, and the heading is set by the first stride anyway).
+  OrientationConfig orientation = [] {
+    OrientationConfig c = body_worn_orientation_config();
+    c.use_mag = false;
+    return c;
+  }();
+  displacement::FootInsParams foot_ins;
+  double stand_margin_s = 0.5;        // phase `stand`: no foot in a swing within this time before or after, s
+  // A stride this fast or faster is `run`: people change from walking to running at about 2 m/s (Froude number
+  // v^2 / (g L) near 0.5 for a leg of 0.9 m). The feet's own stance times cannot tell: their strict stillness
+  // (foot flat) covers 2-28 % of a stride in walking and 1-14 % in running alike.
+  double run_min_speed_mps = 2.0;
+  double min_heading_stride_m = 0.2;  // the first stride at least this long sets W's X, m
+};
+
+struct FeetEstimate {
+  // time, p_W_foot and q_WB of the measured feet, contact of the measured feet, support (both feet measured),
+  // phase (stand, walk, run); p_W_root stays empty.
+  Trajectory trajectory;
+  bool feet_apart_known = false;  // both feet measured and placed by the body file's hip width
+};
+
+// The feet's options from the suit's (the command line's --param foot_ins.*, --smooth-orientation; the filter's
+// parameters): the same strapdown parameters, the magnetometer left out as above.
+FeetOptions feet_options(const EstimateOptions& suit);
+
+// Throws InputError naming the recording and the foot: no foot sensor (foot_l / foot_r), or a foot that moves
+// but never stands still (no stance to anchor its strapdown on; the message says what "still" takes).
+FeetEstimate estimate_feet(const Recording& rec, const Body* body = nullptr, const FeetOptions& options = {});
+
+}  // namespace mmocap::pipeline

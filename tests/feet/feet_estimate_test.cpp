@@ -1,0 +1,199 @@
+// The feet alone: each foot's strapdown on simulated walks and runs (foot truth from the simulator), the labels,
+// the strides against the true strides, and the messages for recordings the feet cannot be estimated from.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "input_error.hpp"
+#include "mmocap/core/sensor_configuration.hpp"
+#include "mmocap/gait/stride_summary.hpp"
+#include "mmocap/gait/strides.hpp"
+#include "mmocap/pipeline/feet_estimate.hpp"
+#include "mmocap/simulation/simulate.hpp"
+
+namespace mmocap {
+namespace {
+
+// The simulation with only the named sensors kept.
+sim::Simulation simulate_with(sim::Scenario scenario, std::uint64_t seed, std::initializer_list<Segment> keep,
+                              sim::NoisePreset noise = sim::NoisePreset::mems) {
+  sim::SimulationConfig cfg;
+  cfg.scenario = scenario;
+  cfg.seed = seed;
+  cfg.noise = noise;
+  cfg.rate_hz = 200.0;
+  sim::Simulation s = sim::simulate(cfg);
+  std::vector<SensorSeries> kept;
+  for (auto& series : s.recording.sensors) {
+    for (Segment seg : keep) {
+      if (series.name == name(seg)) kept.push_back(std::move(series));
+    }
+  }
+  s.recording.sensors = std::move(kept);
+  return s;
+}
+
+// The true strides' lengths: each foot sensor's horizontal travel between the middles of its true contacts.
+struct TrueStride {
+  Side foot;
+  double ic_s, length_m;  // ic_s: the first sample of the second contact
+};
+std::vector<TrueStride> true_strides(const Trajectory& truth) {
+  std::vector<TrueStride> out;
+  for (Side side : kSides) {
+    const auto& c = truth.contact[index(side)];
+    const auto& p = truth.p_W_foot[index(side)];
+    std::vector<std::pair<std::size_t, std::size_t>> contacts;  // first and middle sample
+    for (std::size_t i = 0; i < c.size();) {
+      if (!c[i]) {
+        ++i;
+        continue;
+      }
+      const std::size_t a = i;
+      while (i < c.size() && c[i]) ++i;
+      contacts.emplace_back(a, (a + i - 1) / 2);
+    }
+    for (std::size_t k = 1; k < contacts.size(); ++k) {
+      const Eigen::Vector3d d = p[contacts[k].second] - p[contacts[k - 1].second];
+      const double length = std::hypot(d.x(), d.y());
+      if (length > 0.05) out.push_back({side, truth.time_s[contacts[k].first], length});
+    }
+  }
+  return out;
+}
+
+// Relative error of the total stride length against the truth's, over the strides matched by their initial
+// contact (within 0.25 s).
+struct StrideComparison {
+  std::size_t matched = 0, truth = 0;
+  double total_error = 0.0;    // |sum ours - sum truth| / sum truth
+  double max_rel_error = 0.0;  // worst single stride
+};
+StrideComparison compare(const std::vector<gait::Stride>& ours, const std::vector<TrueStride>& truth) {
+  StrideComparison c;
+  c.truth = truth.size();
+  double sum_ours = 0, sum_truth = 0;
+  for (const TrueStride& t : truth) {
+    for (const gait::Stride& s : ours) {
+      if (s.foot != t.foot || std::abs(s.ic_s - t.ic_s) > 0.25) continue;
+      ++c.matched;
+      sum_ours += s.length_m;
+      sum_truth += t.length_m;
+      c.max_rel_error = std::max(c.max_rel_error, std::abs(s.length_m - t.length_m) / t.length_m);
+      break;
+    }
+  }
+  c.total_error = sum_truth > 0 ? std::abs(sum_ours - sum_truth) / sum_truth : 1.0;
+  return c;
+}
+
+TEST(SensorConfiguration, NamesWhatItFound) {
+  Recording rec;
+  rec.sensors.push_back({"foot_r", false, {}});
+  EXPECT_EQ(find_sensor_set(rec).configuration, SensorConfiguration::one_foot);
+  EXPECT_EQ(describe(find_sensor_set(rec)), "one foot (foot_r)");
+  rec.sensors.push_back({"foot_l", false, {}});
+  EXPECT_EQ(find_sensor_set(rec).configuration, SensorConfiguration::feet);
+  rec.sensors.push_back({"pelvis", false, {}});
+  EXPECT_EQ(find_sensor_set(rec).configuration, SensorConfiguration::pelvis_feet);
+  rec.sensors.push_back({"thigh_l", false, {}});
+  const SensorSet odd = find_sensor_set(rec);
+  EXPECT_EQ(odd.configuration, SensorConfiguration::unsupported);
+  EXPECT_NE(what_can_be_estimated(odd).find("missing shank_l, thigh_r, shank_r"), std::string::npos);
+}
+
+TEST(FeetAlone, SimulatedWalkStridesWithinTwoPercent) {
+  for (std::uint64_t seed : {1u, 2u}) {
+    const auto s = simulate_with(sim::Scenario::walk_line, seed, {Segment::foot_l, Segment::foot_r});
+    const auto feet = pipeline::estimate_feet(s.recording, &s.measured_body);
+    ASSERT_TRUE(feet.feet_apart_known);
+    const auto strides = gait::find_strides(feet.trajectory, s.recording, true);
+    const auto truth = true_strides(s.truth);
+    const StrideComparison c = compare(strides, truth);
+    EXPECT_EQ(c.matched, truth.size()) << "seed " << seed;
+    EXPECT_LT(c.total_error, 0.02) << "seed " << seed;
+    EXPECT_LT(c.max_rel_error, 0.05) << "seed " << seed;
+    // Labels: walking while the feet move, support from both feet, stride width about the hip width.
+    std::size_t walk = 0;
+    for (Phase p : feet.trajectory.phase) walk += p == Phase::walk ? 1 : 0;
+    EXPECT_GT(walk, feet.trajectory.size() / 3);
+    const auto summary = gait::summarize_strides(strides);
+    EXPECT_NEAR(summary[1].mean, s.true_body.hip_width_m, 0.08) << "stride width";
+  }
+}
+
+TEST(FeetAlone, SimulatedRunStridesWithinTwoPercent) {
+  const auto s = simulate_with(sim::Scenario::run, 3, {Segment::foot_l, Segment::foot_r});
+  const auto feet = pipeline::estimate_feet(s.recording, nullptr);
+  const auto strides = gait::find_strides(feet.trajectory, s.recording, false);
+  const auto truth = true_strides(s.truth);
+  const StrideComparison c = compare(strides, truth);
+  EXPECT_EQ(c.matched, truth.size());
+  EXPECT_LT(c.total_error, 0.02);
+  std::size_t run = 0;
+  for (Phase p : feet.trajectory.phase) run += p == Phase::run ? 1 : 0;
+  EXPECT_GT(run, feet.trajectory.size() / 4);
+  // No stride width without the feet's start apart.
+  for (const auto& st : strides) EXPECT_TRUE(std::isnan(st.width_m));
+}
+
+TEST(FeetAlone, OneFootWritesItsPathAndContactOnly) {
+  const auto s = simulate_with(sim::Scenario::walk_line, 4, {Segment::foot_l});
+  const auto feet = pipeline::estimate_feet(s.recording, nullptr);
+  const Trajectory& t = feet.trajectory;
+  EXPECT_TRUE(t.has_foot(Side::left));
+  EXPECT_FALSE(t.has_foot(Side::right));
+  EXPECT_FALSE(t.has_root());
+  EXPECT_TRUE(t.support.empty());
+  EXPECT_EQ(t.contact[index(Side::left)].size(), t.size());
+  EXPECT_EQ(t.q_WB[index(Segment::foot_l)].size(), t.size());
+  // W's X is the walk's direction: the foot ends ahead, not aside.
+  const Eigen::Vector3d end = t.p_W_foot[0].back();
+  EXPECT_GT(end.x(), 5.0);
+  EXPECT_LT(std::abs(end.y()), 0.05 * end.x());
+}
+
+TEST(FeetAlone, NoStanceIsAClearError) {
+  // A foot sensor that keeps turning (1 rad/s about z): never still, so its strapdown has nothing to anchor on.
+  Recording rec;
+  rec.source = "spin.csv";
+  SensorSeries foot{"foot_r", false, {}};
+  for (int i = 0; i < 1000; ++i) {
+    rec.time_s.push_back(0.01 * i);
+    ImuSample x;
+    x.acc_S = Eigen::Vector3d(0, 0, 9.81);
+    x.gyr_S = Eigen::Vector3d(0, 0, i < 20 ? 0.0 : 1.0);
+    foot.samples.push_back(x);
+  }
+  rec.sensors.push_back(foot);
+  const std::string e = test::input_error_of([&] { pipeline::estimate_feet(rec, nullptr); });
+  EXPECT_NE(e.find("spin.csv: foot_r: the foot moves but never stands still"), std::string::npos) << e;
+  EXPECT_NE(e.find("no stance to anchor"), std::string::npos) << e;
+  Recording none;
+  none.source = "none.csv";
+  none.sensors.push_back({"pelvis", false, {}});
+  EXPECT_NE(test::input_error_of([&] { pipeline::estimate_feet(none, nullptr); }).find("no foot sensor"),
+            std::string::npos);
+}
+
+TEST(StrideSummary, MeanSdCvAndAsymmetry) {
+  std::vector<gait::Stride> strides(4);
+  const double lengths[] = {1.0, 1.2, 1.1, 1.3};  // left, right, left, right
+  for (int i = 0; i < 4; ++i) {
+    strides[i].foot = i % 2 == 0 ? Side::left : Side::right;
+    strides[i].length_m = lengths[i];
+  }
+  const auto p = gait::summarize_strides(strides)[0];
+  EXPECT_EQ(p.name, "stride_length_m");
+  EXPECT_EQ(p.count, 4u);
+  EXPECT_NEAR(p.mean, 1.15, 1e-12);
+  EXPECT_NEAR(p.sd, std::sqrt((0.0225 + 0.0025 + 0.0025 + 0.0225) / 3.0), 1e-12);
+  EXPECT_NEAR(p.cv, p.sd / 1.15, 1e-12);
+  EXPECT_NEAR(p.mean_left, 1.05, 1e-12);
+  EXPECT_NEAR(p.mean_right, 1.25, 1e-12);
+  EXPECT_NEAR(p.asymmetry, 0.2 / 1.15, 1e-12);
+}
+
+}  // namespace
+}  // namespace mmocap
