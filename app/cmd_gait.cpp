@@ -14,7 +14,7 @@
 #include "mmocap/gait/stride_summary.hpp"
 #include "mmocap/gait/strides.hpp"
 #include "mmocap/io/body_json.hpp"
-#include "mmocap/io/stride_csv.hpp"
+#include "mmocap/report/stride_csv.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
 #include "mmocap/pipeline/feet_estimate.hpp"
 #include "recording_options.hpp"

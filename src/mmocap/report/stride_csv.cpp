@@ -1,4 +1,4 @@
-#include "mmocap/io/stride_csv.hpp"
+#include "mmocap/report/stride_csv.hpp"
 
 #include <fmt/format.h>
 
