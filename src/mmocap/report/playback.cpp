@@ -171,7 +171,7 @@ std::string make_playback_html(const std::string& data_json) {
 <input type="range" class="playback-time" min="0" max="0" step="1" value="0" aria-label="time"/>
 <span class="playback-clock"></span>
 </div>
-<p class="playback-legend"><span class="swatch" style="background:#D55E00"></span> estimate (left leg <span class="swatch" style="background:#0072B2"></span>, right leg <span class="swatch" style="background:#E69F00"></span>; a foot that carries the body is marked with a disc on the floor) <span class="swatch" style="background:#000000"></span> truth's root path and body</p>
+<p class="playback-legend">estimate: pelvis and root path <span class="swatch" style="background:#D55E00"></span>, left leg <span class="swatch" style="background:#0072B2"></span>, right leg <span class="swatch" style="background:#E69F00"></span>, a disc under the foot that carries the body; truth: root and path <span class="swatch" style="background:#000000"></span>, body in greys</p>
 <p class="playback-none" hidden>The 3D playback needs WebGL, which this browser does not offer.</p>
 <script type="application/json" class="playback-data">{}</script>
 </div>
