@@ -28,7 +28,7 @@ struct Walk {
 const Walk& walk() {
   static const Walk w = [] {
     Walk out;
-    out.rec = read_recording_input({{kData + "/rawimu-mt"}, RecordingFormat::xsens_mt, kExample + "/SENSORS.json"});
+    out.rec = read_recording_input({{kData + "/rawimu-mt"}, RecordingFormat::xsens_mt, kExample + "/SENSORS.json", {}});
     out.body = complete_mountings(read_body_json(kExample + "/BODY.json"), out.rec);
     out.vicon = read_trajectory_input({kData + "/vicon/S02-Trial-Walk-1.csv", TrajectoryFormat::vicon_csv, {}});
     return out;

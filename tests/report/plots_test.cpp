@@ -255,7 +255,7 @@ TEST_F(PlotCommand, BadInputNamesTheFile) {
   const auto r = test::run_cli("plot " + bad + " -o " + dir.file("x.svg"));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_THAT(r.output, HasSubstr("bad.traj.csv"));
-  EXPECT_THAT(r.output, HasSubstr("pelvis_pz"));
+  EXPECT_THAT(r.output, HasSubstr("'pelvis' has only 2 of the columns _px, _py, _pz"));
   EXPECT_FALSE(std::filesystem::exists(dir.file("x.svg")));
   EXPECT_EQ(test::run_cli("plot " + traj).exit_code, 2) << "-o is required";
 }

@@ -52,12 +52,13 @@ struct Shape {
   std::size_t rows = 0, cols = 0;
 };
 
-// A dataset may be compressed, so its shape can promise more values than its bytes in the file; more than this
-// many times more is not sensor data but an allocation bomb (the shared BROAD trials store about 1:1).
+// A dataset may be compressed, so its shape can promise more values than its bytes in the file (the shared BROAD
+// trials keep their 53,240 movement flags in 80 bytes); more than this many times the whole file is not sensor
+// data but an allocation bomb.
 constexpr double kMaxExpansion = 64.0;
 
 // The dataset's shape, checked before anything is allocated for it: the values it declares (as doubles) may
-// not exceed kMaxExpansion times the bytes it really stores, and those bytes not the file's size.
+// not exceed kMaxExpansion times the file's size.
 Shape dataset_shape(const std::string& path, const std::string& name, hid_t dset, std::uint64_t file_bytes) {
   Handle space(H5Dget_space(dset), H5Sclose);
   const int rank = space.ok() ? H5Sget_simple_extent_ndims(space.get()) : -1;
@@ -66,11 +67,11 @@ Shape dataset_shape(const std::string& path, const std::string& name, hid_t dset
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);
   const double declared = static_cast<double>(dims[0]) * static_cast<double>(dims[1]) * sizeof(double);
   const auto stored = static_cast<double>(H5Dget_storage_size(dset));
-  if (declared > kMaxExpansion * std::min(stored, static_cast<double>(file_bytes))) {
+  if (declared > kMaxExpansion * static_cast<double>(file_bytes)) {
     fail_input(path, 0,
                fmt::format("dataset '{}': its shape {} x {} declares {:.0f} bytes of values, but the file stores "
-                           "{:.0f} bytes of it ({} bytes in all): not a real trial",
-                           name, dims[0], dims[1], declared, stored, file_bytes));
+                           "{:.0f} bytes of it ({} bytes in all, at most {:.0f} times that can be real): not a real trial",
+                           name, dims[0], dims[1], declared, stored, file_bytes, kMaxExpansion));
   }
   return {static_cast<std::size_t>(dims[0]), rank == 2 ? static_cast<std::size_t>(dims[1]) : 1};
 }

@@ -10,6 +10,8 @@
 
 #include "mmocap/core/error.hpp"
 #include "mmocap/io/csv_reader.hpp"
+#include <nlohmann/json.hpp>
+
 #include "mmocap/io/input_limits.hpp"
 
 namespace mmocap {
