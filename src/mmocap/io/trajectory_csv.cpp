@@ -160,13 +160,6 @@ void write_trajectory_csv(const Trajectory& traj, const std::string& path, const
   const bool has_phase = traj.phase.size() == n && n > 0;
   const bool has_support = traj.support.size() == n && n > 0;
   const bool has_missing = traj.sensors_missing.size() == n && n > 0;
-  // A NaN or inf in a result is never written as if it were one (docs/RELIABILITY.md).
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!traj.p_W_root[i].allFinite()) {
-      fail_input(path, 0, fmt::format("not written: the root position at t = {:.3f} s is not finite (the estimate "
-                                      "failed there)", traj.time_s[i]));
-    }
-  }
   std::array<bool, 2> has_contact{};
   for (Side side : kSides) has_contact[index(side)] = traj.contact[index(side)].size() == n && n > 0;
   std::array<bool, kSegmentCount> has_quat{};
@@ -174,6 +167,19 @@ void write_trajectory_csv(const Trajectory& traj, const std::string& path, const
   const bool has_root = traj.p_W_root.size() == n && n > 0;
   std::array<bool, 2> has_foot{};
   for (Side side : kSides) has_foot[index(side)] = traj.p_W_foot[index(side)].size() == n && n > 0;
+  // A NaN or inf in a result is never written as if it were one (docs/RELIABILITY.md): the root's position and
+  // the feet's, whichever the trajectory has.
+  const auto require_finite = [&](const std::vector<Eigen::Vector3d>& p, std::string_view what) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (p[i].allFinite()) continue;
+      fail_input(path, 0, fmt::format("not written: the {} position at t = {:.3f} s is not finite (the estimate "
+                                      "failed there)", what, traj.time_s[i]));
+    }
+  };
+  if (has_root) require_finite(traj.p_W_root, "root");
+  for (Side side : kSides) {
+    if (has_foot[index(side)]) require_finite(traj.p_W_foot[index(side)], name(foot(side)));
+  }
 
   OutputFile out(path, options.overwrite);
   auto it = std::back_inserter(out.buffer());
