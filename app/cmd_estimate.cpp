@@ -81,7 +81,6 @@ void run_estimate(const EstimateConfig& c) {
   opt = pipeline::resolve_heading(rec, opt, &heading_warning);
   if (!heading_warning.empty()) fmt::print(stderr, "mmocap: warning: {}\n", heading_warning);
   const Trajectory traj = pipeline::estimate(rec, body, opt);
-  pipeline::require_finite_positions(traj, "estimate of " + rec.source);
   progress.begin("writing", 0);
   write_trajectory_csv(traj, c.output, WriteOptions{c.force});
   progress.finish();

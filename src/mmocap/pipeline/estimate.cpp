@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <fmt/format.h>
 #include <memory>
 #include <string>
 
@@ -70,14 +69,7 @@ void relabel_offline(EstimatePair& out, const std::vector<double>& depth_m, cons
 
 // A result is finite or it is an error: no NaN or inf leaves the estimator as if it were a position.
 void require_finite(const EstimatePair& out, const Recording& rec) {
-  for (const Trajectory* t : {&out.paper, &out.int_baseline, &out.zupt}) {
-    for (std::size_t i = 0; i < t->size(); ++i) {
-      if (!t->p_W_root[i].allFinite()) {
-        throw InputError(fmt::format("{}: the estimate is not finite from t = {:.3f} s (an input the screening let "
-                                     "through; docs/RELIABILITY.md)", rec.source, t->time_s[i]));
-      }
-    }
-  }
+  for (const Trajectory* t : {&out.paper, &out.int_baseline, &out.zupt}) require_finite_positions(*t, rec.source);
 }
 
 // The joints' check of the calibration-pose headings (kinematics::JointHeadingCheck) over the whole recording;

@@ -58,7 +58,8 @@ EstimatePair estimate_both_with_orientations(const Recording& rec, const Body& b
 Trajectory estimate(const Recording& rec, const Body& body, const EstimateOptions& options = {});
 
 // Throws InputError naming `source` and the first sample (number and time) whose root position is not finite:
-// the commands run it before they write or score a trajectory, so that none exits 0 with NaN in its output.
+// estimate() and estimate_both() run it on what they return, and evaluate on the trajectory it scores, so that no
+// command exits 0 with NaN in its output.
 void require_finite_positions(const Trajectory& traj, const std::string& source);
 EstimatePair estimate_both(const Recording& rec, const Body& body, const EstimateOptions& options = {});
 
