@@ -4,9 +4,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <filesystem>
 #include <optional>
 
+#include "body_option.hpp"
 #include "commands.hpp"
 #include "estimate_flags.hpp"
 #include "mmocap/core/error.hpp"
@@ -14,6 +14,7 @@
 #include "mmocap/gait/stride_summary.hpp"
 #include "mmocap/gait/strides.hpp"
 #include "mmocap/io/body_json.hpp"
+#include "mmocap/io/output_file.hpp"
 #include "mmocap/report/stride_csv.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
 #include "mmocap/pipeline/feet_estimate.hpp"
@@ -29,6 +30,7 @@ struct GaitConfig {
   std::string output;
   std::string trajectory;
   bool force = false;
+  bool allow_any_body = false;
   EstimateFlags flags;
 };
 
@@ -54,18 +56,16 @@ void print_summary(const std::vector<gait::Stride>& strides) {
 
 void run_gait(const GaitConfig& c) {
   for (const std::string& out : {c.output, c.trajectory}) {
-    if (!out.empty() && !c.force && std::filesystem::exists(out)) {
-      throw InputError(out + ": exists; pass --force to overwrite it");
-    }
+    if (!out.empty()) check_can_write(out, c.force);  // refuse before the work, not after
   }
   const pipeline::EstimateOptions opt = c.flags.options();
-  const Recording rec = read_recording_input(c.recording.input());
+  const Recording rec = c.recording.load();
   const SensorSet set = find_sensor_set(rec);
   if (!set.has(Segment::foot_l) && !set.has(Segment::foot_r)) {
     throw InputError(rec.source + ": no foot sensor (foot_l, foot_r): the stride parameters come from the feet");
   }
   std::optional<Body> body;
-  if (!c.body.empty()) body = read_body_json(c.body);
+  if (!c.body.empty()) body = read_body_json(c.body, {.allow_any_lengths = c.allow_any_body});
   const auto feet = pipeline::estimate_feet(rec, body ? &*body : nullptr, pipeline::feet_options(opt));
   const auto strides = gait::find_strides(feet.trajectory, rec, feet.feet_apart_known);
   write_strides_csv(strides, c.output, WriteOptions{c.force});
@@ -92,6 +92,7 @@ void add_gait_command(CLI::App& app) {
   cmd->add_option("--body", c->body,
                   "Body file (*.body.json): places the feet hip width apart at the start (stride width) and gives "
                   "the foot sensors' mountings; optional");
+  add_allow_any_body_flag(cmd, c->allow_any_body);
   cmd->add_option("-o,--output", c->output, "Stride table to write (*.strides.csv, docs/FORMATS.md)")->required();
   cmd->add_option("--trajectory", c->trajectory, "Also write the feet's paths (*.traj.csv)");
   cmd->add_flag("--force", c->force, "Overwrite the outputs if they exist");
