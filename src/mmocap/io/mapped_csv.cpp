@@ -28,7 +28,7 @@ constexpr double kRateTolerance = 0.01;
 }
 
 std::string text_of(const json& v, const std::string& source, const std::string& key, const std::string& what) {
-  if (!v.is_string()) fail_key(source, key, "expected " + what + ", found " + v.dump());
+  if (!v.is_string()) fail_key(source, key, "expected " + what + ", found " + brief_json(v));
   return v.get<std::string>();
 }
 
@@ -48,7 +48,7 @@ MappedChannel parse_channel(const json& obj, const std::string& kind, const std:
   MappedChannel c;
   const std::string key = prefix + "." + kind;
   const json& cols = obj.at(kind);
-  if (!cols.is_array() || cols.size() != 3) fail_key(source, key, "expected three column names (x, y, z), found " + cols.dump());
+  if (!cols.is_array() || cols.size() != 3) fail_key(source, key, "expected three column names (x, y, z), found " + brief_json(cols));
   for (std::size_t k = 0; k < 3; ++k) {
     c.columns[k] = text_of(cols[k], source, fmt::format("{}[{}]", key, k), "a column name");
   }
@@ -58,7 +58,7 @@ MappedChannel parse_channel(const json& obj, const std::string& kind, const std:
 }
 
 Eigen::Matrix3d parse_axes(const json& v, const std::string& source, const std::string& key) {
-  if (!v.is_array() || v.size() != 3) fail_key(source, key, "expected three signed axes such as [\"x\", \"-z\", \"y\"], found " + v.dump());
+  if (!v.is_array() || v.size() != 3) fail_key(source, key, "expected three signed axes such as [\"x\", \"-z\", \"y\"], found " + brief_json(v));
   Eigen::Matrix3d R = Eigen::Matrix3d::Zero();
   for (std::size_t k = 0; k < 3; ++k) {
     std::string a = text_of(v[k], source, key, "an axis x, y, z, -x, -y or -z");
@@ -68,12 +68,12 @@ Eigen::Matrix3d parse_axes(const json& v, const std::string& source, const std::
       a = a.substr(1);
     }
     if (a != "x" && a != "y" && a != "z") {
-      fail_key(source, fmt::format("{}[{}]", key, k), "expected x, y, z, -x, -y or -z, found " + v[k].dump());
+      fail_key(source, fmt::format("{}[{}]", key, k), "expected x, y, z, -x, -y or -z, found " + brief_json(v[k]));
     }
     R(static_cast<Eigen::Index>(k), a[0] - 'x') = sign;
   }
-  if (std::abs(std::abs(R.determinant()) - 1.0) > 1e-9) fail_key(source, key, "each file axis must be used once, found " + v.dump());
-  if (R.determinant() < 0) fail_key(source, key, "a mirror, not a rotation (swap a sign): " + v.dump());
+  if (std::abs(std::abs(R.determinant()) - 1.0) > 1e-9) fail_key(source, key, "each file axis must be used once, found " + brief_json(v));
+  if (R.determinant() < 0) fail_key(source, key, "a mirror, not a rotation (swap a sign): " + brief_json(v));
   return R;
 }
 
@@ -103,23 +103,23 @@ ColumnMap parse_column_map_json(const std::string& text, const std::string& sour
   for (const auto& [key, value] : root.items()) {
     if (key == "format") {
       if (text_of(value, source, key, "\"csv-columns\"") != "csv-columns") {
-        fail_key(source, key, "expected \"csv-columns\", found " + value.dump());
+        fail_key(source, key, "expected \"csv-columns\", found " + brief_json(value));
       }
       have_format = true;
     } else if (key == "header_rows") {
       if (!value.is_number_integer() || (value.get<int>() != 1 && value.get<int>() != 2)) {
-        fail_key(source, key, "expected 1 or 2, found " + value.dump());
+        fail_key(source, key, "expected 1 or 2, found " + brief_json(value));
       }
       map.header_rows = value.get<std::size_t>();
     } else if (key == "repeated_rows") {
       const std::string v = text_of(value, source, key, "\"drop\" or \"error\"");
-      if (v != "drop" && v != "error") fail_key(source, key, "expected \"drop\" or \"error\", found " + value.dump());
+      if (v != "drop" && v != "error") fail_key(source, key, "expected \"drop\" or \"error\", found " + brief_json(value));
       map.drop_repeated_rows = v == "drop";
     } else if (key == "rate_hz") {
-      if (!value.is_number() || !(value.get<double>() > 0)) fail_key(source, key, "expected a rate in Hz (> 0), found " + value.dump());
+      if (!value.is_number() || !(value.get<double>() > 0)) fail_key(source, key, "expected a rate in Hz (> 0), found " + brief_json(value));
       map.rate_hz = value.get<double>();
     } else if (key == "time") {
-      if (!value.is_object()) fail_key(source, key, "expected {\"column\": NAME, \"unit\": \"s\"}, found " + value.dump());
+      if (!value.is_object()) fail_key(source, key, "expected {\"column\": NAME, \"unit\": \"s\"}, found " + brief_json(value));
       for (const auto& [k, v] : value.items()) {
         if (k == "column") {
           map.time_column = text_of(v, source, "time.column", "a column name");
@@ -131,7 +131,7 @@ ColumnMap parse_column_map_json(const std::string& text, const std::string& sour
       }
       if (!map.time_column) fail_key(source, "time.column", "missing");
     } else if (key == "sensors") {
-      if (!value.is_object() || value.empty()) fail_key(source, key, "expected an object of sensors, found " + value.dump());
+      if (!value.is_object() || value.empty()) fail_key(source, key, "expected an object of sensors, found " + brief_json(value));
       for (const auto& [sensor, obj] : value.items()) {
         const std::string prefix = "sensors." + sensor;
         if (!obj.is_object()) fail_key(source, prefix, "expected an object with acc, acc_unit, gyr, gyr_unit");
