@@ -1,6 +1,6 @@
 // Issue 14's hostile inputs as a user meets them on the command line: output lost on stdout, a device as the
 // output, a legal long output name, a BVH frame time that once hung `simulate --bvh`, a body of the wrong
-// size, a truth with a NaN. Each: exit 1 with a message, or exit 0 with the right result, never a silent loss.
+// size, a truth with a NaN, /dev/zero as a recording, a SENSORS.json nested 100,000 deep. Each: exit 1 with a message, or exit 0 with the right result, never a silent loss.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -117,6 +117,23 @@ TEST(HostileCli, EvaluateSkipsANonFiniteTruthSampleAndSaysSo) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("skipped     1 samples with a non-finite truth position, 0 with a non-finite estimate"));
   EXPECT_THAT(r.output, ::testing::Not(HasSubstr(" nan")));
+}
+
+// `info /dev/zero` hung (the format guess read the whole first line) until this test's fix; now the CSV reader's
+// line limit refuses it.
+TEST(HostileCli, DevZeroAsARecordingIsRefusedNotReadForever) {
+  const auto r = run_cli("info /dev/zero");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.output, HasSubstr("/dev/zero:1: a line longer than 1048576 bytes"));
+}
+
+TEST(HostileCli, ASensorMapNestedTooDeepIsRefusedWithoutACrash) {
+  test::TempDir dir;
+  write_text(dir.file("SENSORS.json"), "{\"format\": \"xsens-mt\", \"sensors\": " + std::string(100000, '[') + "}");
+  std::filesystem::create_directory(dir.file("exports"));
+  const auto r = run_cli("info --format xsens-mt --sensors " + dir.file("SENSORS.json") + " " + dir.file("exports"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.output, HasSubstr("SENSORS.json: JSON nested deeper than 32 levels"));
 }
 
 }  // namespace

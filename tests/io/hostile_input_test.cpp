@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include "input_error.hpp"
@@ -15,7 +16,9 @@
 #include "mmocap/io/broad_hdf5.hpp"
 #include "mmocap/io/bvh.hpp"
 #include "mmocap/io/data_quality.hpp"
+#include "mmocap/io/foot_datasets.hpp"
 #include "mmocap/io/output_file.hpp"
+#include "mmocap/io/recording_input.hpp"
 #include "mmocap/io/recording_csv.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
 #include "mmocap/io/vicon_csv.hpp"
@@ -124,6 +127,21 @@ TEST(HostileFiles, DevicesAreNotReadAsFiles) {
   EXPECT_THAT(input_error_of([] { read_recording_csv("/dev/zero"); }),
               HasSubstr("/dev/zero:1: a line longer than 1048576 bytes"));
   EXPECT_THAT(input_error_of([] { read_trajectory_csv("/dev/zero"); }), HasSubstr("/dev/zero:1: a line longer"));
+}
+
+// Found by checking issue 14's rows with the Release binary: `mmocap info /dev/zero` hung, because guessing the
+// format (is it x-io or gaitmap?) read the whole first line, which /dev/zero never ends.
+TEST(HostileFiles, GuessingTheFormatReadsOnlyTheStartOfAFile) {
+  EXPECT_EQ(sniff_foot_dataset("/dev/zero"), std::nullopt);
+  RecordingInput in;
+  in.paths = {"/dev/zero"};
+  in.format = guess_recording_format(in.paths);
+  EXPECT_EQ(in.format, RecordingFormat::csv);
+  EXPECT_THAT(input_error_of([&] { read_recording_input(in); }), HasSubstr("/dev/zero:1: a line longer"));
+  test::TempDir dir;
+  const std::string path = dir.file("x.csv");
+  std::ofstream(path, std::ios::binary) << "Time (s),Gyroscope X (deg/s)" << std::string(3 << 20, ',');
+  EXPECT_EQ(sniff_foot_dataset(path), FootDataset::xio) << "a first line longer than what is read";
 }
 
 TEST(HostileCsv, RatesOutsideOneHertzToTenKilohertzAreRefused) {

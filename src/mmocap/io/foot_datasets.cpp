@@ -1,5 +1,6 @@
 #include "mmocap/io/foot_datasets.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <numbers>
 
@@ -38,9 +39,12 @@ ColumnMap gaitmap_map() {
 }
 
 std::optional<FootDataset> sniff_foot_dataset(const std::string& path) {
+  // Only the start of the first line is read: a file without line ends (or /dev/zero) is not read whole to guess.
   std::ifstream in(path, std::ios::binary);
-  std::string line;
-  if (!in || !std::getline(in, line)) return std::nullopt;
+  std::string line(64, '\0');
+  in.read(line.data(), static_cast<std::streamsize>(line.size()));
+  line.resize(static_cast<std::size_t>(in.gcount()));
+  line.resize(std::min(line.size(), line.find('\n')));
   if (line.starts_with("Time (s),Gyroscope X (deg/s)")) return FootDataset::xio;
   if (line.starts_with("sensor,left_sensor") || line.starts_with("sensor,right_sensor") ||
       line.starts_with(",left_sensor") || line.starts_with(",right_sensor")) {

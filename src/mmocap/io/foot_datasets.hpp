@@ -22,7 +22,8 @@ ColumnMap xio_gait_tracking_map();
 ColumnMap gaitmap_map();
 
 enum class FootDataset : std::uint8_t { xio, gaitmap };
-// Which of the two a CSV is, by its first line; none for any other file (or one that cannot be read).
+// Which of the two a CSV is, by the start of its first line (64 bytes, so a file without line ends is not read
+// whole); none for any other file (or one that cannot be read).
 std::optional<FootDataset> sniff_foot_dataset(const std::string& path);
 
 }  // namespace mmocap
