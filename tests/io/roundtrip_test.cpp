@@ -1,13 +1,17 @@
 // Write -> read returns the same values, for every reader (issue 14): the project's writers where there is one
 // (recording, trajectory, body, BROAD HDF5, BVH export), else the format written here with every digit a double
-// has (SENSORS.json, Xsens MT text, Vicon CSV, BVH text). Values are seeded random draws, not hand-picked.
+// has (SENSORS.json, Xsens MT text, Vicon CSV, BVH text, x-io and gaitmap CSV, a column map and its CSV). Values
+// are seeded random draws, not hand-picked.
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <random>
 #include <string>
 
@@ -15,6 +19,8 @@
 #include "mmocap/io/broad_hdf5.hpp"
 #include "mmocap/io/bvh.hpp"
 #include "mmocap/io/bvh_export.hpp"
+#include "mmocap/io/foot_datasets.hpp"
+#include "mmocap/io/mapped_csv.hpp"
 #include "mmocap/io/recording_csv.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
 #include "mmocap/io/vicon_csv.hpp"
@@ -325,6 +331,141 @@ TEST(RoundTrip, BroadHdf5IsExact) {
       EXPECT_EQ(back.samples[i].mag_S, trial.samples[i].mag_S);
       EXPECT_LE((back.q_ES_opt[i].coeffs() - trial.q_ES_opt[i].coeffs()).lpNorm<Eigen::Infinity>(), 1e-15);
       EXPECT_EQ(back.movement[i], trial.movement[i]);
+    }
+  }
+}
+
+// Values in the files' units (g, deg/s, ...) written with every digit; read back in SI they are the same values times
+// the unit's scale, turned by the map's axes (one rounding of a product: a relative 1e-15).
+void expect_scaled(const Eigen::Vector3d& back, const Eigen::Vector3d& want, const char* what) {
+  EXPECT_LE((back - want).lpNorm<Eigen::Infinity>(), 1e-15 * std::max(1.0, want.lpNorm<Eigen::Infinity>())) << what;
+}
+
+TEST(RoundTrip, XioGaitTrackingCsv) {
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> acc_g(-15.0, 15.0), gyr_dps(-1900.0, 1900.0), step(0.002, 0.003);
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  for (int round = 0; round < kRounds; ++round) {
+    test::TempDir dir;
+    std::string text = "Time (s),Gyroscope X (deg/s),Gyroscope Y (deg/s),Gyroscope Z (deg/s),Accelerometer X (g),"
+                       "Accelerometer Y (g),Accelerometer Z (g)\n";
+    std::vector<double> want_t;
+    std::vector<ImuSample> want;
+    double t = 10.0 * static_cast<double>(round);
+    for (int i = 0; i < 80; ++i) {
+      t += step(rng);
+      const Eigen::Vector3d g(gyr_dps(rng), gyr_dps(rng), gyr_dps(rng)), a(acc_g(rng), acc_g(rng), acc_g(rng));
+      const std::string row = fmt::format("{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", t, g.x(), g.y(),
+                                          g.z(), a.x(), a.y(), a.z());
+      text += row;
+      if (i % 9 == 4) text += row;  // a packet logged twice: dropped
+      ImuSample s;
+      s.acc_S = a * 9.80665;
+      s.gyr_S = g * kDeg;
+      want_t.push_back(t);
+      want.push_back(s);
+    }
+    write_text(dir.file("walk.csv"), text);
+    EXPECT_EQ(sniff_foot_dataset(dir.file("walk.csv")), FootDataset::xio);
+    const Recording back = read_mapped_csv(dir.file("walk.csv"), xio_gait_tracking_map());
+    ASSERT_EQ(back.size(), want.size());
+    ASSERT_EQ(back.sensors.size(), 1u);
+    EXPECT_EQ(back.sensors[0].name, "foot_r");
+    for (std::size_t i = 0; i < want.size(); ++i) {
+      EXPECT_EQ(back.time_s[i], want_t[i]);
+      expect_scaled(back.sensors[0].samples[i].acc_S, want[i].acc_S, "acc");
+      expect_scaled(back.sensors[0].samples[i].gyr_S, want[i].gyr_S, "gyr");
+    }
+  }
+}
+
+TEST(RoundTrip, GaitmapCsv) {
+  std::mt19937_64 rng(24);
+  std::uniform_real_distribution<double> acc(-150.0, 150.0), gyr_dps(-1900.0, 1900.0);
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  for (int round = 0; round < kRounds; ++round) {
+    test::TempDir dir;
+    // gaitmap's layout: the sides interleaved per column, a row index first.
+    std::string text = "sensor,left_sensor,right_sensor,left_sensor,right_sensor,left_sensor,right_sensor,left_sensor,"
+                       "right_sensor,left_sensor,right_sensor,left_sensor,right_sensor\n"
+                       "axis,acc_x,acc_x,acc_y,acc_y,acc_z,acc_z,gyr_x,gyr_x,gyr_y,gyr_y,gyr_z,gyr_z\n";
+    std::array<std::vector<ImuSample>, 2> want;  // left, right
+    for (int i = 0; i < 70; ++i) {
+      std::array<Eigen::Vector3d, 2> a, g;
+      for (int side = 0; side < 2; ++side) {
+        a[side] = {acc(rng), acc(rng), acc(rng)};
+        g[side] = {gyr_dps(rng), gyr_dps(rng), gyr_dps(rng)};
+      }
+      text += fmt::format("{}", i);
+      for (int k = 0; k < 3; ++k) text += fmt::format(",{:.17g},{:.17g}", a[0][k], a[1][k]);
+      for (int k = 0; k < 3; ++k) text += fmt::format(",{:.17g},{:.17g}", g[0][k], g[1][k]);
+      text += "\n";
+      for (int side = 0; side < 2; ++side) {
+        ImuSample s;
+        s.acc_S = a[side];
+        s.gyr_S = g[side] * kDeg;
+        want[side].push_back(s);
+      }
+    }
+    write_text(dir.file("imu.csv"), text);
+    EXPECT_EQ(sniff_foot_dataset(dir.file("imu.csv")), FootDataset::gaitmap);
+    const Recording back = read_mapped_csv(dir.file("imu.csv"), gaitmap_map());
+    ASSERT_EQ(back.size(), want[0].size());
+    for (int side = 0; side < 2; ++side) {
+      const SensorSeries* s = back.find(side == 0 ? "foot_l" : "foot_r");
+      ASSERT_NE(s, nullptr);
+      for (std::size_t i = 0; i < want[side].size(); ++i) {
+        EXPECT_EQ(back.time_s[i], static_cast<double>(i) / 204.8);
+        EXPECT_EQ(s->samples[i].acc_S, want[side][i].acc_S);  // m/s^2 in the file: exact
+        expect_scaled(s->samples[i].gyr_S, want[side][i].gyr_S, "gyr");
+      }
+    }
+  }
+}
+
+TEST(RoundTrip, ColumnMapAndItsCsv) {
+  std::mt19937_64 rng(25);
+  std::uniform_real_distribution<double> acc_g(-15.0, 15.0), gyr(-30.0, 30.0), mag(-60.0, 60.0);
+  // Every rotation the axes key can express, one per round, with its matrix (sensor axis k = sign * file axis).
+  const std::array<std::pair<const char*, Eigen::Matrix3d>, kRounds> axes = {{
+      {R"(["x", "y", "z"])", Eigen::Matrix3d::Identity()},
+      {R"(["y", "-x", "z"])", (Eigen::Matrix3d() << 0, 1, 0, -1, 0, 0, 0, 0, 1).finished()},
+      {R"(["-x", "-y", "z"])", (Eigen::Matrix3d() << -1, 0, 0, 0, -1, 0, 0, 0, 1).finished()},
+      {R"(["z", "x", "y"])", (Eigen::Matrix3d() << 0, 0, 1, 1, 0, 0, 0, 1, 0).finished()},
+      {R"(["x", "-z", "y"])", (Eigen::Matrix3d() << 1, 0, 0, 0, 0, -1, 0, 1, 0).finished()},
+  }};
+  for (int round = 0; round < kRounds; ++round) {
+    test::TempDir dir;
+    const ColumnMap map = parse_column_map_json(
+        std::string(R"({"format": "csv-columns", "time": {"column": "stamp", "unit": "ms"}, "rate_hz": 50,)") +
+            R"("sensors": {"shank_l": {"acc": ["a1", "a2", "a3"], "acc_unit": "g", "gyr": ["w1", "w2", "w3"],)" +
+            R"("gyr_unit": "rad/s", "mag": ["m1", "m2", "m3"], "mag_unit": "any", "axes": )" + axes[round].first +
+            "}}}",
+        "map.json");
+    std::string text = "# a logger's comment\nstamp,w1,w2,w3,m1,m2,m3,a1,a2,a3\n";
+    std::vector<ImuSample> want;
+    for (int i = 0; i < 60; ++i) {
+      const Eigen::Vector3d a(acc_g(rng), acc_g(rng), acc_g(rng)), g(gyr(rng), gyr(rng), gyr(rng)),
+          m(mag(rng), mag(rng), mag(rng));
+      text += fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", 20 * i,
+                          g.x(), g.y(), g.z(), m.x(), m.y(), m.z(), a.x(), a.y(), a.z());
+      ImuSample s;
+      s.acc_S = axes[round].second * a * 9.80665;
+      s.gyr_S = axes[round].second * g;
+      s.mag_S = axes[round].second * m;
+      want.push_back(s);
+    }
+    write_text(dir.file("log.csv"), text);
+    const Recording back = read_mapped_csv(dir.file("log.csv"), map);
+    ASSERT_EQ(back.size(), want.size());
+    const SensorSeries* s = back.find("shank_l");
+    ASSERT_NE(s, nullptr);
+    EXPECT_TRUE(s->has_mag_channels);
+    for (std::size_t i = 0; i < want.size(); ++i) {
+      EXPECT_NEAR(back.time_s[i], 0.02 * static_cast<double>(i), 1e-15);
+      expect_scaled(s->samples[i].acc_S, want[i].acc_S, "acc");
+      EXPECT_EQ(s->samples[i].gyr_S, want[i].gyr_S);  // a signed permutation: exact
+      EXPECT_EQ(s->samples[i].mag_S, want[i].mag_S);
     }
   }
 }
