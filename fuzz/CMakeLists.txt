@@ -8,11 +8,27 @@ project(mmocap_fuzz LANGUAGES C CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# -O1 with line tables: what libFuzzer's docs suggest, and much quicker to compile under the sanitizers than -O2 -g
+# (the whole build has to fit in CI's fuzz budget, docs/RELIABILITY.md).
 if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+  set(CMAKE_BUILD_TYPE Fuzz CACHE STRING "Build type" FORCE)
 endif()
+set(CMAKE_CXX_FLAGS_FUZZ "-O1 -gline-tables-only")
+set(CMAKE_C_FLAGS_FUZZ "-O1 -gline-tables-only")
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "the fuzzers need clang's libFuzzer: configure with CXX=clang++ (Debian: clang, libfuzzer-14-dev)")
+endif()
+
+include(CheckCXXSourceCompiles)
+set(CMAKE_REQUIRED_FLAGS -fsanitize=fuzzer)
+set(CMAKE_REQUIRED_LINK_OPTIONS -fsanitize=fuzzer)
+check_cxx_source_compiles("#include <cstddef>
+#include <cstdint>
+extern \"C\" int LLVMFuzzerTestOneInput(const std::uint8_t*, std::size_t) { return 0; }" MMOCAP_HAVE_LIBFUZZER)
+unset(CMAKE_REQUIRED_FLAGS)
+unset(CMAKE_REQUIRED_LINK_OPTIONS)
+if(NOT MMOCAP_HAVE_LIBFUZZER)
+  message(FATAL_ERROR "clang cannot link -fsanitize=fuzzer: install Debian's libfuzzer-14-dev (scripts/install-deps.sh)")
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -24,11 +40,16 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 set(MMOCAP_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
 set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 
-# The readers: core and io only (no pipeline, no reports).
-file(GLOB io_sources CONFIGURE_DEPENDS ${MMOCAP_ROOT}/src/mmocap/core/*.cpp ${MMOCAP_ROOT}/src/mmocap/io/*.cpp)
-add_library(mmocap_io_fuzz STATIC ${io_sources})
+# The readers and what they need: core and the io sources below only (no pipeline, no reports, no writers of
+# other formats). A reader added to the harnesses adds its source here.
+set(io_sources body_json broad_hdf5 bvh bvh_trajectory csv_reader data_quality foot_datasets input_limits mapped_csv
+    output_file recording_csv trajectory_csv vicon_csv xsens_mt)
+list(TRANSFORM io_sources PREPEND ${MMOCAP_ROOT}/src/mmocap/io/)
+list(TRANSFORM io_sources APPEND .cpp)
+file(GLOB core_sources CONFIGURE_DEPENDS ${MMOCAP_ROOT}/src/mmocap/core/*.cpp)
+add_library(mmocap_io_fuzz STATIC ${core_sources} ${io_sources})
 target_include_directories(mmocap_io_fuzz PUBLIC ${MMOCAP_ROOT}/src)
-target_include_directories(mmocap_io_fuzz SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+target_include_directories(mmocap_io_fuzz SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(mmocap_io_fuzz PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json FastFloat::fast_float
                       ${HDF5_C_LIBRARIES})
 target_compile_definitions(mmocap_io_fuzz PUBLIC MMOCAP_VERSION="fuzz")

@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "mmocap/core/error.hpp"
+#include "mmocap/io/data_quality.hpp"
 
 namespace mmocap::fuzz {
 
@@ -45,6 +46,11 @@ void expect_input_error_at_most(F&& read) {
   } catch (const InputError& e) {
     if (std::string_view(e.what()).empty()) std::abort();
   }
+}
+
+// What every command does with a recording once read (io/recording_input.cpp): screen it and word its warnings.
+inline void screen(Recording rec) {
+  (void)quality_warnings(screen_recording(rec));
 }
 
 }  // namespace mmocap::fuzz

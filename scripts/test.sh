@@ -17,3 +17,7 @@ echo "== build with ASan + UBSan and test"
 bash scripts/build.sh build-sanitize -DMMOCAP_WERROR=ON -DMMOCAP_SANITIZE=ON -DMMOCAP_BUILD_BENCHMARKS=OFF
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-sanitize --output-on-failure --parallel "$(nproc)"
+
+echo "== fuzz every reader (libFuzzer + ASan + UBSan; budget: build and runs within 6 minutes on 2 cores)"
+# Fails, never skips, when clang or libFuzzer is missing. Longer runs: scripts/fuzz.sh (docs/RELIABILITY.md).
+FUZZ_SECONDS=20 bash scripts/fuzz.sh build-fuzz
