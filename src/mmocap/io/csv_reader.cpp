@@ -15,7 +15,9 @@ namespace mmocap {
 
 namespace {
 
-constexpr std::size_t kBlockSize = std::size_t{1} << 20;
+// The first read block; it doubles for a longer line, up to kMaxLineBytes. Small, so that a small file does not
+// cost a zeroed megabyte (half of each fuzz input's time in the CSV harnesses did, docs/RELIABILITY.md).
+constexpr std::size_t kBlockSize = std::size_t{64} << 10;
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
