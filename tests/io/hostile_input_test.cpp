@@ -210,6 +210,20 @@ TEST(HostileHdf5, ADatasetShapeTheFileCannotHoldIsRefusedBeforeAllocating) {
               HasSubstr("bomb.hdf5: dataset 'imu_gyr': its shape 1000000000 x 3 declares 24000000000 bytes"));
 }
 
+// Found by fuzz_broad_hdf5 (tests/fixtures/hdf5/README.md): the errors are inside HDF5 1.10.8, which mmocap
+// cannot fix; what mmocap can do is refuse the files, naming them, and it does. Under AddressSanitizer the library's
+// overread and its terabyte malloc stop the process before HDF5 returns its error, so the test runs only without.
+TEST(HostileHdf5, CorruptFilesTheFuzzerFoundAreRefused) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "HDF5 1.10.8's own memory errors on these files are what ASan reports (tests/fixtures/hdf5)";
+#else
+  EXPECT_THAT(input_error_of([] { read_broad_hdf5(test::fixture("hdf5/corrupt_terabyte_header.hdf5")); }),
+              HasSubstr("corrupt_terabyte_header.hdf5: cannot open the HDF5 file"));
+  EXPECT_THAT(input_error_of([] { read_broad_hdf5(test::fixture("hdf5/corrupt_attribute_overread.hdf5")); }),
+              HasSubstr("corrupt_attribute_overread.hdf5: no dataset 'imu_gyr'"));
+#endif
+}
+
 TEST(HostileRecording, ImplausibleValuesAreDroppedAndCounted) {
   Recording rec;
   rec.source = "r.csv";
