@@ -23,12 +23,25 @@ if ! command -v clang++ >/dev/null 2>&1; then
   echo "fuzz: clang++ not found: the fuzzers need Debian's clang and libfuzzer-14-dev (scripts/install-deps.sh)" >&2
   exit 1
 fi
+selected=("${harnesses[@]}")
+if [ -n "${FUZZ_ONLY:-}" ]; then
+  selected=()
+  for h in "${harnesses[@]}" "${extra[@]}"; do [ "$FUZZ_ONLY" != "$h" ] || selected=("$h"); done
+  if [ ${#selected[@]} -eq 0 ]; then
+    echo "fuzz: FUZZ_ONLY=$FUZZ_ONLY is none of: ${harnesses[*]} ${extra[*]}" >&2
+    exit 1
+  fi
+fi
+# Only what the selected harnesses need is built (the BROAD seed maker only for broad_hdf5).
+targets=()
+for h in "${selected[@]}"; do targets+=("mmocap_fuzz_$h"); done
+if [ "${selected[*]}" = broad_hdf5 ]; then targets+=(mmocap_fuzz_make_broad_seed); fi
 generator=()
 if command -v ninja >/dev/null 2>&1; then generator=(-G Ninja); fi
 if [ ! -f "$build/CMakeCache.txt" ]; then
   CC=clang CXX=clang++ cmake -S "$root/fuzz" -B "$build" "${generator[@]}" >/dev/null
 fi
-cmake --build "$build" --parallel "$(nproc)"
+cmake --build "$build" --parallel "$(nproc)" --target "${targets[@]}"
 built=$SECONDS
 
 # Seeds: small, valid inputs of each kind (cuts of the shared data where there are some, else the fixtures).
@@ -53,7 +66,9 @@ if [ -d "$shared" ]; then
     awk 'm && n >= 4 {exit} /^Frames:/ {print "Frames: 4"; next} /^Frame Time:/ {print; m = 1; next}
          {print} m {n++}' "$f" >"$seeds/bvh/$(basename "$f")"
   done
-  "$build/mmocap_fuzz_make_broad_seed" "$(ls "$shared"/broad/*.hdf5 | head -n 1)" 20 "$seeds/broad_hdf5/cut.hdf5"
+  if [ -x "$build/mmocap_fuzz_make_broad_seed" ]; then
+    "$build/mmocap_fuzz_make_broad_seed" "$(ls "$shared"/broad/*.hdf5 | head -n 1)" 20 "$seeds/broad_hdf5/cut.hdf5"
+  fi
 fi
 
 # An allocation that cannot be served returns null as it does outside ASan: HDF5 then refuses a corrupt file whose
@@ -78,15 +93,6 @@ run() {
   rm -rf "$build/tmp/$harness"
 }
 
-selected=("${harnesses[@]}")
-if [ -n "${FUZZ_ONLY:-}" ]; then
-  selected=()
-  for h in "${harnesses[@]}" "${extra[@]}"; do [ "$FUZZ_ONLY" != "$h" ] || selected=("$h"); done
-  if [ ${#selected[@]} -eq 0 ]; then
-    echo "fuzz: FUZZ_ONLY=$FUZZ_ONLY is none of: ${harnesses[*]} ${extra[*]}" >&2
-    exit 1
-  fi
-fi
 running=0
 for h in "${selected[@]}"; do
   rm -f "$build/$h.status"
