@@ -66,6 +66,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   write_rate(file, in);
   for (const char* name : {"imu_gyr", "imu_acc", "imu_mag", "opt_quat", "movement"}) write_dataset(file, name, in);
   H5Fclose(file);
-  mmocap::fuzz::expect_input_error_at_most([&] { mmocap::fuzz::screen(mmocap::to_recording(mmocap::read_broad_hdf5(path))); });
+  mmocap::fuzz::expect_input_error_at_most(
+      [&] { mmocap::fuzz::screen(mmocap::to_recording(mmocap::read_broad_hdf5(path))); });
   return 0;
 }

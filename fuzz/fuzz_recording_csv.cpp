@@ -1,4 +1,5 @@
-// The project's recording CSV (docs/FORMATS.md): read, then what every command asks of a recording.
+// The project's recording CSV (docs/FORMATS.md): read, then what every command asks of a recording (its median
+// step, its dropped samples, the screening for implausible values and gaps).
 #include "fuzz_input.hpp"
 #include "mmocap/io/recording_csv.hpp"
 
@@ -8,6 +9,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const mmocap::Recording rec = mmocap::read_recording_csv(path);
     (void)mmocap::median_time_step(rec.time_s);
     for (const auto& s : rec.sensors) (void)mmocap::count_dropped(rec, s);
+    mmocap::fuzz::screen(rec);
   });
   return 0;
 }

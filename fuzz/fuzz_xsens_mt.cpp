@@ -8,7 +8,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   mmocap::SensorMap map;
   map.source = "SENSORS.json";
   map.sensors.push_back({"00B40B91", mmocap::Segment::pelvis});
-  mmocap::fuzz::expect_input_error_at_most([&] { (void)mmocap::read_xsens_mt({path}, map); });
+  mmocap::fuzz::expect_input_error_at_most([&] { mmocap::fuzz::screen(mmocap::read_xsens_mt({path}, map).recording); });
   map.rate_hz = 100.0;
   mmocap::fuzz::expect_input_error_at_most([&] { (void)mmocap::read_xsens_mt({path}, map); });
   return 0;

@@ -106,7 +106,8 @@ status=0
 for h in "${selected[@]}"; do
   log="$build/$h.log"
   if [ "$(cat "$build/$h.status" 2>/dev/null)" = 0 ]; then
-    echo "fuzz $h: $(grep -m1 -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$') inputs in ${seconds} s, no failure"
+    runs="$(grep -m1 -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$')"
+    echo "fuzz $h: $runs inputs in ${seconds} s, no failure"
   else
     echo "fuzz $h: FAILED (input in $build/crashes/, log $log):"
     grep -A30 -m1 'ERROR:\|==ERROR\|runtime error\|deadly signal\|timeout\|out-of-memory\|uncaught' "$log" | head -n 40

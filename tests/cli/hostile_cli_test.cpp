@@ -1,6 +1,7 @@
 // Issue 14's hostile inputs as a user meets them on the command line: output lost on stdout, a device as the
 // output, a legal long output name, a BVH frame time that once hung `simulate --bvh`, a body of the wrong
-// size, a truth with a NaN, /dev/zero as a recording, a SENSORS.json nested 100,000 deep. Each: exit 1 with a message, or exit 0 with the right result, never a silent loss.
+// size, a truth with a NaN, /dev/zero as a recording, a SENSORS.json nested 100,000 deep. Each: exit 1 with a
+// message, or exit 0 with the right result, never a silent loss.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
