@@ -17,6 +17,7 @@
 #include "mmocap/io/bvh.hpp"
 #include "mmocap/io/data_quality.hpp"
 #include "mmocap/io/foot_datasets.hpp"
+#include "mmocap/io/mapped_csv.hpp"
 #include "mmocap/io/output_file.hpp"
 #include "mmocap/io/recording_input.hpp"
 #include "mmocap/io/recording_csv.hpp"
@@ -154,6 +155,25 @@ TEST(HostileCsv, RatesOutsideOneHertzToTenKilohertzAreRefused) {
   write_text(vicon, "// fs=1e308\nPELV_1,PELV_2,PELV_3\n0,0,0\n0,0,0\n");
   EXPECT_THAT(input_error_of([&] { read_vicon_csv(vicon); }),
               HasSubstr("vicon.csv: comment 'fs=1e308': expected a sample rate from 1 to 10000 Hz"));
+}
+
+// Found by rechecking item 1 on the newer column-map reader: "rate_hz": 1e-6 read as a 0 Hz, 18-year recording.
+TEST(HostileColumnMap, RatesOutsideOneHertzToTenKilohertzAreRefused) {
+  const auto map = [](const std::string& timing) {
+    return R"({"format": "csv-columns", )" + timing +
+           R"(, "sensors": {"s": {"acc": ["ax", "ay", "az"], "acc_unit": "g", "gyr": ["gx", "gy", "gz"],
+               "gyr_unit": "rad/s"}}})";
+  };
+  EXPECT_THAT(input_error_of([&] { parse_column_map_json(map(R"("rate_hz": 1e-6)"), "m.json"); }),
+              HasSubstr("m.json: key 'rate_hz': expected a sample rate from 1 to 10000 Hz, found 1e-06 Hz"));
+  EXPECT_THAT(input_error_of([&] { parse_column_map_json(map(R"("rate_hz": 1e9)"), "m.json"); }),
+              HasSubstr("found 1e+09 Hz"));
+  test::TempDir dir;
+  const std::string fast = dir.file("fast.csv");
+  write_text(fast, "t,ax,ay,az,gx,gy,gz\n0,0,0,1,0,0,0\n1e-9,0,0,1,0,0,0\n2e-9,0,0,1,0,0,0\n");
+  const ColumnMap by_time = parse_column_map_json(map(R"("time": {"column": "t", "unit": "s"})"), "m.json");
+  EXPECT_THAT(input_error_of([&] { read_mapped_csv(fast, by_time); }),
+              HasSubstr("fast.csv: column 't' (median step): expected a sample rate from 1 to 10000 Hz, found 1e+09 Hz"));
 }
 
 TEST(HostileXsens, UpdateRateOfZeroOrTooManyDigitsIsRefused) {

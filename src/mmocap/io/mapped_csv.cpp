@@ -116,7 +116,8 @@ ColumnMap parse_column_map_json(const std::string& text, const std::string& sour
       if (v != "drop" && v != "error") fail_key(source, key, "expected \"drop\" or \"error\", found " + brief_json(value));
       map.drop_repeated_rows = v == "drop";
     } else if (key == "rate_hz") {
-      if (!value.is_number() || !(value.get<double>() > 0)) fail_key(source, key, "expected a rate in Hz (> 0), found " + brief_json(value));
+      if (!value.is_number()) fail_key(source, key, "expected a rate in Hz, found " + brief_json(value));
+      check_rate_hz(value.get<double>(), source, 0, "key 'rate_hz'");
       map.rate_hz = value.get<double>();
     } else if (key == "time") {
       if (!value.is_object()) fail_key(source, key, "expected {\"column\": NAME, \"unit\": \"s\"}, found " + brief_json(value));
@@ -228,6 +229,9 @@ Recording read_mapped_csv(const std::string& path, const ColumnMap& map) {
   }
   if (rec.time_s.empty()) fail_input(path, csv.line(), "no samples after the header");
   if (repeated > 0) rec.metadata.push_back(fmt::format("repeated_rows_dropped={}", repeated));
+  if (time_col != CsvReader::npos && rec.size() > 1) {
+    check_rate_hz(1.0 / median_time_step(rec.time_s), path, 0, "column '" + *map.time_column + "' (median step)");
+  }
   if (time_col != CsvReader::npos && map.rate_hz && rec.size() > 1) {
     const double from_time = 1.0 / median_time_step(rec.time_s);
     if (std::abs(from_time - *map.rate_hz) > kRateTolerance * *map.rate_hz) {
