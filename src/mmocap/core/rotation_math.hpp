@@ -9,15 +9,28 @@ namespace mmocap::rotation {
 
 // exp: rotation vector (axis * angle, rad) -> unit quaternion.
 inline Eigen::Quaterniond exp_map(const Eigen::Vector3d& theta) {
-  const double angle2 = theta.squaredNorm();
-  if (angle2 < 1e-6) {
-    // Below 1 mrad the Taylor series to third order is exact to double precision (error ~ angle^4 / 4000).
-    const double s = 0.5 - angle2 / 48.0;
-    return {1.0 - angle2 / 8.0, s * theta.x(), s * theta.y(), s * theta.z()};
+  const double a = theta.squaredNorm();
+  if (a < 1e-2) {
+    // Below 0.1 rad (a filter's step, nearly always) the series of cos(angle/2) and sin(angle/2)/angle in
+    // angle^2 to their fifth terms are exact to double precision (the next terms are below 1e-18), and spare a
+    // sincos.
+    const double c = 1.0 - a / 8.0 * (1.0 - a / 48.0 * (1.0 - a / 120.0 * (1.0 - a / 224.0)));
+    const double s = 0.5 * (1.0 - a / 24.0 * (1.0 - a / 80.0 * (1.0 - a / 168.0 * (1.0 - a / 288.0))));
+    return {c, s * theta.x(), s * theta.y(), s * theta.z()};
   }
+  const double angle2 = a;
   const double angle = std::sqrt(angle2);
   const double s = std::sin(0.5 * angle) / angle;
   return {std::cos(0.5 * angle), s * theta.x(), s * theta.y(), s * theta.z()};
+}
+
+// q / |q| for a product of unit quaternions (|q|^2 = 1 + e, |e| ~ 1e-16): one Newton step of 1 / sqrt(1 + e),
+// (3 - |q|^2) / 2, exact to double precision below |e| = 1e-8 (its error is 3 e^2 / 8) and with no square root
+// or division; farther from unit length, the full normalisation.
+inline Eigen::Quaterniond renormalized(const Eigen::Quaterniond& q) {
+  const double n2 = q.squaredNorm();
+  if (std::abs(n2 - 1.0) < 1e-8) return Eigen::Quaterniond(q.coeffs() * (0.5 * (3.0 - n2)));
+  return q.normalized();
 }
 
 // log: unit quaternion -> rotation vector with angle in [0, pi].

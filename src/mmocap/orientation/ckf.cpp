@@ -13,12 +13,15 @@ namespace {
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 
-constexpr double kPi = 3.14159265358979323846;
-
-double wrap_pi(double a) {
-  while (a > kPi) a -= 2 * kPi;
-  while (a < -kPi) a += 2 * kPi;
-  return a;
+// atan2(y, x) in (-pi, pi]; near north (|y| < 0.1 x, a converged heading) by the series of atan(y / x), which
+// spares the atan2 and is within 1e-12 rad there (the next term is t^11 / 11).
+double azimuth(double x, double y) {
+  if (x > 0 && std::abs(y) < 0.1 * x) {
+    const double t = y / x;
+    const double t2 = t * t;
+    return t * (1.0 - t2 * (1.0 / 3.0 - t2 * (1.0 / 5.0 - t2 * (1.0 / 7.0 - t2 / 9.0))));
+  }
+  return std::atan2(y, x);
 }
 
 }  // namespace
@@ -137,9 +140,7 @@ void CkfFilter::update(const ImuSample& s, double dt) {
     st.init_time += h;
     update_rest(s, h);
     rest_updated = true;
-    const bool steady = acc_ok && (s.gyr_S - st.rest_gyr_lp_S).norm() < params_.rest_th_gyr &&
-                        (s.acc_S - st.rest_acc_lp_S).norm() < params_.rest_th_acc &&
-                        (st.rest_gyr_lp_S - st.b_S).norm() < params_.rest_th_gyr;
+    const bool steady = acc_ok && is_steady(s);
     if (steady && st.init_time <= params_.init_still_time) {
       initialise(s);
       return;
@@ -159,8 +160,9 @@ void CkfFilter::update(const ImuSample& s, double dt) {
   // is taken relative to the corrections already found for this sample.
   dx_.setZero();
   if (!rest_updated) update_rest(s, h);
-  if (acc_ok) update_inclination(s.acc_S, h);
-  if (use_mag_ && s.has_mag()) update_heading(s.mag_S, s.gyr_S, h);
+  const Eigen::Matrix3d R_NS = st.q_NS.toRotationMatrix();  // the nominal state both corrections linearise at
+  if (acc_ok) update_inclination(R_NS, s.acc_S, h);
+  if (use_mag_ && s.has_mag()) update_heading(R_NS, s.mag_S, s.gyr_S, h);
   if (!dx_.isZero(0.0)) correct(dx_);
 }
 
@@ -169,7 +171,7 @@ void CkfFilter::propagate(const Eigen::Vector3d& gyr_S, double h) {
   const Eigen::Vector3d omega_S = gyr_S - st.b_S;
   const double step = std::min(h, params_.max_step);
   const Eigen::Matrix3d R_NS = st.q_NS.toRotationMatrix();
-  if (h <= params_.max_step) st.q_NS = (st.q_NS * rotation::exp_map(omega_S * step)).normalized();
+  if (h <= params_.max_step) st.q_NS = rotation::renormalized(st.q_NS * rotation::exp_map(omega_S * step));
 
   // P <- F P F' + Q with F = [I, G; 0, I], G = -R_NS h, written out by blocks.
   const Eigen::Matrix3d G = -R_NS * step;
@@ -191,11 +193,19 @@ void CkfFilter::propagate(const Eigen::Vector3d& gyr_S, double h) {
 void CkfFilter::correct(const Eigen::Matrix<double, 6, 1>& dx) {
   CkfState& st = state_;
   const Eigen::Quaterniond dq = rotation::exp_map(dx.head<3>());
-  st.q_NS = (dq * st.q_NS).normalized();
+  st.q_NS = rotation::renormalized(dq * st.q_NS);
   // The low-passed specific force lives in the estimated N: it turns with each correction.
   st.f_lp_N = dq * st.f_lp_N;
   st.b_S += dx.tail<3>();
   st.b_S = st.b_S.cwiseMax(-params_.bias_clip).cwiseMin(params_.bias_clip);
+}
+
+bool CkfFilter::is_steady(const ImuSample& s) const {
+  const CkfState& st = state_;
+  const double th_gyr2 = params_.rest_th_gyr * params_.rest_th_gyr;
+  return (s.gyr_S - st.rest_gyr_lp_S).squaredNorm() < th_gyr2 &&
+         (s.acc_S - st.rest_acc_lp_S).squaredNorm() < params_.rest_th_acc * params_.rest_th_acc &&
+         (st.rest_gyr_lp_S - st.b_S).squaredNorm() < th_gyr2;
 }
 
 void CkfFilter::update_rest(const ImuSample& s, double h) {
@@ -205,9 +215,7 @@ void CkfFilter::update_rest(const ImuSample& s, double h) {
   const bool acc_ok = s.acc_S.allFinite();
   if (acc_ok) st.rest_acc_lp_S += k * (s.acc_S - st.rest_acc_lp_S);
   // Steady rate and specific force, and a rate near the bias: a turntable's constant rotation is no rest.
-  const bool steady = acc_ok && (s.gyr_S - st.rest_gyr_lp_S).norm() < params_.rest_th_gyr &&
-                      (s.acc_S - st.rest_acc_lp_S).norm() < params_.rest_th_acc &&
-                      (st.rest_gyr_lp_S - st.b_S).norm() < params_.rest_th_gyr;
+  const bool steady = acc_ok && is_steady(s);
   st.rest_time = steady ? st.rest_time + h : 0.0;
   st.rest = st.rest_time >= params_.rest_min_time;
   if (!st.rest || st.init_still) return;
@@ -222,39 +230,43 @@ void CkfFilter::update_rest(const ImuSample& s, double h) {
   st.P -= K * PHt.transpose();
 }
 
-void CkfFilter::update_inclination(const Eigen::Vector3d& acc_S, double h) {
+void CkfFilter::update_inclination(const Eigen::Matrix3d& R_NS, const Eigen::Vector3d& acc_S, double h) {
   CkfState& st = state_;
-  const Eigen::Matrix3d R_NS = st.q_NS.toRotationMatrix();
   const Eigen::Vector3d f_N = R_NS * acc_S;
   if (st.f_lp_N.squaredNorm() == 0.0) st.f_lp_N = f_N;
   const double k = st.k_acc;
   st.f_lp_N += k * (f_N - st.f_lp_N);
   // D = J - LP(J) with J the running integral of R_NS dt, kept as D <- (1 - k)(D + R_NS h).
   st.lag_D = (1.0 - k) * (st.lag_D + R_NS * h);
-  const double n = st.f_lp_N.norm();
-  if (!(n > 1e-6)) return;
-  const Eigen::Vector3d u = st.f_lp_N / n;
-  // Tilt error: the rotation (about a horizontal axis) that takes u onto up.
-  const Eigen::Vector2d axis(u.y(), -u.x());  // (u x z).xy
-  const double s = axis.norm();
-  if (!(s > 1e-12)) return;
-  // angle / sin(angle), by its series where the tilt is small (the usual case: it spares an atan2).
-  const double t = s / u.z();
-  const double angle_over_s =
-      (u.z() > 0 && t < 0.1) ? (1.0 - t * t / 3.0 + t * t * t * t / 5.0) / u.z() : std::atan2(s, u.z()) / s;
-  Eigen::Vector2d y = angle_over_s * axis;
+  // Tilt error: the rotation (about the horizontal axis (f x z) / |f x z|) that takes f_lp onto up.
+  const Eigen::Vector3d& f = st.f_lp_N;
+  const double n2 = f.squaredNorm();
+  const double s2 = f.x() * f.x() + f.y() * f.y();  // |f_xy|^2 = |f|^2 sin^2(tilt)
+  if (!(n2 > 1e-12) || !(s2 > 1e-24 * n2)) return;
+  const Eigen::Vector2d axis(f.y(), -f.x());          // (f x z).xy, length |f_xy|
+  const double t2 = s2 / (f.z() * f.z());             // tan^2(tilt)
+  Eigen::Vector2d y;
+  if (f.z() > 0 && t2 < 0.01) {
+    // tilt * unit axis = atan(t) / t * axis / f_z, by the series of atan(t) / t where the tilt is small (the usual
+    // case: it spares a square root and an atan2; within 1e-9 rad below t = 0.1).
+    y = (1.0 - t2 * (1.0 / 3.0 - t2 * (1.0 / 5.0 - t2 / 7.0))) / f.z() * axis;
+  } else {
+    const double s = std::sqrt(s2);
+    y = std::atan2(s, f.z()) / s * axis;
+  }
+  const double n = std::sqrt(n2);
 
   // The low-pass lags: while the bias drives the tilt error (d/dt dtheta = -R_NS db), the low-passed tilt is
   // dtheta + D db, with D the low-passed integral of R_NS over the filter's memory (see propagate()).
-  Eigen::Matrix<double, 2, 6> H = Eigen::Matrix<double, 2, 6>::Zero();
-  H(0, 0) = H(1, 1) = 1.0;
-  H.rightCols<3>() = st.lag_D.topRows<2>();
-  y -= H * dx_;  // relative to the corrections of this sample not yet applied
+  // H = [I2, 0, D2] (D2 the top rows of D), used by its blocks: P H' = P.cols(0,1) + P.cols(3..5) D2'.
+  const Eigen::Matrix<double, 2, 3> D2 = st.lag_D.topRows<2>();
+  y -= dx_.head<2>() + D2 * dx_.tail<3>();  // relative to the corrections of this sample not yet applied
+  const Eigen::Matrix<double, 6, 2> PHt = st.P.leftCols<2>() + st.P.rightCols<3>() * D2.transpose();
 
   // Acceleration that survives the low-pass (a sustained push) shows as |f_lp| != g: trust the tilt less.
   const double dev = (n - params_.gravity) / params_.acc_dev_scale;
   double r = params_.acc_noise * params_.acc_noise / h * (1.0 + dev * dev);
-  const Eigen::Matrix2d P00 = H * st.P * H.transpose();
+  const Eigen::Matrix2d P00 = PHt.topRows<2>() + D2 * PHt.bottomRows<3>();  // H P H'
   Eigen::Matrix2d S = P00;
   S.diagonal().array() += r;
   const double d2 = y.dot(S.inverse() * y);
@@ -266,16 +278,16 @@ void CkfFilter::update_inclination(const Eigen::Vector3d& acc_S, double h) {
     S = P00;
     S.diagonal().array() += r;
   }
-  const Eigen::Matrix<double, 6, 2> PHt = st.P * H.transpose();
   const Eigen::Matrix<double, 6, 2> K = PHt * S.inverse();
   dx_ += K * y;
   st.P -= K * PHt.transpose();
 }
 
-void CkfFilter::update_heading(const Eigen::Vector3d& mag_S, const Eigen::Vector3d& gyr_S, double h) {
+void CkfFilter::update_heading(const Eigen::Matrix3d& R_NS, const Eigen::Vector3d& mag_S,
+                               const Eigen::Vector3d& gyr_S, double h) {
   CkfState& st = state_;
   const CkfParams& p = params_;
-  const Eigen::Vector3d m_N = st.q_NS * mag_S;
+  const Eigen::Vector3d m_N = R_NS * mag_S;
   const double norm = m_N.norm();
   const double horizontal = m_N.head<2>().norm();
   if (!(norm > 0) || !(horizontal > 1e-3 * norm)) return;
@@ -328,7 +340,7 @@ void CkfFilter::update_heading(const Eigen::Vector3d& mag_S, const Eigen::Vector
   // H = [tan(dip), 0, 1, 0, 0, 0] (the dip of a steep field makes this large: 2.6 at 69 degrees).
   const double r = p.mag_noise * p.mag_noise / h;
   const double t = p.mag_tilt_coupling ? -m_N.z() / horizontal : 0.0;
-  const double y = -wrap_pi(std::atan2(m_N.y(), m_N.x())) - (dx_(2) + t * dx_(0));
+  const double y = -azimuth(m_N.x(), m_N.y()) - (dx_(2) + t * dx_(0));
   const Vec6 PHt = st.P.col(2) + t * st.P.col(0);
   const double S = PHt(2) + t * PHt(0) + r;
   const Vec6 K = PHt / S;

@@ -148,9 +148,11 @@ class CkfFilter {
   void update_gains(double dt);
   void propagate(const Eigen::Vector3d& gyr_S, double dt);
   void correct(const Eigen::Matrix<double, 6, 1>& dx);
+  bool is_steady(const ImuSample& s) const;  // rate and specific force near their low-passes, rate near the bias
   void update_rest(const ImuSample& s, double dt);
-  void update_inclination(const Eigen::Vector3d& acc_S, double dt);
-  void update_heading(const Eigen::Vector3d& mag_S, const Eigen::Vector3d& gyr_S, double dt);
+  void update_inclination(const Eigen::Matrix3d& R_NS, const Eigen::Vector3d& acc_S, double dt);
+  void update_heading(const Eigen::Matrix3d& R_NS, const Eigen::Vector3d& mag_S, const Eigen::Vector3d& gyr_S,
+                      double dt);
 
   CkfParams params_;
   Eigen::Matrix<double, 6, 1> dx_ = Eigen::Matrix<double, 6, 1>::Zero();  // this sample's error correction
