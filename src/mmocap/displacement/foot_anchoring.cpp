@@ -32,12 +32,12 @@ const Eigen::Vector3d& FootAnchoring::update(double time_s, const Eigen::Vector3
     }
   } else {
     const double dt = time_s - t_prev_;
-    // d grows by s times the chain's own step: F = I with dd/ds = that step.
+    // d grows by s times the chain's own step: F = I + [step; 0] e_s', so F P F' is two rank-one updates (rows
+    // d gain step times row s, then columns d gain column s times step'), not two 9x9 products.
     const Eigen::Vector2d step = p_W_root_chain.head<2>() - p_chain_prev_;
-    Eigen::Matrix<double, kN, kN> F = Eigen::Matrix<double, kN, kN>::Identity();
-    F.block<2, 1>(0, 6) = step;
     x_.head<2>() += x_(6) * step;
-    P_ = F * P_ * F.transpose();
+    P_.topRows<2>() += step * P_.row(6);
+    P_.leftCols<2>() += P_.col(6) * step.transpose();
     if (dt > 0) {
       P_.topLeftCorner<2, 2>().diagonal().array() += params_.drift_m_per_sqrt_s * params_.drift_m_per_sqrt_s * dt;
       P_(6, 6) += params_.scale_per_sqrt_s * params_.scale_per_sqrt_s * dt;
@@ -68,17 +68,19 @@ const Eigen::Vector3d& FootAnchoring::update(double time_s, const Eigen::Vector3
       landed_rebased_[k] = false;
     }
     const Eigen::Vector2d innovation = z_raw + rebase_[k] - H * x_;
-    const Eigen::Matrix2d S = H * P_ * H.transpose() + r * Eigen::Matrix2d::Identity();
+    const Eigen::Matrix<double, kN, 2> PHt = P_ * H.transpose();
+    const Eigen::Matrix2d S = H * PHt + r * Eigen::Matrix2d::Identity();
     const Eigen::Matrix2d S_inv = S.inverse();
     if (innovation.dot(S_inv * innovation) > params_.gate_chi2) {
       if (landing) rebase_[k] -= innovation;
       continue;
     }
-    Eigen::Matrix<double, kN, 2> K = P_ * H.transpose() * S_inv;
+    Eigen::Matrix<double, kN, 2> K = PHt * S_inv;
     if (young) K.row(6).setZero();
     x_ += K * innovation;
-    const Eigen::Matrix<double, kN, kN> IKH = Eigen::Matrix<double, kN, kN>::Identity() - K * H;
-    P_ = IKH * P_ * IKH.transpose() + r * K * K.transpose();  // Joseph form: K is not the optimal gain when young
+    // Joseph form, as K is not the optimal gain when young: (I - K H) P (I - K H)' + r K K', expanded for a
+    // symmetric P into rank-2 terms, P - K PHt' - PHt K' + K S K', instead of three 9x9 products.
+    P_ += K * (S * K.transpose() - PHt.transpose()) - PHt * K.transpose();
     P_ = 0.5 * (P_ + P_.transpose()).eval();
   }
   pos_ = p_W_root_chain;
