@@ -71,10 +71,9 @@ if [ -d "$shared" ]; then
   fi
 fi
 
-# An allocation that cannot be served returns null as it does outside ASan: HDF5 then refuses a corrupt file whose
-# metadata declares a terabyte (mmocap's own code would throw std::bad_alloc, which the harness reports as a
-# failure). An allocation that can be served but is over -rss_limit_mb is a failure either way (libFuzzer's
-# -malloc_limit_mb).
+# A malloc that cannot be served returns null as it does outside ASan: HDF5 then refuses a corrupt file whose
+# metadata declares a terabyte. C++ `new` (all of mmocap's own allocations) that cannot be served is still reported
+# as out-of-memory, and any allocation over -rss_limit_mb is a failure (libFuzzer's -malloc_limit_mb).
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/fuzz/lsan.supp}"  # a leak inside HDF5 (fuzz/lsan.supp)
