@@ -28,7 +28,10 @@ inline std::string write_input(const std::uint8_t* data, std::size_t size, const
   }();
   const std::string path = dir + "/" + name;
   std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (f == nullptr) std::abort();
+  if (f == nullptr) {
+    std::perror("fuzz: cannot write the input file (out of descriptors: did the reader leak one?)");
+    std::abort();
+  }
   if (size > 0 && std::fwrite(data, 1, size, f) != size) std::abort();
   std::fclose(f);
   return path;

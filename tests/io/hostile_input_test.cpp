@@ -145,6 +145,26 @@ TEST(HostileFiles, GuessingTheFormatReadsOnlyTheStartOfAFile) {
   EXPECT_EQ(sniff_foot_dataset(path), FootDataset::xio) << "a first line longer than what is read";
 }
 
+std::size_t open_descriptors() {
+  std::size_t n = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator("/proc/self/fd")) ++n;
+  return n;
+}
+
+// Found by fuzz_trajectory_csv (after 76,000 inputs it could not open its next input): the CSV reader's
+// constructor closed its file only in the destructor, which a throwing constructor never runs.
+TEST(HostileFiles, ARefusedCsvLeavesNoFileOpen) {
+  test::TempDir dir;
+  write_text(dir.file("dup.csv"), "time,a,a\n0,1,2\n");
+  write_text(dir.file("empty.csv"), "");
+  const std::size_t before = open_descriptors();
+  for (int i = 0; i < 20; ++i) {
+    EXPECT_THAT(input_error_of([&] { read_trajectory_csv(dir.file("dup.csv")); }), HasSubstr("duplicate column 'a'"));
+    EXPECT_THAT(input_error_of([&] { read_recording_csv(dir.file("empty.csv")); }), HasSubstr("empty file"));
+  }
+  EXPECT_EQ(open_descriptors(), before);
+}
+
 TEST(HostileCsv, RatesOutsideOneHertzToTenKilohertzAreRefused) {
   test::TempDir dir;
   const std::string fast = dir.file("fast.csv");

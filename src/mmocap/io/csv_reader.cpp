@@ -38,7 +38,7 @@ CsvReader::CsvReader(std::string path, std::string comment_prefix, std::size_t h
     : path_(std::move(path)),
       comment_prefix_(comment_prefix.empty() ? std::string("#") : std::move(comment_prefix)),
       buffer_(kBlockSize) {
-  file_ = std::fopen(path_.c_str(), "rb");
+  file_.reset(std::fopen(path_.c_str(), "rb"));
   if (file_ == nullptr) fail_input(path_, 0, std::string("cannot open: ") + std::strerror(errno));
   std::error_code ec;
   file_bytes_ = static_cast<std::size_t>(std::filesystem::file_size(path_, ec));
@@ -81,9 +81,7 @@ CsvReader::CsvReader(std::string path, std::string comment_prefix, std::size_t h
                  : (first_row.empty() ? "no header line after the comments" : "only one of the two header lines"));
 }
 
-CsvReader::~CsvReader() {
-  if (file_ != nullptr) std::fclose(file_);
-}
+CsvReader::~CsvReader() = default;
 
 std::size_t CsvReader::find_column(std::string_view name) const {
   for (std::size_t i = 0; i < header_.size(); ++i) {
@@ -133,9 +131,9 @@ bool CsvReader::read_line(std::string_view& line) {
       }
       buffer_.resize(2 * buffer_.size());
     }
-    const std::size_t got = std::fread(buffer_.data() + end_, 1, buffer_.size() - end_, file_);
+    const std::size_t got = std::fread(buffer_.data() + end_, 1, buffer_.size() - end_, file_.get());
     if (got == 0) {
-      if (std::ferror(file_)) fail_input(path_, line_, "read error");
+      if (std::ferror(file_.get())) fail_input(path_, line_, "read error");
       eof_ = true;
     }
     end_ += got;

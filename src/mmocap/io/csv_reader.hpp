@@ -58,7 +58,12 @@ class CsvReader {
 
   std::string path_;
   std::string comment_prefix_;
-  std::FILE* file_ = nullptr;
+  // Owned by a member, not closed in the destructor: a constructor that throws (a bad header) runs no destructor,
+  // and every refused file leaked its descriptor until fuzz_trajectory_csv ran out of them.
+  struct CloseFile {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+  std::unique_ptr<std::FILE, CloseFile> file_;
   std::vector<char> buffer_;
   std::size_t begin_ = 0;  // start of unread data in buffer_
   std::size_t end_ = 0;    // end of valid data in buffer_
