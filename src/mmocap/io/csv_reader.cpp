@@ -16,7 +16,7 @@ namespace mmocap {
 namespace {
 
 // The first read block; it doubles for a longer line, up to kMaxLineBytes. Small, so that a small file does not
-// cost a zeroed megabyte (half of each fuzz input's time in the CSV harnesses did, docs/RELIABILITY.md).
+// cost a zeroed megabyte (40 % of each fuzz input's time in the CSV harnesses, docs/RELIABILITY.md).
 constexpr std::size_t kBlockSize = std::size_t{64} << 10;
 
 std::string_view trim(std::string_view s) {
