@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libcli11-dev nlohmann-json3-dev libfast-float-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libhdf5-dev
   chromium libpng-dev librsvg2-bin  # the report's browser test (and its PNG decoding); PNG figures (optional)
+  time         # /usr/bin/time: peak memory in scripts/speed.sh
   libjs-three  # three.js, inlined into the report for its 3D playback
   clang libfuzzer-14-dev            # the readers' fuzzers (scripts/fuzz.sh, docs/RELIABILITY.md)
 )
