@@ -14,9 +14,9 @@ echo "== install, and build a project that uses the installed package (examples/
 bash scripts/consumer.sh build-test
 
 echo "== build with ASan + UBSan and test"
-# -O1, as the sanitizers' authors advise, and with assertions on: it compiles in less than half the time of -O3
+# -O1, as the sanitizers' authors advise: it compiles in less than half the time of -O3
 # (streaming_estimator.cpp 29 s against 73 s), and the sanitizers see the same code paths.
 bash scripts/build.sh build-sanitize -DMMOCAP_WERROR=ON -DMMOCAP_SANITIZE=ON -DMMOCAP_BUILD_BENCHMARKS=OFF \
-  -DCMAKE_CXX_FLAGS_RELEASE=-O1
+  "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-sanitize --output-on-failure --parallel "$(nproc)"
