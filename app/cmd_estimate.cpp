@@ -9,15 +9,12 @@
 #include "body_option.hpp"
 #include "commands.hpp"
 #include "terminal_progress.hpp"
-#include "mmocap/calibration/mounting.hpp"
 #include "mmocap/core/error.hpp"
 #include "mmocap/core/sensor_configuration.hpp"
 #include "mmocap/io/body_json.hpp"
 #include "mmocap/io/recording_input.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
-#include "mmocap/pipeline/estimate.hpp"
-#include "mmocap/pipeline/heading_fallback.hpp"
-#include "mmocap/pipeline/feet_estimate.hpp"
+#include "mmocap/pipeline/estimate_recording.hpp"
 #include "estimate_flags.hpp"
 #include "recording_options.hpp"
 
@@ -46,41 +43,33 @@ void run_estimate(const EstimateConfig& c) {
   }
   // The options first: a bad --param is refused before any reading.
   pipeline::EstimateOptions opt = c.flags.options();
-  opt.method = c.method == "int"    ? pipeline::Method::int_baseline
-               : c.method == "zupt" ? pipeline::Method::zupt
-                                    : pipeline::Method::paper;
+  opt.method = *pipeline::find_method(c.method);  // CLI11 checked the name
   opt.write_orientations = c.orientations;
   Progress progress = make_terminal_progress(c.quiet);
   opt.progress = &progress;
   progress.begin("reading", 0);
   const Recording rec = c.recording.load();
-  const SensorSet set = find_sensor_set(rec);
-  if (set.configuration == SensorConfiguration::unsupported) {
-    throw InputError(rec.source + ": can estimate " + what_can_be_estimated(set));
+  std::optional<Body> body;
+  if (!c.body.empty()) body = read_body_json(c.body, {.allow_any_lengths = c.allow_any_body});
+  if (!body && find_sensor_set(rec).configuration == SensorConfiguration::full_suit) {
+    throw InputError(rec.source + ": a full suit: --body BODY.json is needed (segment lengths for the chain)");
   }
-  if (set.configuration != SensorConfiguration::full_suit) {
-    std::optional<Body> body;
-    if (!c.body.empty()) body = read_body_json(c.body, {.allow_any_lengths = c.allow_any_body});
-    const auto feet = pipeline::estimate_feet(rec, body ? &*body : nullptr, pipeline::feet_options(opt));
-    write_trajectory_csv(feet.trajectory, c.output, WriteOptions{c.force});
-    fmt::print("wrote {} ({} samples, {}: each foot's path from its own start)\n", c.output, feet.trajectory.size(),
-               describe(set));
+  // A body file without some mountings: its mountings are calibrated from the recording (its still start and
+  // first steps); the feet alone need no body.
+  const pipeline::RecordingEstimate est = pipeline::estimate_recording(rec, body ? &*body : nullptr, opt);
+  for (const std::string& w : est.warnings) fmt::print(stderr, "mmocap: warning: {}\n", w);
+  const Trajectory& traj = est.trajectory;
+  if (est.feet_only) {
+    write_trajectory_csv(traj, c.output, WriteOptions{c.force});
+    fmt::print("wrote {} ({} samples, {}: each foot's path from its own start)\n", c.output, traj.size(),
+               describe(est.sensors));
     for (Side side : kSides) {
-      if (!feet.trajectory.has_foot(side)) continue;
-      const Eigen::Vector3d& end = feet.trajectory.p_W_foot[index(side)].back();
+      if (!traj.has_foot(side)) continue;
+      const Eigen::Vector3d& end = traj.p_W_foot[index(side)].back();
       fmt::print("  {} ends at [{:.3f}, {:.3f}, {:.3f}] m\n", name(foot(side)), end.x(), end.y(), end.z());
     }
     return;
   }
-  if (c.body.empty()) {
-    throw InputError(rec.source + ": a full suit: --body BODY.json is needed (segment lengths for the chain)");
-  }
-  // A body file without some mountings: calibrate them from the recording (its still start and first steps).
-  const Body body = complete_mountings(read_body_json(c.body, {.allow_any_lengths = c.allow_any_body}), rec);
-  std::string heading_warning;
-  opt = pipeline::resolve_heading(rec, opt, &heading_warning);
-  if (!heading_warning.empty()) fmt::print(stderr, "mmocap: warning: {}\n", heading_warning);
-  const Trajectory traj = pipeline::estimate(rec, body, opt);
   progress.begin("writing", 0);
   write_trajectory_csv(traj, c.output, WriteOptions{c.force});
   progress.finish();
