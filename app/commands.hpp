@@ -18,5 +18,6 @@ void add_export_bvh_command(CLI::App& app);
 void add_export_opensim_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_gait_command(CLI::App& app);
+void add_batch_command(CLI::App& app);
 
 }  // namespace mmocap::cli

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   mmocap::cli::add_export_opensim_command(app);
   mmocap::cli::add_report_command(app);
   mmocap::cli::add_gait_command(app);
+  mmocap::cli::add_batch_command(app);
 
   try {
     app.parse(argc, argv);
