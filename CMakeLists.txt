@@ -13,6 +13,7 @@ option(MMOCAP_WERROR "Treat compiler warnings in mmocap's own targets as errors"
 option(MMOCAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MMOCAP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MMOCAP_BUILD_BENCHMARKS "Build the Google Benchmark programs under bench/" ON)
+option(MMOCAP_BUILD_PYTHON "Build the Python module (python/; pybind11 and numpy from Debian)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
@@ -121,4 +122,9 @@ if(MMOCAP_BUILD_TESTS)
 endif()
 if(MMOCAP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+# The Python module is left out of the sanitizer build: an extension would need the sanitizer runtime preloaded
+# into python3.
+if(MMOCAP_BUILD_PYTHON AND NOT MMOCAP_SANITIZE)
+  add_subdirectory(python)
 endif()

@@ -7,6 +7,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 bash scripts/install-deps.sh
 bash scripts/build.sh build -DMMOCAP_BUILD_TESTS=OFF -DMMOCAP_BUILD_BENCHMARKS=OFF
+bash scripts/python-path.sh build  # `import mmocap` for the system python3 (docs/SDK.md, "Python")
 mmocap=./build/mmocap
 mkdir -p out
 # Each run starts afresh in out/, which holds only what this script writes.

@@ -7,6 +7,8 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libcli11-dev nlohmann-json3-dev libfast-float-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libhdf5-dev
+  python3-dev python3-pybind11 pybind11-dev python3-numpy python3-pytest  # the Python module and its tests
+  python3-matplotlib python3-distributed  # examples/python's plot; mmocap.batch on a Dask cluster (and its test)
   chromium libpng-dev librsvg2-bin  # the report's browser test (and its PNG decoding); PNG figures (optional)
   libjs-three  # three.js, inlined into the report for its 3D playback
   clang libfuzzer-14-dev            # the readers' fuzzers (scripts/fuzz.sh, docs/RELIABILITY.md)
