@@ -6,6 +6,9 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 bash scripts/install-deps.sh
 
+# The tests that read the shared real data (SharedData in their names) fail, not skip, where these are missing.
+export MMOCAP_SHARED_DATA="${MMOCAP_SHARED_DATA:-$(cd "$root/.." && pwd)/shared/data}"
+
 echo "== build (warnings are errors) and test"
 bash scripts/build.sh build-test -DMMOCAP_WERROR=ON
 ctest --test-dir build-test --output-on-failure --parallel "$(nproc)"

@@ -23,7 +23,7 @@ foreach(dir ${MMOCAP_TEST_DIRS})
   target_link_libraries(mmocap_test_${stage} PRIVATE mmocap::mmocap GTest::gtest_main GTest::gmock)
   target_include_directories(mmocap_test_${stage} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(mmocap_test_${stage} PRIVATE
-    MMOCAP_SHARED_DATA="${MMOCAP_SHARED_DATA}"
+    MMOCAP_DEFAULT_SHARED_DATA="${MMOCAP_SHARED_DATA}"
     MMOCAP_TEST_FIXTURES="${MMOCAP_TEST_FIXTURES}"
     MMOCAP_CLI="$<TARGET_FILE:mmocap_cli>")
   add_dependencies(mmocap_test_${stage} mmocap_cli)
@@ -35,3 +35,11 @@ foreach(dir ${MMOCAP_TEST_DIRS})
   endif()
   gtest_discover_tests(mmocap_test_${stage} TEST_PREFIX "${stage}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The SharedData tests fail, not skip, where MMOCAP_SHARED_DATA names a folder that is not there
+# (tests/test_paths.hpp): one stage's run with such a folder must print that failure.
+add_test(NAME shared_data.TestsFailWhereRequiredDataAreMissing
+         COMMAND mmocap_test_real_walk --gtest_filter=*SharedData*)
+set_tests_properties(shared_data.TestsFailWhereRequiredDataAreMissing PROPERTIES
+  ENVIRONMENT "MMOCAP_SHARED_DATA=${CMAKE_CURRENT_BINARY_DIR}/no-shared-data"
+  PASS_REGULAR_EXPRESSION "no-shared-data: no such folder.*FAILED TEST")

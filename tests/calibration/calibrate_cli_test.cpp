@@ -10,22 +10,23 @@
 #include "mmocap/io/body_json.hpp"
 #include "run_cli.hpp"
 #include "temp_dir.hpp"
+#include "test_paths.hpp"
 
 namespace mmocap {
 namespace {
 
 using ::testing::HasSubstr;
 
-const std::string kExamples =
-    (std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() / "examples/neura-s02").string();
-const std::string kRaw = std::string(MMOCAP_SHARED_DATA) + "/neura-s02/rawimu-mt";
+const std::string kExamples = test::examples("neura-s02");
+const std::string kRaw = test::shared_data("neura-s02/rawimu-mt");
 
 std::string calibrate_args(const std::string& out) {
   return "calibrate " + kRaw + " --format xsens-mt --sensors " + kExamples + "/SENSORS.json --body " + kExamples +
          "/BODY.json -o " + out;
 }
 
-TEST(CalibrateCli, WritesTheMountingsIntoTheBody) {
+TEST(CalibrateCliSharedData, WritesTheMountingsIntoTheBody) {
+  MMOCAP_NEEDS_SHARED_DATA();
   test::TempDir dir;
   const auto out = dir.file("s02.body.json");
   const auto r = test::run_cli(calibrate_args(out));
@@ -48,7 +49,8 @@ TEST(CalibrateCli, WritesTheMountingsIntoTheBody) {
   EXPECT_TRUE(read_body_json(out).has_all_mountings());
 }
 
-TEST(CalibrateCli, BadCalls) {
+TEST(CalibrateCliSharedData, BadCalls) {
+  MMOCAP_NEEDS_SHARED_DATA();
   test::TempDir dir;
   const auto no_map = test::run_cli("calibrate " + kRaw + " --format xsens-mt --body " + kExamples +
                                     "/BODY.json -o " + dir.file("a.json"));

@@ -14,14 +14,13 @@
 #include "mmocap/evaluation/mounting_truth.hpp"
 #include "mmocap/io/vicon_csv.hpp"
 #include "mmocap/io/xsens_mt.hpp"
+#include "test_paths.hpp"
 
 namespace mmocap {
 namespace {
 
-const std::string kNeura = std::string(MMOCAP_SHARED_DATA) + "/neura-s02";
-const std::string kSensors =
-    (std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() / "examples/neura-s02/SENSORS.json")
-        .string();
+const std::string kNeura = test::shared_data("neura-s02");
+const std::string kSensors = test::examples("neura-s02/SENSORS.json");
 constexpr std::size_t kCropFirst = 1119;  // Vicon row 0 = recording row 1119 (SOURCES.txt)
 
 double deg(double r) { return r * 180.0 / std::numbers::pi; }
@@ -31,7 +30,8 @@ const XsensMtRecording& neura() {
   return x;
 }
 
-TEST(MountingReal, NeuraS02AgainstVicon) {
+TEST(MountingRealSharedData, NeuraS02AgainstVicon) {
+  MMOCAP_NEEDS_SHARED_DATA();
   const auto& x = neura();
   const auto cal = calibrate_mountings(x.recording);
   const auto truth = vicon_truth(read_vicon_csv(kNeura + "/vicon/S02-Trial-Walk-1.csv"));
@@ -61,7 +61,8 @@ TEST(MountingReal, NeuraS02AgainstVicon) {
   }
 }
 
-TEST(MountingReal, AKnownStanceLeanIsHonoured) {
+TEST(MountingRealSharedData, AKnownStanceLeanIsHonoured) {
+  MMOCAP_NEEDS_SHARED_DATA();
   // Vicon sees the thighs lean 8.8/9.6 and the shanks 7.2/7.7 degrees in the stance (part of it sideways).
   // Passing a forward lean of 7 and 6 degrees brings the tilt errors from 5-9 down to 1.0-4.4 degrees (measured);
   // the wrong sign would double them.
@@ -80,7 +81,8 @@ TEST(MountingReal, AKnownStanceLeanIsHonoured) {
   }
 }
 
-TEST(MountingReal, TurningTheSensorsTurnsTheMountings) {
+TEST(MountingRealSharedData, TurningTheSensorsTurnsTheMountings) {
+  MMOCAP_NEEDS_SHARED_DATA();
   // S' = R S for every sensor: q_BS' must be q_BS * R^-1, whatever R (no axis of S is special to calibration).
   auto rec = neura().recording;
   const auto before = calibrate_mountings(rec);
@@ -100,7 +102,8 @@ TEST(MountingReal, TurningTheSensorsTurnsTheMountings) {
   }
 }
 
-TEST(MountingReal, BodyGetsEveryMounting) {
+TEST(MountingRealSharedData, BodyGetsEveryMounting) {
+  MMOCAP_NEEDS_SHARED_DATA();
   const auto cal = calibrate_mountings(neura().recording);
   Body body;
   body.sensor(Segment::pelvis).p_B_sensor = Eigen::Vector3d(-0.1, 0, 0.05);
@@ -109,7 +112,8 @@ TEST(MountingReal, BodyGetsEveryMounting) {
   EXPECT_EQ(*b.sensor(Segment::pelvis).p_B_sensor, Eigen::Vector3d(-0.1, 0, 0.05));
 }
 
-TEST(MountingReal, CompleteMountingsKeepsGivenOnes) {
+TEST(MountingRealSharedData, CompleteMountingsKeepsGivenOnes) {
+  MMOCAP_NEEDS_SHARED_DATA();
   Body body;
   const Eigen::Quaterniond given(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()));
   body.sensor(Segment::foot_r).q_BS = given;
@@ -130,7 +134,8 @@ std::string error_of(const Recording& rec) {
   return "(no error)";
 }
 
-TEST(MountingBad, Refusals) {
+TEST(MountingBadSharedData, Refusals) {
+  MMOCAP_NEEDS_SHARED_DATA();
   const auto& full = neura().recording;
   // No still stance: start the recording in the middle of the walk.
   Recording walking = full;

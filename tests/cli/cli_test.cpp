@@ -46,9 +46,10 @@ TEST(Cli, InfoDescribesARecording) {
   EXPECT_THAT(r.output, HasSubstr("still start none"));
 }
 
-TEST(Cli, InfoReadsXsensMtExportsWithASensorMap) {
+TEST(CliSharedData, InfoReadsXsensMtExportsWithASensorMap) {
+  MMOCAP_NEEDS_SHARED_DATA();
   const std::string dir = test::shared_data("neura-s02/rawimu-mt");
-  const std::string sensors = std::string(MMOCAP_TEST_FIXTURES) + "/../../examples/neura-s02/SENSORS.json";
+  const std::string sensors = test::examples("neura-s02/SENSORS.json");
   const auto r = test::run_cli("info " + dir + " --sensors " + sensors);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, ::testing::HasSubstr("samples     2503"));
@@ -61,7 +62,8 @@ TEST(Cli, InfoReadsXsensMtExportsWithASensorMap) {
   EXPECT_THAT(no_map.output, ::testing::HasSubstr("--format xsens-mt needs --sensors SENSORS.json"));
 }
 
-TEST(Cli, EvaluateTakesAPeersBvhAsTheEstimate) {
+TEST(CliSharedData, EvaluateTakesAPeersBvhAsTheEstimate) {
+  MMOCAP_NEEDS_SHARED_DATA();
   // Xsens MVN's export of neura-s02 against the Vicon root, as the issue aligns them: 0.134 m horizontal.
   const auto r = test::run_cli("evaluate " + test::shared_data("neura-s02/xsens/S02-Trial-Walk-1.bvh") + " " +
                                test::shared_data("neura-s02/vicon/S02-Trial-Walk-1.csv") +

@@ -157,6 +157,7 @@ TEST_F(ColumnMapTest, RefusesTimeThatDoesNotIncrease) {
 }
 
 TEST(FootReadersSharedData, XioFilesReadWhole) {
+  MMOCAP_NEEDS_SHARED_DATA();
   // Rows logged twice (same time and values) are dropped: 205 and 252 of them.
   for (const auto& [file, rows] : {std::pair{"short_walk.csv", 16539u - 205u}, std::pair{"long_walk.csv", 28132u - 252u}}) {
     const Recording rec = read_auto(test::shared_data(std::string("feet/xio-gait-tracking/") + file));
@@ -167,6 +168,7 @@ TEST(FootReadersSharedData, XioFilesReadWhole) {
 }
 
 TEST(FootReadersSharedData, GaitmapFilesReadWhole) {
+  MMOCAP_NEEDS_SHARED_DATA();
   for (const auto& [file, rows] : {std::pair{"imu_sample.csv", 7928u}, std::pair{"imu_sample_healthy_stair_up.csv", 5130u},
                                    std::pair{"imu_sample_healthy_stair_down.csv", 4488u}}) {
     const Recording rec = read_auto(test::shared_data(std::string("feet/gaitmap/") + file));

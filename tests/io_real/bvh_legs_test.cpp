@@ -14,13 +14,14 @@
 #include <vector>
 
 #include "mmocap/core/error.hpp"
+#include "test_paths.hpp"
 
 namespace mmocap {
 namespace {
 
 using ::testing::HasSubstr;
 
-const std::string kData = MMOCAP_SHARED_DATA;
+const std::string kData = test::shared_data_root();
 
 // A joint of a fixture's left leg chain from the root down; `role` names the leg joint it is, if any. Offsets
 // in metres, Y up, the subject facing +Z, left +X. The right leg mirrors x and takes `right_name`.
@@ -150,7 +151,8 @@ TEST(BvhLegs, EveryConventionFindsItsLegsUnitAndUpAxis) {
 
 // The shared clips: units cm (16_15), m (131_01), CMU ASF (the cgspeed runs and jumps), mm (Xsens MVN); the
 // cgspeed clips start with a T-pose and MVN with its reference pose, the CMU walks with motion.
-TEST(BvhLegs, SharedClips) {
+TEST(BvhLegsSharedData, SharedClips) {
+  MMOCAP_NEEDS_SHARED_DATA();
   struct Clip {
     std::string file;
     double metres_per_unit;

@@ -11,11 +11,12 @@
 #include <string>
 
 #include "mmocap/core/error.hpp"
+#include "test_paths.hpp"
 
 namespace mmocap {
 namespace {
 
-const std::string kData = MMOCAP_SHARED_DATA;
+const std::string kData = test::shared_data_root();
 const std::string kCmu1615 = kData + "/bvh/cmu_16_15_walk.bvh";
 const std::string kCmu13101 = kData + "/bvh/cmu_131_01_start_walk_stop_meters.bvh";
 const std::string kMvn = kData + "/neura-s02/xsens/S02-Trial-Walk-1.bvh";
@@ -37,7 +38,8 @@ double root_path_horizontal_m(const BvhClip& clip, BvhLengthUnit unit, Eigen::Ve
   return (b - a).head<2>().norm();
 }
 
-TEST(BvhReal, Cmu1615Walk) {
+TEST(BvhRealSharedData, Cmu1615Walk) {
+  MMOCAP_NEEDS_SHARED_DATA();
   const auto clip = read_bvh(kCmu1615);
   EXPECT_EQ(clip.frame_count(), 471u);
   EXPECT_NEAR(clip.frame_time_s, 1.0 / 120.0, 1e-7);
@@ -63,7 +65,8 @@ TEST(BvhReal, Cmu1615Walk) {
   EXPECT_NEAR(p0.z(), -151.953, 1e-9);
 }
 
-TEST(BvhReal, Cmu13101StartWalkStopInMetres) {
+TEST(BvhRealSharedData, Cmu13101StartWalkStopInMetres) {
+  MMOCAP_NEEDS_SHARED_DATA();
   const auto clip = read_bvh(kCmu13101);
   EXPECT_EQ(clip.frame_count(), 995u);
   EXPECT_NEAR(clip.frame_time_s, 1.0 / 120.0, 1e-6);
@@ -80,7 +83,8 @@ TEST(BvhReal, Cmu13101StartWalkStopInMetres) {
   EXPECT_LT(a.z(), 1.1);
 }
 
-TEST(BvhReal, XsensMvn) {
+TEST(BvhRealSharedData, XsensMvn) {
+  MMOCAP_NEEDS_SHARED_DATA();
   const auto clip = read_bvh(kMvn);
   EXPECT_EQ(clip.frame_count(), 2503u);
   EXPECT_NEAR(clip.frame_time_s, 0.01, 1e-12);
@@ -223,7 +227,8 @@ FloorStats floor_stats(const BvhClip& clip, BvhLengthUnit unit, std::initializer
   return {lo, hi - lo};
 }
 
-TEST(BvhReal, FeetReturnToTheFloor) {
+TEST(BvhRealSharedData, FeetReturnToTheFloor) {
+  MMOCAP_NEEDS_SHARED_DATA();
   const auto cmu = floor_stats(read_bvh(kCmu1615), BvhLengthUnit::centimetre,
                                {"ltoes_EndSite", "rtoes_EndSite", "lfoot", "rfoot"});
   const auto mvn = floor_stats(read_bvh(kMvn), BvhLengthUnit::millimetre,

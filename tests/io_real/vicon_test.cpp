@@ -15,11 +15,12 @@
 #include "mmocap/evaluation/align.hpp"
 #include "mmocap/io/bvh_trajectory.hpp"
 #include "temp_dir.hpp"
+#include "test_paths.hpp"
 
 namespace mmocap {
 namespace {
 
-const std::string kNeura = std::string(MMOCAP_SHARED_DATA) + "/neura-s02";
+const std::string kNeura = test::shared_data("neura-s02");
 const std::string kVicon = kNeura + "/vicon/S02-Trial-Walk-1.csv";
 const std::string kMvn = kNeura + "/xsens/S02-Trial-Walk-1.bvh";
 
@@ -28,7 +29,8 @@ double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return deg(std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)));
 }
 
-TEST(ViconReal, ReadsTheToolboxCsv) {
+TEST(ViconRealSharedData, ReadsTheToolboxCsv) {
+  MMOCAP_NEEDS_SHARED_DATA();
   const auto v = read_vicon_csv(kVicon);
   EXPECT_EQ(v.size(), 955u);
   EXPECT_EQ(v.rate_hz, 100.0);
@@ -50,7 +52,8 @@ TEST(ViconReal, ReadsTheToolboxCsv) {
   EXPECT_NEAR(hi_y, 2.41, 0.01);
 }
 
-TEST(ViconReal, SegmentFramesAreMmocapsB) {
+TEST(ViconRealSharedData, SegmentFramesAreMmocapsB) {
+  MMOCAP_NEEDS_SHARED_DATA();
   const auto v = read_vicon_csv(kVicon);
   const auto t = vicon_truth(v);
   ASSERT_TRUE(t.has_orientations());
@@ -73,7 +76,8 @@ TEST(ViconReal, SegmentFramesAreMmocapsB) {
   }
 }
 
-TEST(ViconReal, MvnAgainstViconRoot) {
+TEST(ViconRealSharedData, MvnAgainstViconRoot) {
+  MMOCAP_NEEDS_SHARED_DATA();
   const auto truth = vicon_truth(read_vicon_csv(kVicon));
   const auto mvn = bvh_trajectory(read_bvh(kMvn), mvn_neura_s02_options());
   ASSERT_EQ(truth.size(), 955u);
@@ -94,7 +98,8 @@ TEST(ViconReal, MvnAgainstViconRoot) {
   EXPECT_NEAR(deg(e.yaw_rad), 20.6, 0.1);
 }
 
-TEST(ViconReal, StandingLengths) {
+TEST(ViconRealSharedData, StandingLengths) {
+  MMOCAP_NEEDS_SHARED_DATA();
   const auto l = measure_vicon_lengths(read_vicon_csv(kVicon), 10);
   EXPECT_NEAR(l.thigh_l_m, 0.4165, 0.001);
   EXPECT_NEAR(l.hip_width_m, 0.185, 0.002);
@@ -151,7 +156,8 @@ TEST(ViconBad, Messages) {
 namespace mmocap {
 namespace {
 
-TEST(TrajectoryInput, EveryFormatGivesTheSameRoot) {
+TEST(TrajectoryInputSharedData, EveryFormatGivesTheSameRoot) {
+  MMOCAP_NEEDS_SHARED_DATA();
   EXPECT_EQ(find_trajectory_format("vicon-csv"), TrajectoryFormat::vicon_csv);
   EXPECT_EQ(find_trajectory_format("bvh"), TrajectoryFormat::bvh);
   EXPECT_EQ(find_trajectory_format("c3d"), std::nullopt);

@@ -13,6 +13,7 @@
 
 #include "mmocap/core/error.hpp"
 #include "mmocap/io/csv_reader.hpp"
+#include "test_paths.hpp"
 
 namespace mmocap {
 namespace {
@@ -20,10 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-const std::string kNeura = std::string(MMOCAP_SHARED_DATA) + "/neura-s02";
-const std::string kExampleSensors =
-    (std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() / "examples/neura-s02/SENSORS.json")
-        .string();
+const std::string kNeura = test::shared_data("neura-s02");
+const std::string kExampleSensors = test::examples("neura-s02/SENSORS.json");
 
 // A fresh folder per test, removed at the end.
 class TempDir {
@@ -73,7 +72,8 @@ std::string error_of(const std::vector<std::string>& paths, const SensorMap& map
 
 // ---- the real export ------------------------------------------------------------------------------------------
 
-TEST(XsensMtReal, NeuraS02AgreesWithTheToolboxCrops) {
+TEST(XsensMtRealSharedData, NeuraS02AgreesWithTheToolboxCrops) {
+  MMOCAP_NEEDS_SHARED_DATA();
   const auto map = read_sensor_map_json(kExampleSensors);
   const auto x = read_xsens_mt({kNeura + "/rawimu-mt"}, map);
   const auto& rec = x.recording;
@@ -120,7 +120,8 @@ TEST(XsensMtReal, NeuraS02AgreesWithTheToolboxCrops) {
   }
 }
 
-TEST(XsensMtReal, ListOfFilesMappedByFileName) {
+TEST(XsensMtRealSharedData, ListOfFilesMappedByFileName) {
+  MMOCAP_NEEDS_SHARED_DATA();
   const auto map = parse_sensor_map_json(
       R"({"format":"xsens-mt","sensors":{"S02-Trial-Walk-1-000_00B40B91.txt":"pelvis"}})", "map.json");
   const auto x = read_xsens_mt({kNeura + "/rawimu-mt/S02-Trial-Walk-1-000_00B40B91.txt"}, map);

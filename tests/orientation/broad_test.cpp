@@ -11,6 +11,7 @@
 #include "mmocap/io/broad_hdf5.hpp"
 #include "mmocap/orientation/estimate.hpp"
 #include "orientation/scenario.hpp"
+#include "test_paths.hpp"
 
 namespace mmocap {
 namespace {
@@ -22,7 +23,7 @@ const std::array<const char*, 8> kTrials = {
     "16_undisturbed_fast_translation_B", "24_disturbed_tapping_A",         "27_disturbed_phone_vibration_B",
     "30_disturbed_stationary_magnet_C",  "33_disturbed_attached_magnet_2cm"};
 
-std::string trial_path(const char* name) { return std::string(MMOCAP_SHARED_DATA) + "/broad/" + name + ".hdf5"; }
+std::string trial_path(const char* name) { return test::shared_data("broad/") + name + ".hdf5"; }
 
 TEST(OrientationError, SplitsHeadingAndInclination) {
   const Eigen::Quaterniond ref = rotation::exp_map(Eigen::Vector3d(0.3, -0.5, 1.0));
@@ -50,7 +51,8 @@ TEST(OrientationError, RmseSkipsNaNAndUnscoredSamples) {
   EXPECT_NEAR(r.heading_deg, 2.0, 1e-9);
 }
 
-TEST(BroadReader, ReadsATrial) {
+TEST(BroadReaderSharedData, ReadsATrial) {
+  MMOCAP_NEEDS_SHARED_DATA();
   const BroadTrial t = read_broad_hdf5(trial_path(kTrials[0]));
   EXPECT_NEAR(t.rate_hz, 285.714, 1e-2);
   ASSERT_GT(t.samples.size(), 40000u);
@@ -67,8 +69,9 @@ TEST(BroadReader, ReadsATrial) {
   EXPECT_DOUBLE_EQ(t.time_s[1], 1.0 / t.rate_hz);
 }
 
-TEST(BroadReader, NamesTheFileWhenItIsNotHdf5) {
-  const std::string path = std::string(MMOCAP_SHARED_DATA) + "/broad/SOURCES.txt";
+TEST(BroadReaderSharedData, NamesTheFileWhenItIsNotHdf5) {
+  MMOCAP_NEEDS_SHARED_DATA();
+  const std::string path = test::shared_data("broad/SOURCES.txt");
   try {
     read_broad_hdf5(path);
     FAIL() << "no error";
@@ -100,7 +103,8 @@ Score mean_score(const OrientationConfig& config, const char* label) {
 }
 
 // Bounds: what the defaults achieve (docs/ORIENTATION.md) plus a small margin; VQF's causal mean is 2.42.
-TEST(Broad, CkfCausalAndOfflineScores) {
+TEST(BroadSharedData, CkfCausalAndOfflineScores) {
+  MMOCAP_NEEDS_SHARED_DATA();
   OrientationConfig c;
   const Score causal = mean_score(c, "causal");
   c.offline = true;
@@ -110,7 +114,8 @@ TEST(Broad, CkfCausalAndOfflineScores) {
   EXPECT_LT(offline.total, causal.total);
 }
 
-TEST(Broad, MadgwickScore) {
+TEST(BroadSharedData, MadgwickScore) {
+  MMOCAP_NEEDS_SHARED_DATA();
   OrientationConfig c;
   c.filter = FilterKind::madgwick;
   const Score s = mean_score(c, "madgwick");

@@ -12,6 +12,7 @@
 #include "orientation/scenario.hpp"
 #include "run_cli.hpp"
 #include "temp_dir.hpp"
+#include "test_paths.hpp"
 
 namespace mmocap {
 namespace {
@@ -105,8 +106,9 @@ TEST(OrientCli, RejectsAnUnknownParameter) {
   EXPECT_NE(r.output.find("--param: unknown ckf parameter 'tau'"), std::string::npos) << r.output;
 }
 
-TEST(OrientCli, PrintsTheBroadTable) {
-  const std::string trial = std::string(MMOCAP_SHARED_DATA) + "/broad/11_undisturbed_slow_translation_B.hdf5";
+TEST(OrientCliSharedData, PrintsTheBroadTable) {
+  MMOCAP_NEEDS_SHARED_DATA();
+  const std::string trial = test::shared_data("broad/11_undisturbed_slow_translation_B.hdf5");
   const auto r = test::run_cli("orient --broad " + trial);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("trial"), std::string::npos);
@@ -116,8 +118,9 @@ TEST(OrientCli, PrintsTheBroadTable) {
 
 // --body-worn runs the filter the pipeline uses (body_worn_ckf_params): another heading weighting, so another
 // score on the same trial, and the output file says which.
-TEST(OrientCli, BodyWornSelectsThePipelinesParameters) {
-  const std::string trial = std::string(MMOCAP_SHARED_DATA) + "/broad/07_undisturbed_fast_rotation_B.hdf5";
+TEST(OrientCliSharedData, BodyWornSelectsThePipelinesParameters) {
+  MMOCAP_NEEDS_SHARED_DATA();
+  const std::string trial = test::shared_data("broad/07_undisturbed_fast_rotation_B.hdf5");
   const auto mean_line = [](const std::string& out) { return out.substr(out.find("mean (deg RMSE)")); };
   const auto plain = test::run_cli("orient --broad " + trial);
   const auto body = test::run_cli("orient --broad " + trial + " --body-worn");
@@ -135,9 +138,10 @@ TEST(OrientCli, BodyWornSelectsThePipelinesParameters) {
   EXPECT_NE(first.find("body-worn=yes"), std::string::npos) << first;
 }
 
-TEST(OrientCli, TurnsABroadTrialIntoACsv) {
+TEST(OrientCliSharedData, TurnsABroadTrialIntoACsv) {
+  MMOCAP_NEEDS_SHARED_DATA();
   test::TempDir dir;
-  const std::string trial = std::string(MMOCAP_SHARED_DATA) + "/broad/11_undisturbed_slow_translation_B.hdf5";
+  const std::string trial = test::shared_data("broad/11_undisturbed_slow_translation_B.hdf5");
   const auto r = test::run_cli("orient " + trial + " -o " + dir.file("q.csv") + " --no-mag --earth ned");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto lines = data_lines(dir.file("q.csv"));

@@ -12,12 +12,13 @@
 #include "mmocap/io/recording_input.hpp"
 #include "mmocap/io/trajectory_input.hpp"
 #include "mmocap/pipeline/estimate.hpp"
+#include "test_paths.hpp"
 
 namespace mmocap {
 namespace {
 
-const std::string kData = std::string(MMOCAP_SHARED_DATA) + "/neura-s02";
-const std::string kExample = std::string(MMOCAP_TEST_FIXTURES) + "/../../examples/neura-s02";
+const std::string kData = test::shared_data("neura-s02");
+const std::string kExample = test::examples("neura-s02");
 
 struct Walk {
   Recording rec;
@@ -45,7 +46,8 @@ double mvn_rmse() {
       read_trajectory_input({kData + "/xsens/S02-Trial-Walk-1.bvh", TrajectoryFormat::bvh, mvn_neura_s02_options()}));
 }
 
-TEST(NeuraS02, ReanchoredOnTheFeetBeatsXsensMvn) {
+TEST(NeuraS02SharedData, ReanchoredOnTheFeetBeatsXsensMvn) {
+  MMOCAP_NEEDS_SHARED_DATA();
   const auto both = pipeline::estimate_both(walk().rec, walk().body);
   const double mvn = mvn_rmse();
   const double paper = horizontal_rmse(both.paper);
@@ -62,7 +64,8 @@ TEST(NeuraS02, ReanchoredOnTheFeetBeatsXsensMvn) {
   EXPECT_GT(integration, 10 * paper);
 }
 
-TEST(NeuraS02, PerSensorHeadingIsWhatMakesTheChainWork) {
+TEST(NeuraS02SharedData, PerSensorHeadingIsWhatMakesTheChainWork) {
+  MMOCAP_NEEDS_SHARED_DATA();
   // The floor turns each leg sensor's magnetometer heading by its own constant: one common earth frame (the
   // pelvis') puts those turns into the legs. The joints' heading check (kinematics/joint_heading.hpp) turns back
   // the one that is more than a quarter turn off (the left shank's, 177 deg), not the feet's 50 deg.

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "mmocap/report/reproduce.hpp"
+#include "test_paths.hpp"
 
 namespace mmocap::report {
 namespace {
@@ -17,10 +18,11 @@ TEST(Beyond, TargetsFollowTheIssue) {
 
 // One trial of the scenario rows and the shared clips: every row runs, and INT is worse than Est+ZUPT on the
 // walks that the estimator handles today.
-TEST(Beyond, EveryRowRunsAndPrintsItsTarget) {
+TEST(BeyondSharedData, EveryRowRunsAndPrintsItsTarget) {
+  MMOCAP_NEEDS_SHARED_DATA();
   ReproduceOptions o;
   o.trials = 1;
-  const auto rows = run_beyond(o, std::string(MMOCAP_SHARED_DATA) + "/bvh");
+  const auto rows = run_beyond(o, test::shared_data("bvh"));
   ASSERT_EQ(rows.size(), 15u);
   for (const BeyondRow& r : rows) {
     EXPECT_TRUE(r.skipped.empty()) << r.motion << ": " << r.skipped;

@@ -227,7 +227,8 @@ TEST_F(PlotCommand, WritesTheFigureAndRefusesToOverwrite) {
   }
 }
 
-TEST_F(PlotCommand, DrawsAPeersBvhOverARealTruth) {
+TEST_F(PlotCommand, DrawsAPeersBvhOverARealTruthSharedData) {
+  MMOCAP_NEEDS_SHARED_DATA();
   // neura-s02: Xsens MVN's export laid over Vicon's root by start+yaw, beside the same path as a trajectory CSV.
   const std::string data = test::shared_data("neura-s02");
   const std::string mvn_bvh = data + "/xsens/S02-Trial-Walk-1.bvh";

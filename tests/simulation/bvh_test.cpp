@@ -20,6 +20,7 @@
 #include "mmocap/simulation/bvh_motion.hpp"
 #include "mmocap/simulation/track.hpp"
 #include "mmocap/simulation/simulate.hpp"
+#include "test_paths.hpp"
 
 namespace mmocap::sim {
 namespace {
@@ -27,7 +28,8 @@ namespace {
 // BVH mode: the root path is the clip's (hip midpoint) to 1 mm; lengths are constant; the signals are sane.
 // The CMU cgspeed clips (ASF units, a T-pose in frame 0, starting in motion) as well as the walks; 09_03's
 // last four frames are a capture glitch and are cut with --bvh-end's option.
-TEST(BvhMode, ReproducesTheClipsRootPath) {
+TEST(BvhModeSharedData, ReproducesTheClipsRootPath) {
+  MMOCAP_NEEDS_SHARED_DATA();
   struct Clip {
     const char* file;
     std::optional<std::size_t> end_frame;
@@ -43,7 +45,7 @@ TEST(BvhMode, ReproducesTheClipsRootPath) {
                         Clip{"cmu_16_35_run.bvh", {}, 3.0, 250.0, 0}, Clip{"cmu_09_03_run.bvh", 125, 3.0, 250.0, 1},
                         Clip{"cmu_16_06_forward_jump.bvh", {}, 1.0, 250.0, 2},
                         Clip{"cmu_83_45_hop_forward.bvh", {}, 0.3, 250.0, 10}}) {
-    const std::string path = std::string(MMOCAP_SHARED_DATA) + "/bvh/" + c.file;
+    const std::string path = test::shared_data("bvh/") + c.file;
     const BvhClip raw = read_bvh(path);
     const auto legs = find_bvh_legs(raw);
     const double mpu = infer_metres_per_unit(raw, legs);
@@ -115,9 +117,10 @@ TEST(BvhMode, ReproducesTheClipsRootPath) {
   }
 }
 
-TEST(BvhMode, SegmentLengthsConstant) {
+TEST(BvhModeSharedData, SegmentLengthsConstant) {
+  MMOCAP_NEEDS_SHARED_DATA();
   SimulationConfig cfg;
-  cfg.bvh_path = std::string(MMOCAP_SHARED_DATA) + "/bvh/cmu_16_15_walk.bvh";
+  cfg.bvh_path = test::shared_data("bvh/cmu_16_15_walk.bvh");
   const Simulation sim = simulate(cfg);
   for (double t = 0.0; t < sim.plan.duration_s; t += 0.05) {
     const BodyState st = evaluate(sim.plan, sim.true_body, t);
@@ -146,7 +149,7 @@ const char* const kStartWalkStop = "cmu_131_01_start_walk_stop_meters.bvh";
 
 Simulation simulate_clip(const char* file) {
   SimulationConfig cfg;
-  cfg.bvh_path = std::string(MMOCAP_SHARED_DATA) + "/bvh/" + file;
+  cfg.bvh_path = test::shared_data("bvh/") + file;
   return simulate(cfg);
 }
 
@@ -245,7 +248,8 @@ TEST(BvhMode, FlightOnlyWhenTheRootFallsFreely) {
 }
 
 // Neither clip has a jump in it: no flight, and a foot is always down.
-TEST(BvhMode, WalksHaveNoFlightAndAFootIsAlwaysDown) {
+TEST(BvhModeSharedData, WalksHaveNoFlightAndAFootIsAlwaysDown) {
+  MMOCAP_NEEDS_SHARED_DATA();
   for (const char* file : {kWalk, kStartWalkStop}) {
     const Simulation sim = simulate_clip(file);
     std::size_t flight = 0, none = 0, walk = 0;
@@ -261,7 +265,8 @@ TEST(BvhMode, WalksHaveNoFlightAndAFootIsAlwaysDown) {
 }
 
 // The plain walk: single support alternates left, right, left, ... with a short double support between steps.
-TEST(BvhMode, StepsAlternateWithDoubleSupportBetween) {
+TEST(BvhModeSharedData, StepsAlternateWithDoubleSupportBetween) {
+  MMOCAP_NEEDS_SHARED_DATA();
   const Simulation sim = simulate_clip(kWalk);
   const Trajectory& tr = sim.truth;
   std::size_t first = tr.size(), last = 0;
@@ -295,7 +300,8 @@ TEST(BvhMode, StepsAlternateWithDoubleSupportBetween) {
 
 // While a foot is flagged down, its contact point (the sole point that carries it) hardly moves; it never moves
 // at a swinging foot's speed (2-5 m/s). The clips' markers slide a little (up to ~1 m/s at 131_01's toe-offs).
-TEST(BvhMode, ContactPointIsNearlyStillWhileDown) {
+TEST(BvhModeSharedData, ContactPointIsNearlyStillWhileDown) {
+  MMOCAP_NEEDS_SHARED_DATA();
   for (const char* file : {kWalk, kStartWalkStop}) {
     const Simulation sim = simulate_clip(file);
     constexpr double h = 0.005;
@@ -331,7 +337,8 @@ TEST(BvhMode, ContactPointIsNearlyStillWhileDown) {
 // and as the estimator's per-sensor heading assumes; a foot that stands turned out there has its sole turned in
 // its frame instead (131_01 starts with the feet turned out by about 20 degrees), and the sensors are mounted on
 // the same frames that the body file states.
-TEST(BvhMode, SegmentsFaceForwardAtTheCalibrationPoseAndTheFeetKeepTheirToeOut) {
+TEST(BvhModeSharedData, SegmentsFaceForwardAtTheCalibrationPoseAndTheFeetKeepTheirToeOut) {
+  MMOCAP_NEEDS_SHARED_DATA();
   const Simulation sim = simulate_clip(kStartWalkStop);
   for (Segment seg : kSegments) {
     const Eigen::Vector3d x = sim.truth.q_WB[index(seg)][0] * Eigen::Vector3d::UnitX();
@@ -351,7 +358,8 @@ TEST(BvhMode, SegmentsFaceForwardAtTheCalibrationPoseAndTheFeetKeepTheirToeOut) 
 
 // The knee's twist (of the shank relative to the thigh, about the shank's z: the twist of a swing-twist
 // decomposition) is the constant that the calibration frames' turns give it at the first frame.
-TEST(BvhMode, KneeHasNoTwistAndTheShanksDoNotSpin) {
+TEST(BvhModeSharedData, KneeHasNoTwistAndTheShanksDoNotSpin) {
+  MMOCAP_NEEDS_SHARED_DATA();
   const Simulation sim = simulate_clip(kStartWalkStop);
   auto twist = [&](Side side, std::size_t i) {
     const Eigen::Quaterniond knee = sim.truth.q_WB[index(thigh(side))][i].conjugate() *

@@ -13,6 +13,7 @@
 #include "mmocap/io/body_json.hpp"
 #include "mmocap/io/recording_csv.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
+#include "test_paths.hpp"
 
 namespace mmocap {
 namespace {
@@ -69,8 +70,9 @@ TEST_F(SimulateCli, ListNamesEveryScenario) {
 }
 
 // The BVH flags: bad values named, and only with --bvh; the old scenario name still runs.
-TEST_F(SimulateCli, BvhFlagsAndOldNames) {
-  const std::string clip = std::string(MMOCAP_SHARED_DATA) + "/bvh/cmu_09_03_run.bvh";
+TEST_F(SimulateCli, BvhFlagsAndOldNamesSharedData) {
+  MMOCAP_NEEDS_SHARED_DATA();
+  const std::string clip = test::shared_data("bvh/cmu_09_03_run.bvh");
   Result r = run_cli("simulate --bvh " + clip + " --bvh-unit feet -o " + at("u"));
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.output.find("--bvh-unit: expected m, cm, mm, inch or asf, got 'feet'"), std::string::npos) << r.output;
