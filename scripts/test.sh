@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's second command: installs what is needed, builds with warnings as errors, runs every test, then
-# builds and runs the whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer. CI runs this.
+# builds and runs the whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer, then fuzzes every reader. CI runs this.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -23,3 +23,7 @@ bash scripts/build.sh build-sanitize -DMMOCAP_WERROR=ON -DMMOCAP_SANITIZE=ON -DM
   "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-sanitize --output-on-failure --parallel "$(nproc)"
+
+echo "== fuzz every reader (libFuzzer + ASan + UBSan; budget: build and runs within 6 minutes on 2 cores)"
+# Fails, never skips, when clang or libFuzzer is missing. Longer runs: scripts/fuzz.sh (docs/RELIABILITY.md).
+FUZZ_SECONDS=20 bash scripts/fuzz.sh build-fuzz

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include "input_error.hpp"
@@ -15,7 +16,10 @@
 #include "mmocap/io/broad_hdf5.hpp"
 #include "mmocap/io/bvh.hpp"
 #include "mmocap/io/data_quality.hpp"
+#include "mmocap/io/foot_datasets.hpp"
+#include "mmocap/io/mapped_csv.hpp"
 #include "mmocap/io/output_file.hpp"
+#include "mmocap/io/recording_input.hpp"
 #include "mmocap/io/recording_csv.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
 #include "mmocap/io/vicon_csv.hpp"
@@ -126,6 +130,21 @@ TEST(HostileFiles, DevicesAreNotReadAsFiles) {
   EXPECT_THAT(input_error_of([] { read_trajectory_csv("/dev/zero"); }), HasSubstr("/dev/zero:1: a line longer"));
 }
 
+// Found by checking issue 14's rows with the Release binary: `mmocap info /dev/zero` hung, because guessing the
+// format (is it x-io or gaitmap?) read the whole first line, which /dev/zero never ends.
+TEST(HostileFiles, GuessingTheFormatReadsOnlyTheStartOfAFile) {
+  EXPECT_EQ(sniff_foot_dataset("/dev/zero"), std::nullopt);
+  RecordingInput in;
+  in.paths = {"/dev/zero"};
+  in.format = guess_recording_format(in.paths);
+  EXPECT_EQ(in.format, RecordingFormat::csv);
+  EXPECT_THAT(input_error_of([&] { read_recording_input(in); }), HasSubstr("/dev/zero:1: a line longer"));
+  test::TempDir dir;
+  const std::string path = dir.file("x.csv");
+  std::ofstream(path, std::ios::binary) << "Time (s),Gyroscope X (deg/s)" << std::string(3 << 20, ',');
+  EXPECT_EQ(sniff_foot_dataset(path), FootDataset::xio) << "a first line longer than what is read";
+}
+
 TEST(HostileCsv, RatesOutsideOneHertzToTenKilohertzAreRefused) {
   test::TempDir dir;
   const std::string fast = dir.file("fast.csv");
@@ -136,6 +155,25 @@ TEST(HostileCsv, RatesOutsideOneHertzToTenKilohertzAreRefused) {
   write_text(vicon, "// fs=1e308\nPELV_1,PELV_2,PELV_3\n0,0,0\n0,0,0\n");
   EXPECT_THAT(input_error_of([&] { read_vicon_csv(vicon); }),
               HasSubstr("vicon.csv: comment 'fs=1e308': expected a sample rate from 1 to 10000 Hz"));
+}
+
+// Found by rechecking item 1 on the newer column-map reader: "rate_hz": 1e-6 read as a 0 Hz, 18-year recording.
+TEST(HostileColumnMap, RatesOutsideOneHertzToTenKilohertzAreRefused) {
+  const auto map = [](const std::string& timing) {
+    return R"({"format": "csv-columns", )" + timing +
+           R"(, "sensors": {"s": {"acc": ["ax", "ay", "az"], "acc_unit": "g", "gyr": ["gx", "gy", "gz"],
+               "gyr_unit": "rad/s"}}})";
+  };
+  EXPECT_THAT(input_error_of([&] { parse_column_map_json(map(R"("rate_hz": 1e-6)"), "m.json"); }),
+              HasSubstr("m.json: key 'rate_hz': expected a sample rate from 1 to 10000 Hz, found 1e-06 Hz"));
+  EXPECT_THAT(input_error_of([&] { parse_column_map_json(map(R"("rate_hz": 1e9)"), "m.json"); }),
+              HasSubstr("found 1e+09 Hz"));
+  test::TempDir dir;
+  const std::string fast = dir.file("fast.csv");
+  write_text(fast, "t,ax,ay,az,gx,gy,gz\n0,0,0,1,0,0,0\n1e-9,0,0,1,0,0,0\n2e-9,0,0,1,0,0,0\n");
+  const ColumnMap by_time = parse_column_map_json(map(R"("time": {"column": "t", "unit": "s"})"), "m.json");
+  EXPECT_THAT(input_error_of([&] { read_mapped_csv(fast, by_time); }),
+              HasSubstr("fast.csv: column 't' (median step): expected a sample rate from 1 to 10000 Hz, found 1e+09 Hz"));
 }
 
 TEST(HostileXsens, UpdateRateOfZeroOrTooManyDigitsIsRefused) {
@@ -190,6 +228,20 @@ TEST(HostileHdf5, ADatasetShapeTheFileCannotHoldIsRefusedBeforeAllocating) {
   ASSERT_LT(std::filesystem::file_size(path), 100000u);
   EXPECT_THAT(input_error_of([&] { read_broad_hdf5(path); }),
               HasSubstr("bomb.hdf5: dataset 'imu_gyr': its shape 1000000000 x 3 declares 24000000000 bytes"));
+}
+
+// Found by fuzz_broad_hdf5 (tests/fixtures/hdf5/README.md): the errors are inside HDF5 1.10.8, which mmocap
+// cannot fix; what mmocap can do is refuse the files, naming them, and it does. Under AddressSanitizer the library's
+// overread and its terabyte malloc stop the process before HDF5 returns its error, so the test runs only without.
+TEST(HostileHdf5, CorruptFilesTheFuzzerFoundAreRefused) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "HDF5 1.10.8's own memory errors on these files are what ASan reports (tests/fixtures/hdf5)";
+#else
+  EXPECT_THAT(input_error_of([] { read_broad_hdf5(test::fixture("hdf5/corrupt_terabyte_header.hdf5")); }),
+              HasSubstr("corrupt_terabyte_header.hdf5: cannot open the HDF5 file"));
+  EXPECT_THAT(input_error_of([] { read_broad_hdf5(test::fixture("hdf5/corrupt_attribute_overread.hdf5")); }),
+              HasSubstr("corrupt_attribute_overread.hdf5: no dataset 'imu_gyr'"));
+#endif
 }
 
 TEST(HostileRecording, ImplausibleValuesAreDroppedAndCounted) {
