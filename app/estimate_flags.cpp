@@ -9,6 +9,7 @@ pipeline::EstimateOptions EstimateFlags::options() const {
   pipeline::EstimateOptions opt;
   opt.smooth_orientation = smooth;
   opt.orientation.use_mag = !no_mag;
+  opt.params.foot_ins.level_ground = level_ground;
   for (const std::string& p : params) apply_param(opt, p, "--param");
   opt.params.heading = heading == "pelvis" ? kinematics::HeadingReference::pelvis : kinematics::HeadingReference::per_sensor;
   return opt;
@@ -28,6 +29,7 @@ std::string EstimateFlags::command_line(std::string (*quote)(const std::string&)
   std::string cmd;
   if (smooth) cmd += " --smooth-orientation";
   if (no_mag) cmd += " --no-mag";
+  if (level_ground) cmd += " --level-ground";
   if (heading != "per-sensor") cmd += " --heading " + quote(heading);
   for (const std::string& p : params) cmd += " --param " + quote(p);
   return cmd;
@@ -36,6 +38,9 @@ std::string EstimateFlags::command_line(std::string (*quote)(const std::string&)
 void add_estimate_flags(CLI::App* cmd, EstimateFlags& flags) {
   cmd->add_flag("--smooth-orientation", flags.smooth, "Offline forward-backward orientation smoother instead of the causal filter");
   cmd->add_flag("--no-mag", flags.no_mag, "Ignore the magnetometers (heading from the gyroscopes alone)");
+  cmd->add_flag("--level-ground", flags.level_ground,
+                "Assume level ground: each foot's stance at the height of its one before (the foot strapdowns' "
+                "vertical drift taken off; wrong on stairs, ramps and hills)");
   cmd->add_option("--heading", flags.heading,
                   "per-sensor: each sensor's heading from its segment facing forward at the start (the calibration "
                   "pose; for disturbed or absent magnetometers); pelvis: the pelvis' heading for all (one common field)")

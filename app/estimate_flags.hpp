@@ -1,5 +1,6 @@
 #pragma once
-// The pipeline flags that estimate and report share: --smooth-orientation, --no-mag, --heading, --param.
+// The pipeline flags that estimate and report share: --smooth-orientation, --no-mag, --level-ground, --heading,
+// --param.
 
 #include <CLI/CLI.hpp>
 #include <string>
@@ -12,6 +13,7 @@ namespace mmocap::cli {
 struct EstimateFlags {
   bool smooth = false;
   bool no_mag = false;
+  bool level_ground = false;  // foot_ins.level_ground: every stance at the height of the one before
   std::string heading = "per-sensor";
   std::vector<std::string> params;  // NAME=VALUE
 

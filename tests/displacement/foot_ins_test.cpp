@@ -29,9 +29,11 @@ Eigen::Vector3d step_acc(double t, double L, double T) {
 struct Foot {
   FootIns ins;
   double t = 0.0;
+  // The filter's orientation: right while standing unless set, and kept in the swing, where it is wrong.
+  Eigen::Quaterniond q_filter_stand = Eigen::Quaterniond::Identity();
   void stand(double seconds, const Eigen::Vector3d& bias) {
     for (double end = t + seconds; t < end - 1e-9; t += 0.01) {
-      ins.update(t, Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, kG) + bias, Eigen::Vector3d::Zero());
+      ins.update(t, q_filter_stand, Eigen::Vector3d(0, 0, kG) + bias, Eigen::Vector3d::Zero());
     }
   }
   // spin_rad_s adds a steady turn (a foot that never comes to rest).
@@ -42,7 +44,7 @@ struct Foot {
       const Eigen::Quaterniond q(Eigen::AngleAxisd(A * std::sin(w * u) + spin_rad_s * u, Eigen::Vector3d::UnitY()));
       const Eigen::Vector3d f_S = q.conjugate() * (step_acc(u, L, T) + Eigen::Vector3d(0, 0, kG)) + bias;
       // The filter's orientation in the swing is deliberately wrong: the strapdown must not use it there.
-      ins.update(t, Eigen::Quaterniond::Identity(), f_S, Eigen::Vector3d(0, A * w * std::cos(w * u) + spin_rad_s, 0));
+      ins.update(t, q_filter_stand, f_S, Eigen::Vector3d(0, A * w * std::cos(w * u) + spin_rad_s, 0));
     }
   }
 };
@@ -64,6 +66,27 @@ TEST(FootIns, LandsWhereTheStepEndsDespiteABias) {
   r.stand(1.0, bias);
   EXPECT_EQ(r.ins.position(), landed);  // standing: it does not move
   EXPECT_EQ(r.ins.epoch(), 0u);
+}
+
+TEST(FootIns, LevelGroundTakesATiltErrorsHeightDriftOff) {
+  // The filter's pitch 2 degrees off while standing: the swing's forward acceleration leaks into the vertical,
+  // sin(2 deg) * 0.7 m = 2.4 cm of height per stride, which the linear velocity correction does not see.
+  for (bool level : {false, true}) {
+    Foot r{FootIns(FootInsParams{.level_ground = level})};
+    r.q_filter_stand = Eigen::Quaterniond(Eigen::AngleAxisd(2.0 * std::numbers::pi / 180, Eigen::Vector3d::UnitY()));
+    r.stand(1.0, Eigen::Vector3d::Zero());
+    for (int k = 0; k < 3; ++k) {
+      r.swing(0.7, 0.6, Eigen::Vector3d::Zero());
+      r.stand(0.5, Eigen::Vector3d::Zero());
+    }
+    ASSERT_TRUE(r.ins.standing());
+    EXPECT_NEAR(r.ins.position().x(), 2.1, 0.01) << "level_ground " << level;
+    if (level) {
+      EXPECT_NEAR(r.ins.position().z(), 0.0, 1e-9);
+    } else {
+      EXPECT_GT(std::abs(r.ins.position().z()), 0.05);  // three strides' drift: what level_ground removes
+    }
+  }
 }
 
 TEST(FootIns, ASwingTooLongToTrustRestartsFromTheLastStance) {

@@ -61,6 +61,7 @@ void FootIns::update(double time_s, const Eigen::Quaterniond& q_WS, const Eigen:
       const double T = t_last - swing_t0_;
       if (T > 0 && T <= params_.max_swing_s) {
         p_W_ -= v_ / T * swing_moment_;
+        if (params_.level_ground) p_W_.z() = p_stand_.z();
       } else if (T > params_.max_swing_s) {
         p_W_ = p_stand_;
         ++epoch_;

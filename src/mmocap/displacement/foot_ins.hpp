@@ -22,6 +22,8 @@
 // integration. g is the foot's own mean |f| while it stands (exponential mean, gravity_time_constant_s), which
 // cancels its accelerometer's scale error along the vertical. A swing longer than max_swing_s (a foot that never
 // stood still) is not trusted: the position restarts from the foot's last standing one and epoch() counts up.
+// With level_ground (an explicit assumption, off by default) each stance is put at the height of the one before
+// it: the swing's height error at landing comes off like its velocity's.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -35,6 +37,9 @@ struct FootInsParams {
   double min_still_s = 0.05;            // still this long (consecutively) before it counts as standing
   double max_swing_s = 2.0;             // a longer swing is not integrated (the strapdown's error grows as t^3)
   double gravity_time_constant_s = 2.0; // the exponential mean of |f| while standing
+  // Assume level ground: every stance at the height of the one before it (the swing's vertical error at
+  // landing taken off its path like the velocity's). Wrong on stairs, ramps and hills; off by default.
+  bool level_ground = false;
 };
 
 class FootIns {

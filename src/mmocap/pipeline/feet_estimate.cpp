@@ -54,6 +54,10 @@ FootRun run_foot(const Recording& rec, const SensorSeries& series, const FeetOpt
             moment += (rec.time_s[j] - t0) * (rec.time_s[j] - rec.time_s[j - 1]);
             out.p_E[j] -= rate * moment;
           }
+          // What the strapdown moved the landing by beyond that (foot_ins.level_ground's height), spread
+          // linearly in time over the swing.
+          const Eigen::Vector3d rest = ins.position() - out.p_E[last];
+          for (std::size_t j = last_stand + 1; j <= last; ++j) out.p_E[j] += rest * (rec.time_s[j] - t0) / T;
         } else {
           for (std::size_t j = last_stand + 1; j <= last; ++j) out.p_E[j] = out.p_E[last_stand];
         }
