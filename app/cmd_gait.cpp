@@ -11,11 +11,10 @@
 #include "estimate_flags.hpp"
 #include "mmocap/core/error.hpp"
 #include "mmocap/core/sensor_configuration.hpp"
-#include "mmocap/gait/stride_summary.hpp"
-#include "mmocap/gait/strides.hpp"
 #include "mmocap/io/body_json.hpp"
 #include "mmocap/io/output_file.hpp"
 #include "mmocap/report/stride_csv.hpp"
+#include "mmocap/report/stride_tables.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
 #include "mmocap/pipeline/feet_estimate.hpp"
 #include "recording_options.hpp"
@@ -34,26 +33,6 @@ struct GaitConfig {
   EstimateFlags flags;
 };
 
-std::string value_text(double v, std::string_view column) {
-  if (!std::isfinite(v)) return "-";
-  if (column == "turning_deg" || column == "cadence_spm") return fmt::format("{:.1f}", v);
-  return fmt::format("{:.3f}", v);
-}
-
-void print_summary(const std::vector<gait::Stride>& strides) {
-  std::size_t left = 0;
-  for (const auto& s : strides) left += s.foot == Side::left ? 1 : 0;
-  fmt::print("{} strides ({} left, {} right)\n", strides.size(), left, strides.size() - left);
-  fmt::print("{:<16} {:>9} {:>9} {:>7} {:>9} {:>9} {:>10}\n", "parameter", "mean", "SD", "CV %", "left", "right",
-             "asym. %");
-  for (const auto& p : gait::summarize_strides(strides)) {
-    fmt::print("{:<16} {:>9} {:>9} {:>7} {:>9} {:>9} {:>10}\n", p.name, value_text(p.mean, p.name),
-               value_text(p.sd, p.name), std::isfinite(p.cv) ? fmt::format("{:.1f}", 100 * p.cv) : "-",
-               value_text(p.mean_left, p.name), value_text(p.mean_right, p.name),
-               std::isfinite(p.asymmetry) ? fmt::format("{:.1f}", 100 * p.asymmetry) : "-");
-  }
-}
-
 void run_gait(const GaitConfig& c) {
   for (const std::string& out : {c.output, c.trajectory}) {
     if (!out.empty()) check_can_write(out, c.force);  // refuse before the work, not after
@@ -67,7 +46,7 @@ void run_gait(const GaitConfig& c) {
   std::optional<Body> body;
   if (!c.body.empty()) body = read_body_json(c.body, {.allow_any_lengths = c.allow_any_body});
   const auto feet = pipeline::estimate_feet(rec, body ? &*body : nullptr, pipeline::feet_options(opt));
-  const auto strides = gait::find_strides(feet.trajectory, rec, feet.feet_apart_known);
+  const auto& strides = feet.strides;
   write_strides_csv(strides, c.output, WriteOptions{c.force});
   if (!c.trajectory.empty()) write_trajectory_csv(feet.trajectory, c.trajectory, WriteOptions{c.force});
   fmt::print("wrote {} ({}, the foot sensors{})\n", c.output, describe(set),
@@ -79,7 +58,7 @@ void run_gait(const GaitConfig& c) {
     fmt::print("{}: ends {:.3f} m from its start ({:.3f} m horizontally)\n", name(foot(side)), d.norm(),
                std::hypot(d.x(), d.y()));
   }
-  print_summary(strides);
+  fmt::print("{}", report::table_text(report::stride_summary_table(strides)));
 }
 
 }  // namespace

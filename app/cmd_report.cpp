@@ -1,4 +1,5 @@
-// mmocap report INPUT... --body BODY.json [--truth TRUTH.csv] -o REPORT.html [--force]
+// mmocap report INPUT... --body BODY.json [--truth TRUTH.csv] -o REPORT.html [--force]; a feet-only recording
+// (both feet, one foot, pelvis + feet) needs no --body and gets the summary and the stride tables only.
 // Runs the whole job (orientation filters, zupt, the paper's method and INT) and writes one self-contained HTML page:
 // the recording's summary, the calibration used, the figures, the evaluation when a truth is given, every
 // setting, the version (docs/REPORTS.md).
@@ -13,17 +14,20 @@
 #include "commands.hpp"
 #include "trajectory_option.hpp"
 #include "mmocap/core/error.hpp"
+#include "mmocap/core/sensor_configuration.hpp"
 #include "mmocap/calibration/mounting.hpp"
 #include "mmocap/evaluation/metrics.hpp"
 #include "mmocap/io/body_json.hpp"
 #include "mmocap/io/output_file.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
 #include "mmocap/pipeline/estimate.hpp"
+#include "mmocap/pipeline/feet_estimate.hpp"
 #include "mmocap/pipeline/heading_fallback.hpp"
 #include "mmocap/report/html_report.hpp"
 #include "mmocap/report/playback.hpp"
 #include "mmocap/report/plots.hpp"
 #include "mmocap/report/result_report.hpp"
+#include "mmocap/report/stride_tables.hpp"
 #include "estimate_flags.hpp"
 #include "recording_options.hpp"
 #include "terminal_progress.hpp"
@@ -65,7 +69,7 @@ std::string command_line(const ReportConfig& c) {
   if (c.recording.format != "auto") cmd += " --format " + quoted(c.recording.format);
   if (!c.recording.sensors_json.empty()) cmd += " --sensors " + quoted(c.recording.sensors_json);
   for (const auto& p : c.recording.plausible) cmd += " --plausible " + quoted(p);
-  cmd += " --body " + quoted(c.body);
+  if (!c.body.empty()) cmd += " --body " + quoted(c.body);
   if (c.allow_any_body) cmd += " --allow-any-body";
   if (!c.truth.empty()) cmd += " --truth " + quoted(c.truth);
   if (c.truth_format != "csv") cmd += " --truth-format " + quoted(c.truth_format);
@@ -116,6 +120,56 @@ void add_playback(report::ResultReport& r, const Trajectory& estimate, const Bod
       fps, truth != nullptr && truth->has_orientations() ? " and body" : " path");
 }
 
+// The stride tables from the foot sensors' own strapdowns (as `mmocap gait` finds them), when the recording has
+// any; a foot that gives none is a note, not a failed report.
+void add_strides(report::ResultReport& r, const Recording& rec, const Body* body, const pipeline::EstimateOptions& opt) {
+  const SensorSet set = find_sensor_set(rec);
+  if (!set.has(Segment::foot_l) && !set.has(Segment::foot_r)) return;
+  try {
+    const auto feet = pipeline::estimate_feet(rec, body, pipeline::feet_options(opt));
+    r.stride_summary = report::stride_summary_table(feet.strides);
+    r.strides = report::stride_rows_table(feet.strides);
+  } catch (const InputError& e) {
+    r.notes.push_back(std::string("No stride table: ") + e.what());
+  }
+}
+
+void add_common_rows(report::ResultReport& r, const ReportConfig& c, const Recording& rec,
+                     const pipeline::EstimateOptions& opt) {
+  r.recording = summarize(rec);
+  r.title = report::recording_title(*r.recording);
+  r.version = MMOCAP_VERSION;
+  r.command_line = command_line(c);
+  for (const auto& p : c.recording.paths) add_input_rows(r.inputs, "recording", p);
+  if (!c.recording.sensors_json.empty()) add_input_rows(r.inputs, "sensors", c.recording.sensors_json);
+  if (!c.body.empty()) add_input_rows(r.inputs, "body", c.body);
+  r.settings = report::settings_rows(opt);
+}
+
+void write_report(const report::ResultReport& r, const ReportConfig& c, Progress& progress) {
+  progress.begin("writing", 0);
+  OutputFile out(c.output, c.force);
+  out.write(report::make_result_report(r));
+  out.commit();
+  progress.finish();
+  fmt::print("wrote {}\n", c.output);
+}
+
+// Feet without thighs and shanks (docs/GAIT.md): no root, no figures; the summary and the stride tables.
+void run_feet_report(const ReportConfig& c, const Recording& rec, const SensorSet& set,
+                     const pipeline::EstimateOptions& opt, Progress& progress) {
+  std::optional<Body> body;
+  if (!c.body.empty()) body = read_body_json(c.body, {.allow_any_lengths = c.allow_any_body});
+  report::ResultReport r;
+  add_common_rows(r, c, rec, opt);
+  progress.begin("estimating the feet", 0);
+  add_strides(r, rec, body ? &*body : nullptr, opt);
+  r.notes.push_back(fmt::format("{}: the feet's own zero-velocity strapdowns and their stride parameters; no root "
+                                "(that needs the full suit; docs/GAIT.md).", describe(set)));
+  for (const std::string& w : rec.warnings) r.notes.push_back("Degraded data: " + w + ".");
+  write_report(r, c, progress);
+}
+
 void run_report(const ReportConfig& c) {
   check_can_write(c.output, c.force);
   const std::string align_name = c.align.empty() ? "start+yaw" : c.align;
@@ -129,6 +183,16 @@ void run_report(const ReportConfig& c) {
 
   progress.begin("reading", 0);
   const Recording rec = c.recording.load();
+  const SensorSet set = find_sensor_set(rec);
+  if (set.configuration == SensorConfiguration::feet || set.configuration == SensorConfiguration::one_foot ||
+      set.configuration == SensorConfiguration::pelvis_feet) {
+    run_feet_report(c, rec, set, opt, progress);
+    return;
+  }
+  if (c.body.empty()) {
+    throw InputError(rec.source + ": --body is needed for " + describe(set) +
+                     " (the chain's segment lengths); only a feet-only recording is reported without one");
+  }
   const Body body_file = read_body_json(c.body, {.allow_any_lengths = c.allow_any_body});
   // The mountings from the body file where it has all of them, else (or with --calibrate) from the recording.
   std::optional<MountingCalibration> calibration;
@@ -148,16 +212,10 @@ void run_report(const ReportConfig& c) {
   const pipeline::EstimatePair both = pipeline::estimate_both(rec, body, opt);
 
   report::ResultReport r;
-  r.recording = summarize(rec);
-  r.title = report::recording_title(*r.recording);
-  r.version = MMOCAP_VERSION;
-  r.command_line = command_line(c);
-  for (const auto& p : c.recording.paths) add_input_rows(r.inputs, "recording", p);
-  if (!c.recording.sensors_json.empty()) add_input_rows(r.inputs, "sensors", c.recording.sensors_json);
-  add_input_rows(r.inputs, "body", c.body);
+  add_common_rows(r, c, rec, opt);
   if (truth) add_input_rows(r.inputs, "truth", c.truth);
   r.calibration = report::calibration_rows(body, c.body, calibration ? &*calibration : nullptr);
-  r.settings = report::settings_rows(opt);
+  add_strides(r, rec, &body, opt);
 
   // Every method laid over the truth as the table evaluates it; the figure then shows the truth on the
   // estimate's axes (x forward at the start), turned back by the estimate's own alignment.
@@ -210,12 +268,7 @@ void run_report(const ReportConfig& c) {
   for (const std::string& w : rec.warnings) r.notes.push_back("Degraded data: " + w + ".");
   if (!heading_warning.empty()) r.notes.push_back(heading_warning + ".");
 
-  progress.begin("writing", 0);
-  OutputFile out(c.output, c.force);
-  out.write(report::make_result_report(r));
-  out.commit();
-  progress.finish();
-  fmt::print("wrote {}\n", c.output);
+  write_report(r, c, progress);
 }
 
 }  // namespace
@@ -225,8 +278,9 @@ void add_report_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("report", "Run the whole job on a recording and write one self-contained HTML "
                                            "report: summary, calibration, figures, evaluation, settings");
   add_recording_options(cmd, c->recording);
-  cmd->add_option("--body", c->body, "Body file with the lengths, and the sensor mountings unless they are calibrated (*.body.json)")
-      ->required();
+  cmd->add_option("--body", c->body,
+                  "Body file with the lengths, and the sensor mountings unless they are calibrated (*.body.json); "
+                  "optional for a feet-only recording (it then places the feet hip width apart: stride width)");
   add_allow_any_body_flag(cmd, c->allow_any_body);
   cmd->add_option("--truth", c->truth, "Truth to evaluate against and draw (*.truth.csv, or see --truth-format)");
   cmd->add_option("--truth-format", c->truth_format, "csv (docs/FORMATS.md), vicon-csv or bvh (docs/FORMATS-REAL.md)")

@@ -5,6 +5,7 @@
 
 #include <numbers>
 
+#include "mmocap/core/statistics.hpp"
 #include "mmocap/displacement/foot_ins.hpp"
 #include "mmocap/evaluation/jumps.hpp"
 #include "mmocap/evaluation/metrics.hpp"
@@ -92,7 +93,7 @@ TEST(Reproduce, PrintsTheThreeTablesInThePapersLayout) {
   }
   // INT at least ten times worse on the walk, as in the paper.
   EXPECT_GT(ex[0].trials[0].integration.rmse_m.x(), 10.0 * ex[0].trials[0].ours.rmse_m.x());
-  const report::MeanSd m = report::mean_sd({1.0, 2.0, 3.0});
+  const MeanSd m = mean_sd({1.0, 2.0, 3.0});
   EXPECT_DOUBLE_EQ(m.mean, 2.0);
   EXPECT_DOUBLE_EQ(m.sd, 1.0);
 }

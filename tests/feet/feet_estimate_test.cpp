@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "input_error.hpp"
@@ -10,6 +11,7 @@
 #include "mmocap/gait/stride_summary.hpp"
 #include "mmocap/gait/strides.hpp"
 #include "mmocap/pipeline/feet_estimate.hpp"
+#include "mmocap/report/stride_tables.hpp"
 #include "mmocap/simulation/simulate.hpp"
 
 namespace mmocap {
@@ -108,7 +110,7 @@ TEST(FeetAlone, SimulatedWalkStridesWithinTwoPercent) {
     const auto s = simulate_with(sim::Scenario::walk_line, seed, {Segment::foot_l, Segment::foot_r});
     const auto feet = pipeline::estimate_feet(s.recording, &s.measured_body);
     ASSERT_TRUE(feet.feet_apart_known);
-    const auto strides = gait::find_strides(feet.trajectory, s.recording, true);
+    const auto& strides = feet.strides;  // with the body: feet_apart_known, stride width filled
     const auto truth = true_strides(s.truth);
     const StrideComparison c = compare(strides, truth);
     EXPECT_EQ(c.matched, truth.size()) << "seed " << seed;
@@ -126,7 +128,7 @@ TEST(FeetAlone, SimulatedWalkStridesWithinTwoPercent) {
 TEST(FeetAlone, SimulatedRunStridesWithinTwoPercent) {
   const auto s = simulate_with(sim::Scenario::run, 3, {Segment::foot_l, Segment::foot_r});
   const auto feet = pipeline::estimate_feet(s.recording, nullptr);
-  const auto strides = gait::find_strides(feet.trajectory, s.recording, false);
+  const auto& strides = feet.strides;
   const auto truth = true_strides(s.truth);
   const StrideComparison c = compare(strides, truth);
   EXPECT_EQ(c.matched, truth.size());
@@ -193,6 +195,31 @@ TEST(StrideSummary, MeanSdCvAndAsymmetry) {
   EXPECT_NEAR(p.mean_left, 1.05, 1e-12);
   EXPECT_NEAR(p.mean_right, 1.25, 1e-12);
   EXPECT_NEAR(p.asymmetry, 0.2 / 1.15, 1e-12);
+}
+
+TEST(StrideTables, SummaryAndRowsAsTheReportAndGaitShowThem) {
+  std::vector<gait::Stride> strides(3);
+  const double lengths[] = {1.0, 1.2, 1.1};  // left, right, left
+  for (int i = 0; i < 3; ++i) {
+    strides[i].foot = i % 2 == 0 ? Side::left : Side::right;
+    strides[i].length_m = lengths[i];
+    strides[i].start_s = i;
+  }
+  const report::Table summary = report::stride_summary_table(strides);
+  EXPECT_EQ(summary.caption, "3 strides (2 left, 1 right)");
+  ASSERT_EQ(summary.rows.size(), gait::stride_parameter_columns().size());
+  // stride_length_m: mean 1.1, SD 0.1, CV 9.1 %, left 1.05, right 1.2, asymmetry 0.15 / 1.125 = 13.3 %.
+  EXPECT_EQ(summary.rows[0], (std::vector<std::string>{"stride_length_m", "1.100", "0.100", "9.1", "1.050", "1.200", "13.3"}));
+  EXPECT_EQ(summary.rows[1][1], "-");  // stride width unknown: NaN in every stride
+  const report::Table rows = report::stride_rows_table(strides);
+  ASSERT_EQ(rows.rows.size(), 3u);
+  for (const auto& r : rows.rows) EXPECT_EQ(r.size(), rows.header.size());
+  EXPECT_EQ(rows.rows[1][0], "right");
+  // As text: the header and each row on a line of their own, columns aligned on their right edge.
+  const std::string text = report::table_text(summary);
+  EXPECT_NE(text.find("3 strides (2 left, 1 right)\nparameter "), std::string::npos) << text;
+  EXPECT_NE(text.find("stride_length_m 1.100 0.100"), std::string::npos) << text;
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 2 + static_cast<long>(summary.rows.size()));
 }
 
 }  // namespace

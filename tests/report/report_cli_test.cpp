@@ -97,6 +97,28 @@ TEST_F(ReportCommand, WithoutMountingsItCalibratesAndSaysWhyItCannot) {
   EXPECT_FALSE(std::filesystem::exists(html));
 }
 
+TEST_F(ReportCommand, FeetOnlyNeedsNoBodyAndShowsTheStrides) {
+  // A simulated walk with its foot sensors alone: the report holds the stride summary and table, no root.
+  const std::string sim = dir.file("walk");
+  ASSERT_EQ(test::run_cli("simulate walk-line --seed 1 --rate 100 -o " + sim).exit_code, 0);
+  Recording walk = read_recording_csv(sim + ".csv");
+  std::erase_if(walk.sensors, [](const SensorSeries& s) { return s.name != "foot_l" && s.name != "foot_r"; });
+  const std::string feet = dir.file("feet.csv");
+  write_recording_csv(walk, feet);
+  const auto r = test::run_cli("report " + feet + " -o " + html);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string page = slurp(html);
+  EXPECT_EQ(test::xml_problem(page), "");
+  for (const char* part : {"id=\"strides\"", "strides (", "left, ", "stride_length_m", "asym. %", "both feet"}) {
+    EXPECT_THAT(page, HasSubstr(part)) << part;
+  }
+  EXPECT_THAT(page, Not(HasSubstr("id=\"result\"")));
+  // The full suit still needs its body file, and says so.
+  const auto suit = test::run_cli("report " + rec + " -o " + dir.file("suit.html"));
+  EXPECT_EQ(suit.exit_code, 1);
+  EXPECT_THAT(suit.output, HasSubstr("--body is needed"));
+}
+
 // ---- headless Chromium ---------------------------------------------------------------------------------------
 
 constexpr const char* kChromium = "/usr/bin/chromium";

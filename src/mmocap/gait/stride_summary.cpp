@@ -1,7 +1,10 @@
 #include "mmocap/gait/stride_summary.hpp"
 
+#include <array>
 #include <cmath>
 #include <numbers>
+
+#include "mmocap/core/statistics.hpp"
 
 namespace mmocap::gait {
 
@@ -30,28 +33,25 @@ std::vector<ParameterSummary> summarize_strides(const std::vector<Stride>& strid
   for (std::string_view column : stride_parameter_columns()) {
     ParameterSummary p;
     p.name = column;
-    double sum = 0.0, sum2 = 0.0;
-    std::array<double, 2> side_sum{};
-    std::array<std::size_t, 2> side_n{};
+    std::vector<double> all;
+    std::array<std::vector<double>, 2> by_side;
     for (const Stride& s : strides) {
       const double v = stride_value(s, column);
       if (!std::isfinite(v)) continue;
-      ++p.count;
-      sum += v;
-      sum2 += v * v;
-      side_sum[index(s.foot)] += v;
-      ++side_n[index(s.foot)];
+      all.push_back(v);
+      by_side[index(s.foot)].push_back(v);
     }
-    if (p.count > 0) p.mean = sum / static_cast<double>(p.count);
-    if (p.count > 1) {
-      const double c = static_cast<double>(p.count);
-      p.sd = std::sqrt(std::max(0.0, (sum2 - c * p.mean * p.mean) / (c - 1.0)));
+    const MeanSd m = mean_sd(all);
+    p.count = m.count;
+    if (m.count > 0) p.mean = m.mean;
+    if (m.count > 1) {
+      p.sd = m.sd;
       p.cv = std::abs(p.mean) > 0 ? p.sd / std::abs(p.mean) : kNaN;
     }
-    if (side_n[0] > 0) p.mean_left = side_sum[0] / static_cast<double>(side_n[0]);
-    if (side_n[1] > 0) p.mean_right = side_sum[1] / static_cast<double>(side_n[1]);
-    const double m = 0.5 * (p.mean_left + p.mean_right);
-    if (std::isfinite(m) && std::abs(m) > 0) p.asymmetry = std::abs(p.mean_left - p.mean_right) / std::abs(m);
+    if (!by_side[0].empty()) p.mean_left = mean_sd(by_side[0]).mean;
+    if (!by_side[1].empty()) p.mean_right = mean_sd(by_side[1]).mean;
+    const double mid = 0.5 * (p.mean_left + p.mean_right);
+    if (std::isfinite(mid) && std::abs(mid) > 0) p.asymmetry = std::abs(p.mean_left - p.mean_right) / std::abs(mid);
     out.push_back(p);
   }
   return out;

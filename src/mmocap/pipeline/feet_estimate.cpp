@@ -6,7 +6,6 @@
 #include <cmath>
 
 #include "mmocap/core/error.hpp"
-#include "mmocap/gait/strides.hpp"
 
 namespace mmocap::pipeline {
 
@@ -107,7 +106,8 @@ double start_heading_E(const FootRun& run, const Eigen::Quaterniond& q_SB, doubl
 
 // stand / walk / run: a sample is moving within stand_margin_s of a swing of any foot; a moving sample inside a
 // stride (gait/strides.hpp) at run_min_speed_mps or faster is running, otherwise walking.
-std::vector<Phase> label_phases(const Trajectory& t, const Recording& rec, const FeetOptions& options) {
+std::vector<Phase> label_phases(const Trajectory& t, const std::vector<gait::Stride>& strides,
+                                const FeetOptions& options) {
   const std::size_t n = t.size();
   std::vector<std::uint8_t> swinging(n, 0);
   for (Side side : kSides) {
@@ -128,7 +128,7 @@ std::vector<Phase> label_phases(const Trajectory& t, const Recording& rec, const
   }
   std::vector<Phase> phase(n, Phase::stand);
   for (std::size_t i = 0; i < n; ++i) phase[i] = moving[i] ? Phase::walk : Phase::stand;
-  for (const gait::Stride& s : gait::find_strides(t, rec)) {
+  for (const gait::Stride& s : strides) {
     if (!(s.speed_mps >= options.run_min_speed_mps)) continue;
     const auto a = std::lower_bound(t.time_s.begin(), t.time_s.end(), s.start_s) - t.time_s.begin();
     const auto b = std::upper_bound(t.time_s.begin(), t.time_s.end(), s.end_s) - t.time_s.begin();
@@ -195,7 +195,8 @@ FeetEstimate estimate_feet(const Recording& rec, const Body* body, const FeetOpt
     }
     out.feet_apart_known = body != nullptr;
   }
-  t.phase = label_phases(t, rec, options);
+  out.strides = gait::find_strides(t, rec, out.feet_apart_known);
+  t.phase = label_phases(t, out.strides, options);
   return out;
 }
 

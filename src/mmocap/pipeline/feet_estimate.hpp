@@ -21,6 +21,7 @@
 #include "mmocap/core/recording.hpp"
 #include "mmocap/core/trajectory.hpp"
 #include "mmocap/displacement/foot_ins.hpp"
+#include "mmocap/gait/strides.hpp"
 #include "mmocap/orientation/estimate.hpp"
 #include "mmocap/pipeline/estimate.hpp"
 
@@ -48,6 +49,9 @@ struct FeetEstimate {
   // phase (stand, walk, run); p_W_root stays empty.
   Trajectory trajectory;
   bool feet_apart_known = false;  // both feet measured and placed by the body file's hip width
+  // The strides of the measured feet (gait::find_strides on `trajectory`, stride width with feet_apart_known),
+  // found once: the phase labels' `run` comes from their speeds.
+  std::vector<gait::Stride> strides;
 };
 
 // The feet's options from the suit's (the command line's --param foot_ins.*, --smooth-orientation; the filter's

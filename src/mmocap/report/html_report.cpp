@@ -195,9 +195,10 @@ std::string make_result_report(const ResultReport& r) {
     page.section("Evaluation against the truth", "evaluation");
     page.table(*r.evaluation);
   }
-  if (r.strides) {
+  if (r.stride_summary || r.strides) {
     page.section("Strides", "strides");
-    page.table(*r.strides);
+    if (r.stride_summary) page.table(*r.stride_summary);
+    if (r.strides) page.table(*r.strides);
   }
   if (!r.notes.empty()) {
     page.section("Notes", "notes");

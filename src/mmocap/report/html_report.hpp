@@ -75,8 +75,9 @@ struct ResultReport {
   std::vector<svg::Figure> figures;
   std::vector<std::string> figure_captions;  // one per figure
   std::optional<Table> evaluation;        // when a truth was given
-  // One row per stride (length, duration, speed, ... per leg), for the gait library of issue 13 to fill; the
-  // command does not fill it yet. Shown after the evaluation when present.
+  // The stride parameters from the foot sensors (stride_tables.hpp): the summary and one row per stride and
+  // foot. Shown after the evaluation when present.
+  std::optional<Table> stride_summary;
   std::optional<Table> strides;
   std::vector<std::string> notes;         // warnings and remarks about this result
   std::vector<KeyValue> settings;         // every parameter of the estimate

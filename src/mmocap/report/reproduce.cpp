@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "mmocap/core/error.hpp"
+#include "mmocap/core/statistics.hpp"
 #include "mmocap/simulation/simulate.hpp"
 
 namespace mmocap::report {
@@ -203,19 +204,6 @@ std::string format_beyond(const std::vector<BeyondRow>& rows, const ReproduceOpt
                    agreement([](const Trial& t) { return t.zupt.phase_agreement; }), misses.empty() ? "yes" : "no:" + misses);
   }
   return s;
-}
-
-MeanSd mean_sd(const std::vector<double>& v) {
-  MeanSd r;
-  if (v.empty()) return r;
-  for (double x : v) r.mean += x;
-  r.mean /= static_cast<double>(v.size());
-  if (v.size() > 1) {
-    double ss = 0.0;
-    for (double x : v) ss += (x - r.mean) * (x - r.mean);
-    r.sd = std::sqrt(ss / static_cast<double>(v.size() - 1));
-  }
-  return r;
 }
 
 std::string format_tables(const std::vector<Experiment>& experiments, const ReproduceOptions& o) {

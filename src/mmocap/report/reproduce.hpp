@@ -77,12 +77,6 @@ std::string format_beyond(const std::vector<BeyondRow>& rows, const ReproduceOpt
 // simulator rejects becomes a skipped experiment with the simulator's message.
 std::vector<Experiment> run_reproduce(const ReproduceOptions& options);
 
-struct MeanSd {
-  double mean = 0.0;
-  double sd = 0.0;  // sample standard deviation (n - 1); 0 for one trial
-};
-MeanSd mean_sd(const std::vector<double>& values);
-
 // The tables in the paper's layout, then support agreement and jump counts per experiment.
 std::string format_tables(const std::vector<Experiment>& experiments, const ReproduceOptions& options);
 
