@@ -3,6 +3,7 @@
 #   1. x-io Gait-Tracking loops: distance from the start at the end (x-io's own: 0.082 m and 0.421 m)
 #   2. gaitmap's 2 x 20 m walk: stride length against the mocap heel, IC / TC against mocap events, path length
 #   3. simulated walks and runs (foot truth from the simulator): stride length error
+#   4. CMU clips (walk, runs) driving the simulator: stride length error, or mmocap's refusal
 # Same parameters everywhere (the defaults). Usage: bash examples/feet/run.sh [BUILD_DIR]
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -19,6 +20,12 @@ for f in short long; do
   echo "${f}_walk.csv: mmocap ${line#*: }; x-io's own: $base m"
 done
 
+echo "== the same with --level-ground (an explicit assumption: each stance at the height of the one before)"
+for f in short long; do
+  line=$("$mmocap" gait --level-ground "$data/xio-gait-tracking/${f}_walk.csv" -o "$out/$f-level.csv" | grep "ends")
+  echo "${f}_walk.csv --level-ground: mmocap ${line#*: }"
+done
+
 echo "== gaitmap 2 x 20 m walk (both feet, mocap truth)"
 "$mmocap" gait "$data/gaitmap/imu_sample.csv" -o "$out/gaitmap.csv" > /dev/null
 python3 "$here/compare.py" gaitmap "$out/gaitmap.csv" "$data/gaitmap"
@@ -31,4 +38,15 @@ for scenario in walk-line walk-circle run; do
     echo -n "$scenario seed $seed: "
     python3 "$here/compare.py" truth "$out/$scenario-$seed.strides.csv" "$out/$scenario-$seed.truth.csv" | cut -d: -f2-
   done
+done
+
+echo "== BVH-driven (CMU clips driving the simulator, docs/SIMULATOR.md; mems noise, 200 Hz; the feet only)"
+for clip in cmu_16_15_walk cmu_131_01_start_walk_stop_meters cmu_09_03_run cmu_16_35_run; do
+  "$mmocap" simulate --bvh "$root/../shared/data/bvh/$clip.bvh" --seed 1 --noise mems --rate 200 -o "$out/$clip" > /dev/null
+  echo -n "$clip: "
+  if msg=$("$mmocap" gait "$out/$clip.csv" -o "$out/$clip.strides.csv" 2>&1 > /dev/null); then
+    python3 "$here/compare.py" truth "$out/$clip.strides.csv" "$out/$clip.truth.csv" | cut -d: -f2-
+  else
+    echo "refused: ${msg#*: error: }" | cut -c1-200
+  fi
 done
