@@ -1,5 +1,5 @@
-// mmocap report INPUT... --body BODY.json [--truth TRUTH.csv] -o REPORT.html [--force]; a feet-only recording
-// (both feet, one foot, pelvis + feet) needs no --body and gets the summary and the stride tables only.
+// mmocap report INPUT... [--body BODY.json] [--truth TRUTH.csv] -o REPORT.html [--force]: --body for the full
+// suit; a feet-only recording (both feet, one foot, pelvis + feet) needs none and gets the stride tables only.
 // Runs the whole job (orientation filters, zupt, the paper's method and INT) and writes one self-contained HTML page:
 // the recording's summary, the calibration used, the figures, the evaluation when a truth is given, every
 // setting, the version (docs/REPORTS.md).
