@@ -119,6 +119,7 @@ Phase GaitPatternDetector::update(const GaitInput& raw) {
           // The feet never left the ground (a fast squat), or too briefly to be a flight (a foot spinning on
           // the floor): no jump. label_short_flights() takes the label back offline.
           if (counted_) --jumps_;
+          events_.false_flight = true;
           enter(Mode::ground);
         }
       }

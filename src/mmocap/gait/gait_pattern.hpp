@@ -79,6 +79,9 @@ struct GaitEvents {
   bool begin_of_jump = false;   // BoJ at this frame
   bool take_off = false;        // flight starts at this frame
   bool end_of_jump = false;     // EoJ (touch-down) at this frame
+  // An airborne stretch ended at this frame without being a flight: the root read free fall while a foot was
+  // on the ground, or for less than min_flight_s (a fast squat's drop, a foot spinning on the floor).
+  bool false_flight = false;
 };
 
 class GaitPatternDetector {

@@ -106,6 +106,17 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
     feet[i].p_W_chain = out_.p_W_root + kinematics::calc_segment_point(out_.pose, q_WB, foot(s), p_B_foot_sensor_[i]);
     foot_ins_[i].update(time_s, q_WB_foot * q_BS_[index(foot(s))], f.acc_S, f.gyr_S, feet[i].p_W_chain);
     feet[i].standing = foot_ins_[i].standing();
+    // A false flight in this foot's swing (the root in free fall, the feet down), and no flight: its strapdown
+    // re-bases at the next stance. A swing through a flight lands as an ordinary stance.
+    SwingFlags& w = swing_[i];
+    if (gait_.events().false_flight && w.airborne) w.false_flight = true;
+    w.flew = w.flew || gait_.in_flight();
+    feet[i].false_flight = feet[i].standing && w.false_flight && !w.flew;
+    if (feet[i].standing) {
+      w = {};
+    } else if (gait_.airborne()) {
+      w.airborne = true;
+    }
     feet[i].p_W_ins = foot_ins_[i].position();
     feet[i].epoch = foot_ins_[i].epoch();
   }

@@ -80,6 +80,12 @@ class Pipeline {
   displacement::IntegrationBaseline int_;
   std::array<displacement::FootIns, 2> foot_ins_;       // left, right
   std::array<Eigen::Vector3d, 2> p_B_foot_sensor_;      // each foot sensor in its foot frame, m
+  struct SwingFlags {        // since each foot last stood:
+    bool airborne = false;      // the root was airborne (a flight or a candidate the feet had not confirmed)
+    bool false_flight = false;  // ... and such a stretch ended as no flight
+    bool flew = false;          // a confirmed flight
+  };
+  std::array<SwingFlags, 2> swing_{};
   displacement::FootAnchoring anchoring_;
   FrameOutput out_;
   bool started_ = false;
