@@ -108,6 +108,8 @@ const SupportOutput& SupportDetector::update(const SupportInput& raw) {
     // Touch-down on one foot, the other far higher (a runner's is up behind): the lower one has landed.
     landed_ = true;
     switch_to(dz < 0 ? Side::right : Side::left, t);
+  } else if (in.contact_z_m[other_i] - in.contact_z_m[index(out_.anchor)] >= p_.strike_height_m) {
+    // The other foot is held up (hops on one leg, skipping): it carries nothing, however still it is.
   } else if (settled && !planted && swung_[other_i]) {
     switch_to(other_side, t);  // heel strike
   } else if (planted) {

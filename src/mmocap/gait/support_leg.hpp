@@ -37,6 +37,9 @@
 //      * at the first frame after a flight whose contacts differ in height by more than one_foot_landing_m the
 //        support passes to the lower foot: the one that has landed (a runner's other foot is far up behind; the
 //        gate's swing memory does not reach across a flight). Two feet landing together keep the rule below;
+//      * none of these hands the support to a foot whose contact is strike_height_m or more above the support
+//        foot's: held up behind in hops on one leg and skipping, it moves with the pelvis, and at the bottom
+//        of each push-off's dip it is as planted and as still as the standing foot;
 //      * eqs. 4-7 choose between two planted feet at the first frame, after a flight, and after
 //        calm_s of standing; they never overturn a heel-strike hand-over.
 //  - Double support is reported (Support::both) while the other foot is planted and both feet are inertially
@@ -71,6 +74,8 @@ struct SupportParams {
   double thrown_acc_mps2 = 9.81;   // support foot's | |f| - g | above this over still_window_s: it is thrown ...
   double foot_band_mps2 = 2.5;     // ... and the support passes to a lower other foot with | |f| - g | below this
   double one_foot_landing_m = 0.03;  // after a flight, contacts this far apart in height: a landing on the lower foot
+  double strike_height_m = 0.05;     // an other foot whose contact is this much higher than the support's has
+                                     // not struck the ground, however still it is (a foot held up), m
 };
 
 struct SupportInput {

@@ -129,6 +129,8 @@ constexpr std::array kFields = {
           "... and a lower other foot with | |f| - g | below this takes over", kPositive},
     Field{"support.one_foot_landing_m", [](PipelineParams& p) -> double& { return p.support.one_foot_landing_m; },
           "after a flight, contacts this far apart in height: the support passes to the lower foot, m", kPositive},
+    Field{"support.strike_height_m", [](PipelineParams& p) -> double& { return p.support.strike_height_m; },
+          "an other foot this much higher than the support's is held up: the support never passes to it, m", kPositive},
     Field{"support.still_window_s", [](PipelineParams& p) -> double& { return p.support.still_window_s; },
           "stillness is the smallest over this trailing window, s", kPositive},
     Field{"displacement.floor_time_constant_s", [](PipelineParams& p) -> double& { return p.displacement.floor_time_constant_s; },
