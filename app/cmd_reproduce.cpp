@@ -24,6 +24,7 @@ struct ReproduceConfig {
   std::string bvh_dir;
   bool no_bvh = false;
   bool beyond = false;
+  std::string beyond_only;
   bool smooth = false;
   bool truth_orientations = false;
   bool acc_compensation = false;
@@ -39,6 +40,7 @@ void run_reproduce_command(const ReproduceConfig& c) {
   o.alignment = *evaluation::find_alignment(c.align);
   o.estimate.smooth_orientation = c.smooth;
   o.truth_orientations = c.truth_orientations;
+  o.beyond_only = c.beyond_only;
   o.estimate.params.acc_compensation = c.acc_compensation;
   for (const std::string& p : c.params) apply_param(o.estimate, p, "--param");
   // The shared clips feed the "beyond the paper" table; a folder given with --bvh-dir also gets the paper's
@@ -79,6 +81,9 @@ void add_reproduce_command(CLI::App& app) {
   cmd->add_flag("--beyond", c->beyond,
                 "Only the table \"beyond the paper\": runs, backward and side steps, hops, jacks, jump rope, "
                 "figure-eight, start-stop and the shared CMU clips, with the issue's targets");
+  cmd->add_option("--motion", c->beyond_only,
+                  "Only the rows of the table beyond the paper whose motion contains this text (e.g. \"CMU\", "
+                  "\"run\")");
   cmd->add_flag("--smooth-orientation", c->smooth, "Offline forward-backward orientation smoother");
   cmd->add_flag("--truth-orientation", c->truth_orientations,
                 "Use the simulator's true segment orientations (the method's own error, without the filters')");

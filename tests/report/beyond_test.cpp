@@ -21,7 +21,7 @@ TEST(Beyond, EveryRowRunsAndPrintsItsTarget) {
   ReproduceOptions o;
   o.trials = 1;
   const auto rows = run_beyond(o, std::string(MMOCAP_SHARED_DATA) + "/bvh");
-  ASSERT_EQ(rows.size(), 15u);
+  ASSERT_EQ(rows.size(), 16u);
   for (const BeyondRow& r : rows) {
     EXPECT_TRUE(r.skipped.empty()) << r.motion << ": " << r.skipped;
     EXPECT_EQ(r.trials.size(), 1u) << r.motion;
@@ -33,6 +33,12 @@ TEST(Beyond, EveryRowRunsAndPrintsItsTarget) {
                         "hop 83_45 (CMU)", "jump-rope (scenario)"}) {
     EXPECT_NE(text.find(s), std::string::npos) << s;
   }
+  // --motion: only the rows whose name contains the text.
+  o.beyond_only = "(CMU)";
+  const auto clips = run_beyond(o, std::string(MMOCAP_SHARED_DATA) + "/bvh");
+  EXPECT_EQ(clips.size(), 6u);
+  for (const BeyondRow& r : clips) EXPECT_NE(r.motion.find("(CMU)"), std::string::npos) << r.motion;
+  o.beyond_only.clear();
   // A folder without the clips: their rows say so.
   const auto none = run_beyond(o, "/nonexistent");
   EXPECT_NE(none.back().skipped.find("no such file"), std::string::npos);

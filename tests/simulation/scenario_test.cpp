@@ -134,6 +134,30 @@ TEST(Scenarios, HopsJacksAndRopeAreJumpsOneFlightEach) {
     EXPECT_EQ(up_while_hopping[0], 4.0);  // the right foot up while hopping on the left
     EXPECT_EQ(up_while_hopping[1], 4.0);
   }
+  // Skipping: each hop lands on the foot it left from, the other up; the legs alternate from hop to hop, and a
+  // step (labelled walk) comes between.
+  {
+    const Summary k = run_scenario(Scenario::skip);
+    print("skip", k);
+    ASSERT_EQ(k.flights.size(), 6u);
+    EXPECT_GT(k.end.x(), 2.5);
+    EXPECT_LT(k.end.x(), 5.5);
+    EXPECT_LT(std::abs(k.end.y()), 0.05);
+    for (std::size_t j = 0; j < k.flights.size(); ++j) {
+      const BodyState before = evaluate(k.plan, k.body, k.flights[j].begin - 0.05);
+      const BodyState after = evaluate(k.plan, k.body, k.flights[j].end + 0.05);
+      const std::size_t hopping = j % 2 == 0 ? 0 : 1;  // left first
+      EXPECT_TRUE(before.contact[hopping] && !before.contact[1 - hopping]) << "take-off " << j;
+      EXPECT_TRUE(after.contact[hopping] && !after.contact[1 - hopping]) << "landing " << j;
+      if (j + 1 < k.flights.size()) {
+        bool walked = false;
+        for (double t = k.flights[j].end; t < k.flights[j + 1].begin; t += kStep) {
+          walked = walked || evaluate(k.plan, k.body, t).phase == Phase::walk;
+        }
+        EXPECT_TRUE(walked) << "step after hop " << j;
+      }
+    }
+  }
   // Jumping jacks land with the feet apart, then together.
   const Summary r = run_scenario(Scenario::jumping_jacks);
   auto width = [&](double t) {

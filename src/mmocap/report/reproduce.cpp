@@ -110,6 +110,7 @@ std::vector<BeyondRow> run_beyond(const ReproduceOptions& o, const std::string& 
   scenario("run", sim::Scenario::run, MotionClass::walk);
   scenario("hops", sim::Scenario::hops, MotionClass::jump);
   scenario("hop-one-leg", sim::Scenario::hop_one_leg, MotionClass::jump);
+  scenario("skip", sim::Scenario::skip, MotionClass::jump);
   scenario("jumping-jacks", sim::Scenario::jumping_jacks, MotionClass::jump);
   scenario("jump-rope", sim::Scenario::jump_rope, MotionClass::jump);
   struct ClipCase {
@@ -133,6 +134,7 @@ std::vector<BeyondRow> run_beyond(const ReproduceOptions& o, const std::string& 
   }
   std::vector<BeyondRow> rows;
   for (const Case& c : cases) {
+    if (c.motion.find(o.beyond_only) == std::string::npos) continue;
     BeyondRow row{c.motion, c.kind, {}, {}};
     if (!c.cfg.bvh_path.empty() && !std::filesystem::exists(c.cfg.bvh_path)) {
       row.skipped = c.cfg.bvh_path + ": no such file";

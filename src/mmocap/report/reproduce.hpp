@@ -30,6 +30,8 @@ struct ReproduceOptions {
   // Use the truth's segment orientations instead of the filters' (what the method itself costs, without
   // orientation errors).
   bool truth_orientations = false;
+  // run_beyond: only the rows whose motion name contains this text (empty: every row).
+  std::string beyond_only;
 };
 
 struct Trial {
@@ -50,11 +52,11 @@ struct Experiment {
 };
 
 // "Beyond the paper" (issue 12): every motion class the paper does not test, one row each: the simulator's
-// scenarios (walk-backward, side-step, figure-eight, start-stop, run, hops, jumping-jacks, jump-rope) and the
-// shared real CMU clips (walks 16_15 and 131_01, runs 16_35 and 09_03, jump 16_06, hop 83_45) driving the
-// simulator, each with Est+ZUPT (the default method), the paper's method (Est) and INT, and the issue's targets
-// beside: horizontal RMSE <= 0.10 m for jumps, hops, jacks and rope; <= 0.15 m for walks and runs up to 10 m,
-// 1.5 % of the distance beyond; vertical <= 0.05 m; INT at least 5 times worse than Est+ZUPT.
+// scenarios (walk-backward, side-step, figure-eight, start-stop, run, hops, hop-one-leg, skip, jumping-jacks,
+// jump-rope) and the shared real CMU clips (walks 16_15 and 131_01, runs 16_35 and 09_03, jump 16_06, hop 83_45)
+// driving the simulator, each with Est+ZUPT (the default method), the paper's method (Est) and INT, and the
+// issue's targets beside: horizontal RMSE <= 0.10 m for jumps, hops, jacks and rope; <= 0.15 m for walks and
+// runs up to 10 m, 1.5 % of the distance beyond; vertical <= 0.05 m; INT at least 5 times worse than Est+ZUPT.
 enum class MotionClass { walk, jump };
 
 struct BeyondRow {

@@ -902,17 +902,21 @@ void PlanBuilder::squat(double depth_m, double down_s, double up_s) {
 }
 
 void PlanBuilder::shift_over(std::optional<Side> stance, double duration_s) {
-  add_rest_knots(t_);
   const Eigen::Vector2d left_dir(-std::sin(heading_), std::cos(heading_));
   const Eigen::Vector2d centre = 0.5 * (footprint_[0].ground_W + footprint_[1].ground_W);
-  root_xy_ = centre + (stance ? (*stance == Side::left ? 0.4 : -0.4) * body_.hip_width_m : 0.0) * left_dir;
+  add_phase(t_, Phase::stand);
+  shift_to(centre + (stance ? (*stance == Side::left ? 0.4 : -0.4) * body_.hip_width_m : 0.0) * left_dir, duration_s);
+}
+
+void PlanBuilder::shift_to(const Eigen::Vector2d& root_xy, double duration_s) {
+  add_rest_knots(t_);
+  root_xy_ = root_xy;
   const double so = settled_ ? plan_.settle_drop_m : 0.0;
   t_ += duration_s;
   plan_.root_x.add(t_, root_xy_.x(), 0.0, 0.0);
   plan_.root_y.add(t_, root_xy_.y(), 0.0, 0.0);
   plan_.root_z.add(t_, ready_height() + so, 0.0, 0.0);
   add_rest_knots(t_);
-  add_phase(t_ - duration_s, Phase::stand);
 }
 
 void PlanBuilder::move_free_foot(Side side, const Eigen::Vector3d& rel_end, double pitch_end, double duration_s) {
@@ -961,6 +965,65 @@ void PlanBuilder::hop_one_leg(Side stance, int count, const JumpParams& params) 
   move_free_foot(up, foot_on_ground(footprint_[index(up)], 0.0, sole).p_W_ankle - root_now, 0.0, 0.5);
   plan_.feet[index(up)].push_back(stance_interval(t_, footprint_[index(up)]));
   shift_over(std::nullopt, 0.8);
+}
+
+void PlanBuilder::skip(int count, const JumpParams& hop, double step_m) {
+  if (!settled_) settle();
+  const Eigen::Vector2d f(std::cos(heading_), std::sin(heading_));
+  const Eigen::Vector2d left_dir(-f.y(), f.x());
+  auto root_now = [&] {
+    return Eigen::Vector3d(plan_.root_x.value(t_), plan_.root_y.value(t_), root_height(plan_, t_));
+  };
+  // The pelvis over a foot: 40 % of the hip width out from the centre line, level with the foot along it.
+  auto over = [&](Side side) {
+    const double in = (side == Side::left ? 0.1 : -0.1) * body_.hip_width_m;
+    return Eigen::Vector2d(footprint_[index(side)].ground_W - in * left_dir);
+  };
+  Side stance = Side::left;
+  add_phase(t_, Phase::walk);
+  shift_to(over(stance), 0.5);
+  for (int i = 0; i < count; ++i) {
+    const Side up = other(stance);
+    const SoleProfile sole_up = make_sole(body_.leg(up).foot);
+    // Lift the other foot, to where hop_one_leg holds it: 15 cm behind and 22 cm above its place beside the
+    // stance foot. Then the hop.
+    add_phase(t_, Phase::walk);
+    auto beside = [&](Side side, Side of) {
+      Footprint fp = footprint_[index(of)];
+      fp.ground_W += (side == Side::left ? 1.0 : -1.0) * body_.hip_width_m * left_dir;
+      return fp;
+    };
+    const Eigen::Vector3d held = foot_on_ground(beside(up, stance), 0.0, sole_up).p_W_ankle - root_now() +
+                                 Eigen::Vector3d(-0.15 * f.x(), -0.15 * f.y(), 0.22);
+    move_free_foot(up, held, deg(-20.0), 0.35);
+    lifted_ = up;
+    jump(hop);
+    // The step: the pelvis half-way forward (the held foot comes along), the held foot down step_m ahead of the
+    // stance foot, and the pelvis over it.
+    add_phase(t_, Phase::walk);
+    shift_to(over(stance) + 0.5 * step_m * f, 0.3);
+    lifted_.reset();
+    footprint_[index(up)] = beside(up, stance);
+    footprint_[index(up)].ground_W += step_m * f;
+    move_free_foot(up, foot_on_ground(footprint_[index(up)], 0.0, sole_up).p_W_ankle - root_now(), 0.0, 0.3);
+    plan_.feet[index(up)].push_back(stance_interval(t_, footprint_[index(up)]));
+    stance = up;
+    shift_to(over(stance), 0.3);
+  }
+  // The foot behind steps up beside the other one, and the pelvis goes back between them.
+  const Side behind = other(stance);
+  const SoleProfile sole_b = make_sole(body_.leg(behind).foot);
+  Eigen::Vector3d mid = foot_on_ground(footprint_[index(behind)], 0.0, sole_b).p_W_ankle - root_now();
+  Footprint fp_end = footprint_[index(stance)];
+  fp_end.ground_W += (behind == Side::left ? 1.0 : -1.0) * body_.hip_width_m * left_dir;
+  footprint_[index(behind)] = fp_end;
+  const Eigen::Vector3d end = foot_on_ground(footprint_[index(behind)], 0.0, sole_b).p_W_ankle - root_now();
+  mid = 0.5 * (mid + end);
+  mid.z() += 0.08;
+  move_free_foot(behind, mid, deg(-10.0), 0.25);
+  move_free_foot(behind, foot_on_ground(footprint_[index(behind)], 0.0, sole_b).p_W_ankle - root_now(), 0.0, 0.25);
+  plan_.feet[index(behind)].push_back(stance_interval(t_, footprint_[index(behind)]));
+  shift_over(std::nullopt, 0.6);
 }
 
 MotionPlan PlanBuilder::finish(double duration_s) {

@@ -75,6 +75,11 @@ class PlanBuilder {
   // One-legged hops on `stance`: the pelvis moves over that foot, the other is lifted behind (knee bent) and held
   // there relative to the pelvis through `count` jumps of `params` on the one leg, then put down beside it.
   void hop_one_leg(Side stance, int count, const JumpParams& params);
+  // Skipping: `count` step-hops, the legs alternating (left first). Each is a hop of `hop` on the stance foot,
+  // the other held up behind as in hop_one_leg, then a step: the pelvis moves half-way forward, the held foot
+  // comes down step_m ahead of the stance foot and the pelvis moves over it (phase `walk`); the foot left behind
+  // is lifted for the next hop. Ends with the feet side by side. Every hop starts and ends at rest, as jump() does.
+  void skip(int count, const JumpParams& hop, double step_m);
 
   Eigen::Vector2d root_xy() const { return root_xy_; }
   double heading() const { return heading_; }
@@ -93,6 +98,8 @@ class PlanBuilder {
   // The root over a point 40 % of the hip width towards the stance foot from the feet's middle (none: the
   // middle), lowered as far as the legs need, in duration_s.
   void shift_over(std::optional<Side> stance, double duration_s);
+  // The root to root_xy over duration_s, at the ready height there (no phase label).
+  void shift_to(const Eigen::Vector2d& root_xy, double duration_s);
   // A free foot, relative to the root (which stands still), from where it is to rel_end with the given pitch.
   void move_free_foot(Side side, const Eigen::Vector3d& rel_end, double pitch_end, double duration_s);
 

@@ -10,7 +10,7 @@ namespace mmocap::sim {
 
 namespace {
 
-constexpr std::array<ScenarioInfo, 16> kScenarios = {{
+constexpr std::array<ScenarioInfo, 17> kScenarios = {{
     {Scenario::stand, "stand", "quiet standing with millimetres of postural sway (default 10 s)"},
     {Scenario::walk_line, "walk-line", "walk straight ahead and stop (default 10 m; --duration lengthens it)"},
     {Scenario::walk_circle, "walk-circle",
@@ -29,6 +29,9 @@ constexpr std::array<ScenarioInfo, 16> kScenarios = {{
     {Scenario::hop_one_leg, "hop-one-leg",
      "hops forward of about 0.3 m on the left leg, then on the right, the other foot held up (--count per leg, "
      "default 4)"},
+    {Scenario::skip, "skip",
+     "skipping forward: step-hops, the legs alternating (a hop of about 0.25 m on one foot, then a 0.35 m step "
+     "onto the other; --count step-hops, default 6)"},
     {Scenario::jumping_jacks, "jumping-jacks",
      "jumping jacks on the spot: the feet land 0.4 m further apart, then together again (--count jumps, default 10)"},
     {Scenario::jump_rope, "jump-rope", "small quick jumps on the spot on the forefoot, 5 cm high (--count, default 20)"},
@@ -56,7 +59,7 @@ void begin(PlanBuilder& b) {
 
 }  // namespace
 
-const std::array<ScenarioInfo, 16>& scenario_list() { return kScenarios; }
+const std::array<ScenarioInfo, 17>& scenario_list() { return kScenarios; }
 
 std::optional<Scenario> find_scenario(std::string_view n) {
   for (const auto& s : kScenarios) {
@@ -195,6 +198,18 @@ MotionPlan build_scenario(Scenario s, const ScenarioOptions& o, const Body& body
       b.hop_one_leg(Side::left, count_or(4), j);
       b.stand(1.0);
       b.hop_one_leg(Side::right, count_or(4), j);
+      b.stand(1.5);
+      break;
+    }
+    case Scenario::skip: {
+      JumpParams j;
+      j.takeoff_speed_mps = 1.3;
+      j.forward_speed_mps = 0.6;
+      j.countermovement_m = 0.08;
+      j.countermovement_s = 0.3;
+      j.landing_depth_m = 0.08;
+      j.recovery_s = 0.3;
+      b.skip(count_or(6), j, 0.35);
       b.stand(1.5);
       break;
     }

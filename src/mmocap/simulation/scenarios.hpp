@@ -25,6 +25,7 @@ enum class Scenario {
   compound,
   hops,
   hop_one_leg,
+  skip,
   jumping_jacks,
   jump_rope,
   figure_eight,
@@ -37,7 +38,7 @@ struct ScenarioInfo {
   std::string_view description;
 };
 
-const std::array<ScenarioInfo, 16>& scenario_list();
+const std::array<ScenarioInfo, 17>& scenario_list();
 // By name, or by a former name (walk-sideways: side-step).
 std::optional<Scenario> find_scenario(std::string_view name);
 std::string_view name(Scenario s);
