@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "mmocap/core/error.hpp"
+#include "mmocap/io/data_quality.hpp"
 
 namespace mmocap::fuzz {
 
@@ -27,7 +28,10 @@ inline std::string write_input(const std::uint8_t* data, std::size_t size, const
   }();
   const std::string path = dir + "/" + name;
   std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (f == nullptr) std::abort();
+  if (f == nullptr) {
+    std::perror("fuzz: cannot write the input file (out of descriptors: did the reader leak one?)");
+    std::abort();
+  }
   if (size > 0 && std::fwrite(data, 1, size, f) != size) std::abort();
   std::fclose(f);
   return path;
@@ -45,6 +49,11 @@ void expect_input_error_at_most(F&& read) {
   } catch (const InputError& e) {
     if (std::string_view(e.what()).empty()) std::abort();
   }
+}
+
+// What every command does with a recording once read (io/recording_input.cpp): screen it and word its warnings.
+inline void screen(Recording rec) {
+  (void)quality_warnings(screen_recording(rec));
 }
 
 }  // namespace mmocap::fuzz
