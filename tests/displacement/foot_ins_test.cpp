@@ -89,6 +89,24 @@ TEST(FootIns, LevelGroundTakesATiltErrorsHeightDriftOff) {
   }
 }
 
+// A swing whose accelerometer clipped is untrusted only if it also ends with a large velocity error: the same
+// step with a y bias of 1 m/s^2 (0.6 m/s at the end of its 0.6 s), with and without a clipped sample.
+TEST(FootIns, AClippedSwingWithALargeEndErrorIsUntrusted) {
+  const Eigen::Vector3d bias(0.0, 1.0, 0.0);
+  for (const bool clip : {false, true}) {
+    for (const double b : {0.2, 1.0}) {
+      FootInsParams p;
+      p.saturation_mps2 = clip ? 10.5 : 150.0;  // the swing reads up to ~11 m/s^2 along x, 9.8 standing
+      Foot r{FootIns(p)};
+      r.stand(1.0, b * bias);
+      r.swing(0.7, 0.6, b * bias);
+      r.stand(0.5, b * bias);
+      ASSERT_TRUE(r.ins.standing());
+      EXPECT_EQ(r.ins.swing_untrusted(), clip && b > 0.5) << "clip " << clip << " bias " << b;
+    }
+  }
+}
+
 TEST(FootIns, ASwingTooLongToTrustRestartsFromTheLastStance) {
   Foot r;
   r.stand(1.0, Eigen::Vector3d::Zero());

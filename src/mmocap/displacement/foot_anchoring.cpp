@@ -60,7 +60,7 @@ const Eigen::Vector3d& FootAnchoring::update(double time_s, const Eigen::Vector3
     const Eigen::Vector2d travelled = f.p_W_ins.head<2>() - p_ins0_[k];
     H.col(7 + static_cast<Eigen::Index>(k)) = Eigen::Vector2d(-travelled.y(), travelled.x());
     const Eigen::Vector2d z_raw = (f.p_W_ins - f.p_W_chain).head<2>();
-    if (f.epoch != epoch_[k] || (landing && f.false_flight)) {  // re-base the strapdown on what the filter expects
+    if (f.epoch != epoch_[k] || (landing && f.rebase)) {  // re-base the strapdown on what the filter expects
       epoch_[k] = f.epoch;
       rebase_[k] = H * x_ - z_raw;
       landed_rebased_[k] = true;

@@ -65,9 +65,9 @@ struct FootObservation {
   Eigen::Vector3d p_W_ins = Eigen::Vector3d::Zero();  // the foot sensor by its strapdown, m
   Eigen::Vector3d p_W_chain = Eigen::Vector3d::Zero();  // the same point by the chain: root + root -> sensor, m
   std::uint32_t epoch = 0;                             // FootIns::epoch
-  // The swing that ends at this stance saw the root in free fall with the feet down (a false flight): the
-  // strapdown is re-based at the stance's first sample.
-  bool false_flight = false;
+  // The swing that ends at this stance is not trusted (the root in free fall with the feet down, a false
+  // flight; or the foot's accelerometer clipped): the strapdown is re-based at the stance's first sample.
+  bool rebase = false;
 };
 
 class FootAnchoring {

@@ -54,8 +54,10 @@ void FootIns::update(double time_s, const Eigen::Quaterniond& q_WS, const Eigen:
   }
   omega_prev_ = omega_S;
   const Eigen::Vector3d a_W = q_swing_ * f_S - g_ * Eigen::Vector3d::UnitZ();
+  if (!still && f_S.cwiseAbs().maxCoeff() >= params_.saturation_mps2) clipped_ = true;
   if (still) {
     if (!standing_) {
+      swing_untrusted_ = clipped_ && v_.head<2>().norm() > params_.clipped_max_end_error_mps;
       // Landing: the swing's velocity error, taken as growing linearly in time from t0 to its last sample,
       // comes off its path (and the velocity from there to now is zero).
       const double T = t_last - swing_t0_;
@@ -68,6 +70,7 @@ void FootIns::update(double time_s, const Eigen::Quaterniond& q_WS, const Eigen:
       }
     }
     standing_ = true;
+    clipped_ = false;
     v_.setZero();
     p_stand_ = p_W_;
     swing_t0_ = time_s;

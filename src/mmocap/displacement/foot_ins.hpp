@@ -40,6 +40,11 @@ struct FootInsParams {
   // Assume level ground: every stance at the height of the one before it (the swing's vertical error at
   // landing taken off its path like the velocity's). Wrong on stairs, ramps and hills; off by default.
   bool level_ground = false;
+  // An axis of f_S this large is taken as clipped (most body-worn MEMS accelerometers saturate at 16 g,
+  // 157 m/s^2): the swing it was in lost part of an impulse (swing_untrusted()), m/s^2. The path is unchanged.
+  double saturation_mps2 = 150.0;
+  // A clipped swing whose horizontal end velocity error exceeds this is not trusted (swing_untrusted()), m/s.
+  double clipped_max_end_error_mps = 0.5;
 };
 
 class FootIns {
@@ -56,6 +61,10 @@ class FootIns {
   // landing is the error taken off the path (an offline caller can spread it over the swing's samples).
   const Eigen::Vector3d& velocity() const { return v_; }
   std::uint32_t epoch() const { return epoch_; }          // counts the restarts after untrusted swings
+  // The swing that ended at the last landing had a clipped sample (FootInsParams::saturation_mps2) and ended
+  // with a horizontal velocity error (what the landing took off the path) above clipped_max_end_error_mps: its
+  // stride is not to be trusted (docs/METHOD.md, "A clipped swing").
+  bool swing_untrusted() const { return swing_untrusted_; }
 
  private:
   FootInsParams params_;
@@ -67,6 +76,8 @@ class FootIns {
   double swing_moment_ = 0.0;  // sum (t - t0) dt over the swing, s^2
   double still_since_ = -1.0;  // time of the first sample of the current run of still samples; < 0: none
   std::uint32_t epoch_ = 0;
+  bool clipped_ = false;        // a clipped sample in this swing
+  bool swing_untrusted_ = false;
   Eigen::Vector3d a_prev_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d omega_prev_ = Eigen::Vector3d::Zero();
   Eigen::Quaterniond q_swing_ = Eigen::Quaterniond::Identity();  // q_WS used for the integration

@@ -111,7 +111,8 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
     SwingFlags& w = swing_[i];
     if (gait_.events().false_flight && w.airborne) w.false_flight = true;
     w.flew = w.flew || gait_.in_flight();
-    feet[i].false_flight = feet[i].standing && w.false_flight && !w.flew;
+    // So does a swing whose accelerometer clipped and whose end velocity error is large (FootIns).
+    feet[i].rebase = feet[i].standing && ((w.false_flight && !w.flew) || foot_ins_[i].swing_untrusted());
     if (feet[i].standing) {
       w = {};
     } else if (gait_.airborne()) {
