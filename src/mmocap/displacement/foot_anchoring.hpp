@@ -27,7 +27,8 @@
 // psi the pelvis' heading (psi_0 at the first frame), noise observation_m per sample. An observation whose
 // normalised innovation squared exceeds gate_chi2 is not used; if it is the first of a stance, the swing before
 // it went wrong (a hard landing that saturated the sensor, a slip), and that foot's strapdown is re-based so
-// that it has no innovation there, as it is after a restart (FootIns::epoch). A flight's landing is an
+// that it has no innovation there, as it is after a restart (FootIns::epoch) and at a stance whose swing the
+// pipeline does not trust (FootObservation::rebase: a false flight, a clipped swing). A flight's landing is an
 // ordinary stance: re-basing after every flight (the rule until issue 12) threw away what the strapdowns saw
 // through hops, rope jumps and runs, and the gate catches a landing that went wrong (docs/METHOD.md).
 // The step scale s learns only from a stance that has lasted min_stance_s: a foot that stands for a few samples
