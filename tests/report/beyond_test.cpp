@@ -23,7 +23,7 @@ TEST(BeyondSharedData, EveryRowRunsAndPrintsItsTarget) {
   ReproduceOptions o;
   o.trials = 1;
   const auto rows = run_beyond(o, test::shared_data("bvh"));
-  ASSERT_EQ(rows.size(), 15u);
+  ASSERT_EQ(rows.size(), 16u);
   for (const BeyondRow& r : rows) {
     EXPECT_TRUE(r.skipped.empty()) << r.motion << ": " << r.skipped;
     EXPECT_EQ(r.trials.size(), 1u) << r.motion;
@@ -35,6 +35,12 @@ TEST(BeyondSharedData, EveryRowRunsAndPrintsItsTarget) {
                         "hop 83_45 (CMU)", "jump-rope (scenario)"}) {
     EXPECT_NE(text.find(s), std::string::npos) << s;
   }
+  // --motion: only the rows whose name contains the text.
+  o.beyond_only = "(CMU)";
+  const auto clips = run_beyond(o, test::shared_data("bvh"));
+  EXPECT_EQ(clips.size(), 6u);
+  for (const BeyondRow& r : clips) EXPECT_NE(r.motion.find("(CMU)"), std::string::npos) << r.motion;
+  o.beyond_only.clear();
   // A folder without the clips: their rows say so.
   const auto none = run_beyond(o, "/nonexistent");
   EXPECT_NE(none.back().skipped.find("no such file"), std::string::npos);
