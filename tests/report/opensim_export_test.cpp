@@ -23,6 +23,7 @@
 namespace mmocap {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 
 std::vector<std::string> lines_of(const std::string& text) {
@@ -143,6 +144,26 @@ TEST(OpenSimExport, ARejectedFileNamesItsLine) {
   for (auto& seg : no_q.q_WB) seg.clear();
   EXPECT_THROW(make_opensense_orientations(no_q, body_with_mountings(Eigen::Quaterniond::Identity()), "walk"), InputError);
   EXPECT_THROW(make_opensense_orientations(test::synthetic_walk(), Body{}, "walk"), InputError) << "no mountings";
+}
+
+// The tables are read line by line with the CSV readers' bound (1 MiB a line, io/input_limits.hpp): a file with
+// no line end, or a device that never ends, is refused naming the file and the line, not read into memory whole.
+TEST(OpenSimExport, ALineLongerThanTheBoundIsRefusedNamingItsLine) {
+  test::TempDir dir;
+  const std::string path = dir.file("long.mot");
+  const auto message = [&](const auto& read) {
+    try {
+      read(path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  { std::ofstream(path) << "inDegrees=yes\n" << std::string(std::size_t{3} << 20, 'x'); }
+  EXPECT_THAT(message(read_opensim_motion), AllOf(HasSubstr("long.mot:2"), HasSubstr("a line longer than 1048576")));
+  { std::ofstream(path) << "DataType=Quaternion\nendheader\ntime\tpelvis_imu\n0\t" << std::string(std::size_t{2} << 20, '1'); }
+  EXPECT_THAT(message(read_opensense_orientations), AllOf(HasSubstr("long.mot:4"), HasSubstr("a line longer")));
+  EXPECT_THAT(message([](const std::string&) { read_opensim_motion("/dev/zero"); }), HasSubstr("/dev/zero:1: a line longer"));
 }
 
 TEST(OpenSimExport, CommandWritesBothFilesAndRefusesToOverwrite) {

@@ -38,12 +38,7 @@ CsvReader::CsvReader(std::string path, std::string comment_prefix, std::size_t h
     : path_(std::move(path)),
       comment_prefix_(comment_prefix.empty() ? std::string("#") : std::move(comment_prefix)),
       buffer_(kBlockSize) {
-  file_.reset(std::fopen(path_.c_str(), "rb"));
-  if (file_ == nullptr) fail_input(path_, 0, std::string("cannot open: ") + std::strerror(errno));
-  std::error_code ec;
-  file_bytes_ = static_cast<std::size_t>(std::filesystem::file_size(path_, ec));
-  if (ec) file_bytes_ = 0;
-
+  open();
   std::string_view line;
   std::vector<std::string> first_row;
   while (read_line(line)) {
@@ -79,6 +74,16 @@ CsvReader::CsvReader(std::string path, std::string comment_prefix, std::size_t h
              comments_.empty() && first_row.empty()
                  ? "empty file: expected a header line"
                  : (first_row.empty() ? "no header line after the comments" : "only one of the two header lines"));
+}
+
+CsvReader::CsvReader(std::string path, Lines) : path_(std::move(path)), buffer_(kBlockSize) { open(); }
+
+void CsvReader::open() {
+  file_.reset(std::fopen(path_.c_str(), "rb"));
+  if (file_ == nullptr) fail_input(path_, 0, std::string("cannot open: ") + std::strerror(errno));
+  std::error_code ec;
+  file_bytes_ = static_cast<std::size_t>(std::filesystem::file_size(path_, ec));
+  if (ec) file_bytes_ = 0;
 }
 
 CsvReader::~CsvReader() = default;

@@ -22,6 +22,10 @@ class CsvReader {
   // header_rows 2 (gaitmap's CSVs: sensor, then axis): the first two lines after the comments are the header,
   // and a column is named "<first>/<second>" ("left_sensor/acc_x"); an empty first-row name is allowed there.
   explicit CsvReader(std::string path, std::string comment_prefix = "#", std::size_t header_rows = 1);
+  // Opens the file for next_line() alone (no comments, no header): the same bounded line reading for a text
+  // format that is not comma-separated (OpenSim's tables, io/opensim.hpp).
+  struct Lines {};
+  CsvReader(std::string path, Lines);
   ~CsvReader();
   CsvReader(const CsvReader&) = delete;
   CsvReader& operator=(const CsvReader&) = delete;
@@ -52,7 +56,12 @@ class CsvReader {
 
   [[noreturn]] void fail(const std::string& what) const;  // InputError at the current line
 
+  // The next line as it is (without its line end; line() is its number); false at the end of the file. A line
+  // longer than kMaxLineBytes (io/input_limits.hpp) is an InputError naming the file and the line.
+  bool next_line(std::string_view& line) { return read_line(line); }
+
  private:
+  void open();                             // the file, and its size
   bool read_line(std::string_view& line);  // false at end of file
   void split(std::string_view line);
 

@@ -4,13 +4,13 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
 #include <iterator>
 #include <string_view>
 
 #include "mmocap/core/error.hpp"
 #include "mmocap/core/recording.hpp"
 #include "mmocap/io/bvh_export.hpp"
+#include "mmocap/io/csv_reader.hpp"
 
 namespace mmocap {
 
@@ -80,13 +80,11 @@ struct Header {
   }
 };
 
-Header read_header(std::ifstream& in, const std::string& path, std::size_t& line) {
-  if (!in) fail_input(path, 0, "cannot open for reading");
+Header read_header(CsvReader& in, const std::string& path, std::size_t& line) {
   Header h;
-  std::string text;
+  std::string_view text;
   bool ended = false;
-  while (std::getline(in, text)) {
-    ++line;
+  while (in.next_line(text)) {
     const std::string_view t = trim(text);
     if (t == "endheader") {
       ended = true;
@@ -95,13 +93,14 @@ Header read_header(std::ifstream& in, const std::string& path, std::size_t& line
     const std::size_t eq = t.find('=');
     if (eq != std::string_view::npos) h.keys.emplace_back(std::string(trim(t.substr(0, eq))), std::string(trim(t.substr(eq + 1))));
   }
+  line = in.line();
   if (!ended) fail_input(path, line, "expected a line 'endheader' closing the header");
-  while (h.labels.empty() && std::getline(in, text)) {
-    ++line;
+  while (h.labels.empty() && in.next_line(text)) {
     for (std::string_view l : split(trim(text), '\t')) {
       if (!trim(l).empty()) h.labels.emplace_back(trim(l));
     }
   }
+  line = in.line();
   if (h.labels.empty() || h.labels.front() != "time") {
     fail_input(path, line, fmt::format("expected the column labels, 'time' first, got '{}'", h.labels.empty() ? "" : h.labels.front()));
   }
@@ -112,10 +111,10 @@ Header read_header(std::ifstream& in, const std::string& path, std::size_t& line
 // Calls `row` with the tab-separated fields of every non-empty data line (time and one per label), `line` at
 // its number.
 template <class Row>
-void for_each_row(std::ifstream& in, const std::string& path, std::size_t& line, const Header& h, Row row) {
-  std::string text;
-  while (std::getline(in, text)) {
-    ++line;
+void for_each_row(CsvReader& in, const std::string& path, std::size_t& line, const Header& h, Row row) {
+  std::string_view text;
+  while (in.next_line(text)) {
+    line = in.line();
     if (trim(text).empty()) continue;
     const auto fields = split(trim(text), '\t');
     if (fields.size() != h.labels.size() + 1) {
@@ -201,7 +200,7 @@ std::string make_opensim_root_motion(const Trajectory& traj, const Body& body, c
 }
 
 OpenSenseOrientations read_opensense_orientations(const std::string& path) {
-  std::ifstream in(path);
+  CsvReader in(path, CsvReader::Lines{});
   std::size_t line = 0;
   const Header h = read_header(in, path, line);
   OpenSenseOrientations o;
@@ -227,7 +226,7 @@ OpenSenseOrientations read_opensense_orientations(const std::string& path) {
 }
 
 OpenSimTable read_opensim_motion(const std::string& path) {
-  std::ifstream in(path);
+  CsvReader in(path, CsvReader::Lines{});
   std::size_t line = 0;
   const Header h = read_header(in, path, line);
   OpenSimTable t;
