@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "estimate_flags.hpp"
 #include "mmocap/core/error.hpp"
+#include "mmocap/report/gap_sweep.hpp"
 #include "mmocap/report/reproduce.hpp"
 
 namespace mmocap::cli {
@@ -29,9 +30,39 @@ struct ReproduceConfig {
   bool truth_orientations = false;
   bool acc_compensation = false;
   std::vector<std::string> params;  // NAME=VALUE
+  bool gaps = false;
+  report::GapSweepOptions gap;
+  std::vector<std::string> gap_scenarios = {"walk-line", "walk-circle", "run"};
+  std::vector<std::string> gap_sensors;
 };
 
+// `mmocap reproduce --gaps`: the gap sweep alone.
+void run_gap_sweep_command(ReproduceConfig c) {
+  c.gap.scenarios.clear();
+  for (const std::string& n : c.gap_scenarios) {
+    const auto s = sim::find_scenario(n);
+    if (!s) throw InputError("--gap-scenarios: unknown scenario '" + n + "' (see `mmocap simulate --help`)");
+    c.gap.scenarios.push_back(*s);
+  }
+  if (!c.gap_sensors.empty()) {
+    c.gap.sensors.clear();
+    for (const std::string& n : c.gap_sensors) {
+      const auto s = find_segment(n);
+      if (!s) throw InputError("--gap-sensors: unknown sensor '" + n + "' (pelvis, thigh_l, ..., foot_r expected)");
+      c.gap.sensors.push_back(*s);
+    }
+  }
+  for (const std::string& p : c.params) apply_param(c.gap.estimate, p, "--param");
+  const auto t0 = std::chrono::steady_clock::now();
+  fmt::print("{}", report::format_gap_sweep(report::run_gap_sweep(c.gap), c.gap));
+  fmt::print("\n({:.1f} s)\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+}
+
 void run_reproduce_command(const ReproduceConfig& c) {
+  if (c.gaps) {
+    run_gap_sweep_command(c);
+    return;
+  }
   report::ReproduceOptions o;
   o.trials = c.trials;
   o.first_seed = c.seed;
@@ -90,6 +121,15 @@ void add_reproduce_command(CLI::App& app) {
   cmd->add_flag("--acc-compensation", c->acc_compensation,
                 "Remove each sensor's own acceleration (from the chain) before its orientation filter (docs/METHOD.md)");
   cmd->add_option("--param", c->params, kParamHelp);
+  cmd->add_flag("--gaps", c->gaps,
+                "Only the gap sweep: one sensor cut out for a while, bridged from the others vs held as before vs "
+                "no gap (docs/RELIABILITY.md)");
+  cmd->add_option("--gap-scenarios", c->gap_scenarios, "Scenarios of the gap sweep")->capture_default_str();
+  cmd->add_option("--gap-seeds", c->gap.seeds, "Seeds of the gap sweep")->capture_default_str();
+  cmd->add_option("--gap-lengths", c->gap.lengths_s, "Gap lengths of the gap sweep, s")
+      ->check(CLI::Range(0.01, 60.0))
+      ->capture_default_str();
+  cmd->add_option("--gap-sensors", c->gap_sensors, "Sensors of the gap sweep (default: all seven)");
   cmd->callback([c] { run_reproduce_command(*c); });
 }
 

@@ -12,6 +12,7 @@
 #include "mmocap/io/data_quality.hpp"
 #include "mmocap/pipeline/estimate.hpp"
 #include "mmocap/pipeline/heading_fallback.hpp"
+#include "mmocap/report/gap_sweep.hpp"
 #include "mmocap/simulation/simulate.hpp"
 
 namespace mmocap {
@@ -77,6 +78,26 @@ TEST(DegradedData, ATwoSecondGapInOneFootIsReportedAndBridged) {
     EXPECT_LT(gap, clean + 0.25);
     EXPECT_EQ(t.sensors_missing[at(rec, 6.0)], 1);
     EXPECT_EQ(t.sensors_missing[at(rec, 8.0)], 0);
+  }
+}
+
+// Issue 14 item 3: a gap bridged from the other sensors against the same gap with the filters' attitudes held (the
+// behaviour before). Seeds 4 and 5 were not used to choose the design (the sweep's 3, 8, 9 were).
+TEST(DegradedData, AGapBridgedFromTheOtherSensorsEndsNearTheCleanEstimateAndFarFromTheHeldOne) {
+  report::GapSweepOptions o;
+  o.scenarios = {sim::Scenario::walk_line};
+  o.seeds = {4, 5};
+  o.lengths_s = {2.0};
+  o.sensors = {Segment::foot_r, Segment::foot_l, Segment::shank_r};
+  const auto cases = report::run_gap_sweep(o);
+  ASSERT_EQ(cases.size(), 6u);
+  for (const report::GapCase& c : cases) {
+    std::printf("seed %llu %s 2 s gap: end error clean %.3f m, bridged %.3f m, held %.3f m\n",
+                static_cast<unsigned long long>(c.seed), std::string(name(c.sensor)).c_str(), c.clean.end_m,
+                c.bridged.end_m, c.held.end_m);
+    EXPECT_LT(c.bridged.end_m, c.clean.end_m + 0.2) << name(c.sensor) << " seed " << c.seed;
+    EXPECT_LT(c.bridged.end_m, c.held.end_m - 0.3) << name(c.sensor) << " seed " << c.seed;
+    EXPECT_LT(c.bridged.rmse_m, c.held.rmse_m) << name(c.sensor) << " seed " << c.seed;
   }
 }
 

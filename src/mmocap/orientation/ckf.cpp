@@ -55,6 +55,21 @@ void CkfFilter::set_state(const Eigen::Quaterniond& q_ES, const Eigen::Vector3d&
   state_.f_lp_N = Eigen::Vector3d::Zero();  // seeded by the first accelerometer sample
 }
 
+void CkfFilter::restart_attitude(const Eigen::Quaterniond& q_ES, double sigma_rad) {
+  CkfState& st = state_;
+  if (!st.initialised) return;
+  st.q_NS = (q_EN_.conjugate() * q_ES).normalized();
+  st.P.topLeftCorner<3, 3>() = sigma_rad * sigma_rad * Eigen::Matrix3d::Identity();
+  st.P.topRightCorner<3, 3>().setZero();
+  st.P.bottomLeftCorner<3, 3>().setZero();
+  st.pending_dt = 0.0;
+  st.f_lp_N.setZero();  // seeded by the next accelerometer sample
+  st.lag_D.setZero();
+  st.rest_time = 0.0;
+  st.rest = false;
+  st.init_still = false;
+}
+
 void CkfFilter::start_reversed(const CkfFilter& forward) {
   const CkfState& f = forward.state_;
   state_ = CkfState{};

@@ -139,6 +139,10 @@ class CkfFilter {
   // Starts from a known state; q_ES in the chosen frame, P_att_E its covariance (rad^2), bias_sigma (rad/s).
   void set_state(const Eigen::Quaterniond& q_ES, const Eigen::Vector3d& b_S, const Eigen::Matrix3d& P_att_E,
                  double bias_sigma);
+  // Restarts the attitude at q_ES (chosen frame) with standard deviation sigma_rad per axis, keeping the bias, the
+  // learnt magnetic reference and the rest detection's low-passes: after a gap, from what the neighbouring
+  // segments say (pipeline/gap_bridge.hpp). The time of the skipped samples is dropped. Only once initialised.
+  void restart_attitude(const Eigen::Quaterniond& q_ES, double sigma_rad);
   // Starts a pass backwards in time (negated rates) from where a forward pass ended: orientation, covariance,
   // the bias (negated) and the learnt magnetic reference carry over.
   void start_reversed(const CkfFilter& forward);

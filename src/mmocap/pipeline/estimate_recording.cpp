@@ -3,6 +3,7 @@
 #include "mmocap/calibration/mounting.hpp"
 #include "mmocap/core/error.hpp"
 #include "mmocap/pipeline/feet_estimate.hpp"
+#include "mmocap/pipeline/gap_bridge.hpp"
 #include "mmocap/pipeline/heading_fallback.hpp"
 
 namespace mmocap::pipeline {
@@ -35,6 +36,9 @@ RecordingEstimate estimate_recording(const Recording& rec, const Body* body, con
   std::string heading_warning;
   const EstimateOptions resolved = resolve_heading(rec, options, &heading_warning);
   if (!heading_warning.empty()) out.warnings.push_back(heading_warning);
+  if (resolved.params.bridge_gaps) {
+    for (std::string& note : gap_bridge_notes(rec)) out.warnings.push_back(std::move(note));
+  }
   out.trajectory = estimate(rec, complete, resolved);
   return out;
 }

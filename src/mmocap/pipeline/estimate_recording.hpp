@@ -29,7 +29,8 @@ struct RecordingEstimate {
   bool feet_only = false;             // the feet's paths (trajectory.p_W_foot), no root
   bool feet_apart_known = false;      // feet only: both feet placed by the body's hip width (stride width known)
   bool mountings_calibrated = false;  // full suit: the body lacked mountings and they came from the recording
-  std::vector<std::string> warnings;  // what the estimate changed on its own (the heading fallback), one sentence each
+  // What the estimate changed on its own (the heading fallback, each gap bridged), one sentence each.
+  std::vector<std::string> warnings;
 };
 
 // `body` may be null for the feet alone; the full suit needs one (InputError naming the recording otherwise),

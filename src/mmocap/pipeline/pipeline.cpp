@@ -7,6 +7,9 @@
 namespace mmocap::pipeline {
 
 namespace {
+// A sensor's last sample stands in for the dropped ones this long; beyond, it is a gap, s.
+constexpr double kMaxHold_s = 0.1;
+
 const PipelineParams& validated(const PipelineParams& params) {
   validate(params, "PipelineParams");
   return params;
@@ -51,6 +54,12 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
   }
   acc_prev_S_ = acc_S;
   gyr_prev_S_ = gyr_S;
+  // Which sensors are in a gap: without a valid sample for longer than their last one stands in for.
+  std::array<bool, kSegmentCount> in_gap{};
+  for (std::size_t s = 0; s < kSegmentCount; ++s) {
+    if (imu[s]->has_inertial() || !started_) measured_t_[s] = time_s;
+    in_gap[s] = params_.bridge_gaps && time_s - measured_t_[s] > kMaxHold_s;
+  }
 
   gait::GaitInput gin;
   gin.time_s = time_s;
@@ -58,7 +67,10 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
   gait::SupportInput sin;
   sin.time_s = time_s;
   for (Side s : kSides) {
-    const ImuSample& f = *imu[index(foot(s))];
+    // A foot in a gap is judged by its shank's sensor: its last sample held would say "still" (or "moving") for
+    // the whole gap, and the support would stay on (or off) that foot while the body walks on.
+    const bool by_shank = in_gap[index(foot(s))] && !in_gap[index(shank(s))];
+    const ImuSample& f = *imu[index(by_shank ? shank(s) : foot(s))];
     const double an = f.acc_S.allFinite() ? f.acc_S.norm() : kNaN;
     const double gn = f.gyr_S.allFinite() ? f.gyr_S.norm() : kNaN;
     gin.foot_acc_norm_mps2[index(s)] = an;
@@ -105,7 +117,8 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
     const ImuSample& f = *imu[index(foot(s))];
     feet[i].p_W_chain = out_.p_W_root + kinematics::calc_segment_point(out_.pose, q_WB, foot(s), p_B_foot_sensor_[i]);
     foot_ins_[i].update(time_s, q_WB_foot * q_BS_[index(foot(s))], f.acc_S, f.gyr_S, feet[i].p_W_chain);
-    feet[i].standing = foot_ins_[i].standing();
+    // A foot without data is not standing where its strapdown last stood (the anchoring would hold the root to it).
+    feet[i].standing = foot_ins_[i].standing() && !in_gap[index(foot(s))];
     // A false flight in this foot's swing (the root in free fall, the feet down), and no flight: its strapdown
     // re-bases at the next stance. A swing through a flight lands as an ordinary stance.
     SwingFlags& w = swing_[i];

@@ -29,6 +29,9 @@
 // - Same answer: pipeline::estimate() (pipeline/estimate.hpp) runs this class over a recording and then only
 //   relabels phases over the whole recording (short flights, squats, countermovements); its positions, support
 //   and orientations are this class's frames to the bit (tested).
+// - Gaps (PipelineParams::bridge_gaps, on by default): a sensor without a valid sample has its segment's
+//   orientation carried by its neighbours (pipeline/gap_bridge.hpp) instead of its filter's held attitude; after
+//   a gap longer than the filter's max_step its filter restarts from that bridged orientation.
 
 #include <array>
 #include <cstddef>
@@ -38,6 +41,7 @@
 #include "mmocap/core/body.hpp"
 #include "mmocap/kinematics/joint_heading.hpp"
 #include "mmocap/orientation/ckf.hpp"
+#include "mmocap/pipeline/gap_bridge.hpp"
 #include "mmocap/pipeline/pipeline.hpp"
 
 namespace mmocap::pipeline {
@@ -105,6 +109,9 @@ class StreamingEstimator {
   std::array<std::array<Eigen::Vector3d, kSegmentCount>, 3> hist_p_{};
   std::array<double, 3> hist_t_{};
   std::size_t hist_n_ = 0;
+  GapBridge bridge_;
+  std::array<double, kSegmentCount> last_measured_t_{};  // each sensor's last valid sample, s
+  std::array<bool, kSegmentCount> measured_once_{};
 };
 
 }  // namespace mmocap::pipeline

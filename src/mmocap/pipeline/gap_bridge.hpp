@@ -1,0 +1,75 @@
+#pragma once
+// A gap in one sensor bridged from its neighbours (issue 14, docs/RELIABILITY.md "Bridging a gap"): while a
+// sensor gives no valid sample, its segment's orientation q_WB is carried by a neighbour's, turned by the mean
+// relative rotation the two had while both were measured (GapBridgeParams), instead of the orientation filter's
+// attitude held from the gap's start. The chain then places the segment (root + chain), so a foot's position during the gap is
+// the leg chain's.
+//   thigh, shank, foot: from the parent segment (pelvis, thigh, shank), q_WB = q_WB_parent * q_parent_child;
+//   pelvis:             from the thighs, q_WB = q_WB_thigh * q_parent_child^-1 (half way between the two when both
+//                       are measured); with neither, it is held.
+// After the gap the segment's filter restarts from the bridged orientation (streaming_estimator.hpp), which is
+// off by the joint's angle at that moment; over the next realign_window_s the filter's orientation is compared
+// with the neighbour's prediction and their mean difference is taken off once (realigned()).
+// Segments are bridged parent first (kSegments order), so a shank and its foot both missing are carried by the
+// thigh. The relative rotations are learnt only at frames where both segments are measured.
+// Frames: W (docs/CONVENTIONS.md), rotations segment B -> W. Streaming, no heap allocation.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "mmocap/core/recording.hpp"
+#include "mmocap/core/segment.hpp"
+#include "mmocap/kinematics/body_kinematics.hpp"
+
+namespace mmocap::pipeline {
+
+// The feet are the exception, measured on the gap sweep (`mmocap reproduce --gaps`, seeds 3, 8, 9; the choice was
+// made there, docs/RELIABILITY.md): a foot is carried by the last shank -> foot rotation and is not realigned. The
+// ankle's mean over a stride mixes stance (foot flat) and swing, and a 2 s foot gap in the walks ended 0.11 m
+// off with the last rotation against 0.96 m with the mean; realigning a foot on that mean did not help either.
+struct GapBridgeParams {
+  // The relative rotation a missing segment is carried by is the exponential mean over this time of the two
+  // segments' relative rotation (a stride's mean, not the last sample's angle of a swinging joint), s.
+  double mean_time_constant_s = 1.0;
+  // After a gap longer than min_gap_s the segment's filter restarts from the bridged orientation, and for this
+  // long its orientation is compared with what the neighbour and the mean relative rotation say; the mean
+  // difference (a constant turn in W: the restart's error carried by the gyroscope) is then taken off, s.
+  double realign_window_s = 1.0;
+  double min_gap_s = 0.2;  // the orientation filter's max_step: a shorter gap it integrates through, s
+};
+
+class GapBridge {
+ public:
+  explicit GapBridge(const GapBridgeParams& params = {}) : params_(params) {}
+
+  // One frame: measured[s] says whether segment s's sensor gave a valid inertial sample; q_WB holds the filters'
+  // orientations and is changed in place: the missing segments bridged, and a segment whose realignment window
+  // ends here turned by that realignment (realigned() says which).
+  void update(double time_s, const std::array<bool, kSegmentCount>& measured, kinematics::Orientations& q_WB);
+
+  // The segments turned at the last update() (their filters are to restart from the turned q_WB).
+  const std::array<bool, kSegmentCount>& realigned() const { return realigned_; }
+
+ private:
+  // Where the neighbours put segment `seg` (false: they cannot yet).
+  bool predict(Segment seg, const std::array<bool, kSegmentCount>& usable, const kinematics::Orientations& q_WB,
+               Eigen::Quaterniond& q) const;
+
+  GapBridgeParams params_;
+  bool started_ = false;
+  double t_prev_ = 0.0;
+  std::array<Eigen::Quaterniond, kSegmentCount> q_parent_child_{};  // the mean; the pelvis' entry is unused
+  std::array<bool, kSegmentCount> known_{};                          // a relative rotation has been learnt
+  std::array<double, kSegmentCount> measured_t_{};                   // each segment's last measured frame, s
+  std::array<bool, kSegmentCount> realigning_{};                     // in a realignment window ...
+  std::array<double, kSegmentCount> realign_until_{};                // ... which ends then, s
+  std::array<Eigen::Vector4d, kSegmentCount> realign_sum_{};         // sum of q_WB * predicted^-1 (coefficients)
+  std::array<bool, kSegmentCount> realigned_{};
+};
+
+// One sentence per gap longer than `min_gap_s` in a body sensor (the sensor, where, how long and how it is
+// bridged), for the estimate's warnings.
+std::vector<std::string> gap_bridge_notes(const Recording& rec, double min_gap_s = 0.1);
+
+}  // namespace mmocap::pipeline

@@ -1,0 +1,146 @@
+// A gap in one sensor bridged from its neighbours (pipeline/gap_bridge.hpp, issue 14 item 3): the missing
+// segment follows its parent by the relative rotation the two had, the pelvis follows its thighs, a segment back
+// from a gap is realigned on its neighbours, and the estimator says per gap how it was bridged.
+
+#include "mmocap/pipeline/gap_bridge.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace mmocap {
+namespace {
+
+Eigen::Quaterniond rot(double angle, const Eigen::Vector3d& axis) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis.normalized()));
+}
+
+kinematics::Orientations pose(double t) {
+  kinematics::Orientations q;
+  for (Segment seg : kSegments) q[index(seg)] = rot(0.1 * static_cast<double>(index(seg)) + t, {0.2, 1.0, 0.3});
+  return q;
+}
+
+std::array<bool, kSegmentCount> all_measured() {
+  std::array<bool, kSegmentCount> all{};
+  all.fill(true);
+  return all;
+}
+
+// One frame with every sensor measured at t = 0: the bridge learns the relative rotations of `q`.
+void learn(pipeline::GapBridge& bridge, kinematics::Orientations q) { bridge.update(0.0, all_measured(), q); }
+
+TEST(GapBridge, AMissingFootFollowsItsShankByTheLastRelativeRotation) {
+  pipeline::GapBridge bridge;
+  std::array<bool, kSegmentCount> all{};
+  all.fill(true);
+  kinematics::Orientations q = pose(0.0);
+  const Eigen::Quaterniond rel = q[index(Segment::shank_r)].conjugate() * q[index(Segment::foot_r)];
+  bridge.update(0.0, all, q);
+  // The foot is lost; the shank turns on by half a radian about another axis.
+  auto measured = all;
+  measured[index(Segment::foot_r)] = false;
+  kinematics::Orientations later = pose(0.0);
+  later[index(Segment::shank_r)] = rot(0.5, {1.0, 0.0, 0.2}) * later[index(Segment::shank_r)];
+  const Eigen::Quaterniond held = later[index(Segment::foot_r)];
+  bridge.update(0.01, measured, later);
+  const Eigen::Quaterniond expected = later[index(Segment::shank_r)] * rel;
+  EXPECT_LT(later[index(Segment::foot_r)].angularDistance(expected), 1e-12);
+  EXPECT_GT(held.angularDistance(expected), 0.4) << "the held attitude would be half a radian off";
+  // Measured segments are left as they are.
+  EXPECT_LT(later[index(Segment::foot_l)].angularDistance(pose(0.0)[index(Segment::foot_l)]), 1e-12);
+}
+
+TEST(GapBridge, AShankAndItsFootMissingFollowTheThigh) {
+  pipeline::GapBridge bridge;
+  std::array<bool, kSegmentCount> measured = all_measured();
+  const kinematics::Orientations first = pose(0.0);
+  learn(bridge, first);
+  measured[index(Segment::shank_l)] = measured[index(Segment::foot_l)] = false;
+  kinematics::Orientations later = pose(0.0);
+  const Eigen::Quaterniond turn = rot(0.7, {0.0, 1.0, 0.0});
+  later[index(Segment::thigh_l)] = turn * later[index(Segment::thigh_l)];
+  bridge.update(0.01, measured, later);
+  // The whole lower leg turns with the thigh.
+  EXPECT_LT(later[index(Segment::shank_l)].angularDistance(turn * first[index(Segment::shank_l)]), 1e-12);
+  EXPECT_LT(later[index(Segment::foot_l)].angularDistance(turn * first[index(Segment::foot_l)]), 1e-12);
+}
+
+TEST(GapBridge, AMissingPelvisFollowsItsThighs) {
+  pipeline::GapBridge bridge;
+  std::array<bool, kSegmentCount> measured = all_measured();
+  const kinematics::Orientations first = pose(0.0);
+  learn(bridge, first);
+  measured[index(Segment::pelvis)] = false;
+  // Both thighs turned by the same yaw (the body turned): the pelvis turns with them.
+  const Eigen::Quaterniond yaw = rot(1.0, Eigen::Vector3d::UnitZ());
+  kinematics::Orientations later = first;
+  for (Segment seg : kSegments) later[index(seg)] = yaw * first[index(seg)];
+  later[index(Segment::pelvis)] = first[index(Segment::pelvis)];  // what the filter held
+  bridge.update(0.01, measured, later);
+  EXPECT_LT(later[index(Segment::pelvis)].angularDistance(yaw * first[index(Segment::pelvis)]), 1e-9);
+  // Only one thigh measured: that one alone.
+  measured[index(Segment::thigh_r)] = false;
+  kinematics::Orientations one = first;
+  one[index(Segment::thigh_l)] = yaw * first[index(Segment::thigh_l)];
+  bridge.update(0.02, measured, one);
+  EXPECT_LT(one[index(Segment::pelvis)].angularDistance(yaw * first[index(Segment::pelvis)]), 1e-9);
+}
+
+TEST(GapBridge, ASegmentBackFromAGapIsRealignedOnItsNeighbours) {
+  pipeline::GapBridgeParams params;
+  params.realign_window_s = 0.05;
+  pipeline::GapBridge bridge(params);
+  std::array<bool, kSegmentCount> measured{};
+  measured.fill(true);
+  const kinematics::Orientations truth = pose(0.0);
+  kinematics::Orientations q = truth;
+  bridge.update(0.0, measured, q);
+  measured[index(Segment::shank_r)] = false;
+  q = truth;
+  bridge.update(0.01, measured, q);
+  bridge.update(0.5, measured, q);  // half a second without the shank
+  measured[index(Segment::shank_r)] = true;
+  // Back from the gap, its filter is off by a constant turn in W (what it restarted from).
+  const Eigen::Quaterniond error = rot(0.3, {0.3, 1.0, 0.0});
+  bool realigned = false;
+  double t = 0.51;
+  for (int i = 0; i < 10 && !realigned; ++i, t += 0.01) {
+    q = truth;
+    q[index(Segment::shank_r)] = error * truth[index(Segment::shank_r)];
+    bridge.update(t, measured, q);
+    realigned = bridge.realigned()[index(Segment::shank_r)];
+  }
+  ASSERT_TRUE(realigned);
+  EXPECT_LT(q[index(Segment::shank_r)].angularDistance(truth[index(Segment::shank_r)]), 1e-9);
+  EXPECT_FALSE(bridge.realigned()[index(Segment::thigh_r)]);
+}
+
+TEST(GapBridge, EachGapIsNamedWithWhereHowLongAndHowItIsBridged) {
+  Recording rec;
+  rec.source = "walk.csv";
+  for (int i = 0; i < 500; ++i) rec.time_s.push_back(0.01 * i);
+  for (Segment seg : kSegments) {
+    SensorSeries s;
+    s.name = std::string(name(seg));
+    ImuSample x;
+    x.acc_S = {0, 0, 9.81};
+    x.gyr_S.setZero();
+    s.samples.assign(rec.size(), x);
+    rec.sensors.push_back(s);
+  }
+  auto& foot = rec.find("foot_r")->samples;
+  for (int i = 100; i < 300; ++i) foot[i] = ImuSample{};
+  auto& pelvis = rec.find("pelvis")->samples;
+  for (int i = 450; i < 500; ++i) pelvis[i] = ImuSample{};
+  auto& shank = rec.find("shank_l")->samples;
+  shank[200] = ImuSample{};  // one dropped sample is no gap
+  const auto notes = pipeline::gap_bridge_notes(rec);
+  ASSERT_EQ(notes.size(), 2u);
+  EXPECT_THAT(notes[0], ::testing::HasSubstr("pelvis: the 0.50 s without data from t = 4.49 s (to the end) is bridged: "
+                                             "orientation from the thighs"));
+  EXPECT_THAT(notes[1], ::testing::HasSubstr("foot_r: the 2.01 s without data from t = 0.99 s is bridged: orientation "
+                                             "from shank_r (the last shank_r -> foot_r rotation), position from the chain"));
+}
+
+}  // namespace
+}  // namespace mmocap
