@@ -138,7 +138,7 @@ TEST(GapBridge, EachGapIsNamedWithWhereHowLongAndHowItIsBridged) {
   ASSERT_EQ(notes.size(), 2u);
   EXPECT_THAT(notes[0], ::testing::HasSubstr("pelvis: the 0.50 s without data from t = 4.49 s (to the end) is bridged: "
                                              "orientation from the thighs"));
-  EXPECT_THAT(notes[1], ::testing::HasSubstr("foot_r: the 2.01 s without data from t = 0.99 s is bridged: orientation "
+  EXPECT_THAT(notes[1], ::testing::HasSubstr("foot_r: the 2.00 s without data from t = 0.99 s is bridged: orientation "
                                              "from shank_r (the last shank_r -> foot_r rotation), position from the chain"));
 }
 

@@ -126,6 +126,7 @@ void GapBridge::update(double time_s, const std::array<bool, kSegmentCount>& mea
 std::vector<std::string> gap_bridge_notes(const Recording& rec, double min_gap_s) {
   constexpr std::size_t kMaxPerSensor = 3;
   std::vector<std::string> out;
+  const double step = median_time_step(rec.time_s);
   for (Segment seg : kSegments) {
     const SensorSeries* series = rec.find(name(seg));
     if (series == nullptr) continue;
@@ -134,7 +135,10 @@ std::vector<std::string> gap_bridge_notes(const Recording& rec, double min_gap_s
     for (std::size_t i = 0; i <= rec.size(); ++i) {  // i == size: the end, for a gap that runs to it
       if (i < rec.size() && !series->samples[i].has_inertial()) continue;
       if (last_valid < rec.size() && i > last_valid + 1) {
-        const double length = rec.time_s[std::min(i, rec.size() - 1)] - rec.time_s[last_valid];
+        // As io/data_quality.hpp measures it: the time between the two valid samples less one step (a gap that
+        // runs to the end: to the last sample).
+        const double length = i == rec.size() ? rec.time_s.back() - rec.time_s[last_valid]
+                                              : rec.time_s[i] - rec.time_s[last_valid] - step;
         if (length > min_gap_s && ++count <= kMaxPerSensor) {
           out.push_back(fmt::format("{}: the {:.2f} s without data from t = {:.2f} s{} is bridged: {}", name(seg),
                                     length, rec.time_s[last_valid], i == rec.size() ? " (to the end)" : "",

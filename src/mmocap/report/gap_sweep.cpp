@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <tuple>
 
@@ -102,6 +103,23 @@ std::string format_gap_sweep(const std::vector<GapCase>& cases, const GapSweepOp
                        "{:>6.3f} | {:>6.3f} | {:>6.3f} |\n",
                        sim::name(c.scenario), name(c.sensor), c.length_s, mc.end_m / n, wc, mb.end_m / n, wb,
                        mh.end_m / n, wh, mc.rmse_m / n, mb.rmse_m / n, mh.rmse_m / n);
+  }
+  // Mean end errors per kind of sensor (feet, thighs and shanks, pelvis, all): clean, bridged, held, count.
+  const std::array<const char*, 4> labels = {"feet", "thighs and shanks", "pelvis", "all"};
+  std::array<std::array<double, 4>, 4> sums{};
+  for (const GapCase& c : cases) {
+    const bool is_foot = c.sensor == Segment::foot_l || c.sensor == Segment::foot_r;
+    for (std::size_t k : {std::size_t{is_foot ? 0u : c.sensor == Segment::pelvis ? 2u : 1u}, std::size_t{3}}) {
+      sums[k][0] += c.clean.end_m;
+      sums[k][1] += c.bridged.end_m;
+      sums[k][2] += c.held.end_m;
+      sums[k][3] += 1.0;
+    }
+  }
+  out += "\nmean end error (m), clean / bridged / held:";
+  for (std::size_t k = 0; k < labels.size(); ++k) {
+    const auto& m = sums[k];
+    if (m[3] > 0) out += fmt::format(" {} {:.3f} / {:.3f} / {:.3f};", labels[k], m[0] / m[3], m[1] / m[3], m[2] / m[3]);
   }
   out += fmt::format("\n{} cases: bridged end error <= held in {}, above in {}", cases.size(), better, worse);
   if (worst_case != nullptr) {
