@@ -23,6 +23,7 @@
 #include "mmocap/gait/stride_summary.hpp"
 #include "mmocap/gait/strides.hpp"
 #include "mmocap/io/body_json.hpp"
+#include "mmocap/io/output_file.hpp"
 #include "mmocap/io/recording_input.hpp"
 #include "mmocap/io/trajectory_input.hpp"
 #include "mmocap/pipeline/estimate_recording.hpp"
@@ -364,6 +365,28 @@ py::dict row_dict(const report::BatchRow& r) {
   return d;
 }
 
+// The inverse of row_dict (the rows may come back from dask workers as plain dicts).
+report::BatchRow row_of(const py::dict& d) {
+  report::BatchRow r;
+  r.name = d["name"].cast<std::string>();
+  r.ok = d["ok"].cast<bool>();
+  r.error = d["error"].cast<std::string>();
+  r.samples = d["samples"].cast<std::size_t>();
+  r.duration_s = d["duration_s"].cast<double>();
+  r.distance_m = d["distance_m"].cast<double>();
+  r.rmse_horizontal_m = d["rmse_horizontal_m"].cast<std::optional<double>>();
+  r.rmse_3d_m = d["rmse_3d_m"].cast<std::optional<double>>();
+  r.end_error_m = d["end_error_m"].cast<std::optional<double>>();
+  r.warnings = d["warnings"].cast<std::vector<std::string>>();
+  return r;
+}
+
+void py_write_summary(const py::list& rows, const std::string& path, bool force) {
+  std::vector<report::BatchRow> out;
+  for (const auto& r : rows) out.push_back(row_of(r.cast<py::dict>()));
+  report::write_batch_summary_csv(out, path, force);
+}
+
 // `mmocap batch`'s jobs for these recordings, here on `threads` threads (0: one per core), rows in their order.
 py::list py_run_batch(const std::vector<std::string>& recordings, const std::string& body,
                       const std::string& out_dir, const std::string& method, const Params& params, bool force,
@@ -525,6 +548,11 @@ PYBIND11_MODULE(_mmocap, m) {
   m.def("_run_batch", &py_run_batch, py::arg("recordings"), py::arg("body"), py::arg("out_dir"),
         py::arg("method"), py::arg("params"), py::arg("force"), py::arg("threads"),
         "`mmocap batch`'s jobs (report/batch.hpp) on threads here; mmocap.batch() calls it.");
+
+  m.def("_write_summary", &py_write_summary, py::arg("rows"), py::arg("path"), py::arg("force"),
+        "OUT_DIR/summary.csv from batch rows, the file `mmocap batch` writes (report::write_batch_summary_csv).");
+  m.def("_check_can_write", &check_can_write, py::arg("path"), py::arg("force"),
+        "Raises InputError where path exists and force is false (io/output_file.hpp).");
 
   py::class_<PyStreaming>(m, "StreamingEstimator",
                           "The estimate frame by frame, as a live capture feeds it "

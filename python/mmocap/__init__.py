@@ -54,13 +54,20 @@ def batch(paths, client=None, body=None, out_dir=None, method="zupt", params=Non
     """batch_job() for every path: without client here on `threads` threads (0: one per core, the GIL released),
     with client (a dask.distributed.Client) on its workers, which must be able to `import mmocap` and read the
     paths (and write out_dir). Returns the rows (dicts) in the order of paths; a failed recording is a row with ok
-    False and its error, and the others go on. out_dir is made if missing."""
+    False and its error, and the others go on. With out_dir (made if missing) it also writes OUT_DIR/summary.csv,
+    the file `mmocap batch` writes; an existing summary.csv is refused before any work unless force."""
     paths = [str(p) for p in paths]
+    summary = os.path.join(out_dir, "summary.csv") if out_dir else None
+    if summary:
+        _mmocap._check_can_write(summary, bool(force))
+        os.makedirs(out_dir, exist_ok=True)
     if client is None:
-        if out_dir:
-            os.makedirs(out_dir, exist_ok=True)
-        return _mmocap._run_batch(paths, str(body or ""), str(out_dir or ""), method, dict(params or {}),
+        rows = _mmocap._run_batch(paths, str(body or ""), str(out_dir or ""), method, dict(params or {}),
                                   bool(force), int(threads))
-    futures = client.map(batch_job, paths, pure=False, body=body, out_dir=out_dir, method=method, params=params,
-                         force=force)
-    return client.gather(futures)
+    else:
+        futures = client.map(batch_job, paths, pure=False, body=body, out_dir=out_dir, method=method, params=params,
+                             force=force)
+        rows = client.gather(futures)
+    if summary:
+        _mmocap._write_summary(rows, summary, bool(force))
+    return rows

@@ -46,6 +46,24 @@ def test_batch_here_is_the_cli_summary_and_reports_failures(recordings, cli):
         assert float(t["distance_m"]) == pytest.approx(r["distance_m"], abs=5e-4)
         assert float(t["rmse_horizontal_m"]) == pytest.approx(r["rmse_horizontal_m"], abs=5e-5)
     assert mmocap.batch_job(paths[0]) == dict(rows[0])
+    # Its summary.csv is the CLI's, byte for byte.
+    assert (d / "here" / "summary.csv").read_bytes() == (d / "cli" / "summary.csv").read_bytes()
+
+
+def test_batch_refuses_an_existing_summary_before_any_work(recordings):
+    d, paths = recordings
+    out = d / "again"
+    out.mkdir()
+    (out / "summary.csv").write_text("keep me\n")
+    with pytest.raises(mmocap.InputError, match="summary.csv"):
+        mmocap.batch(paths[:1], out_dir=str(out))
+    assert (out / "summary.csv").read_text() == "keep me\n"
+    assert not (out / "walk1.traj.csv").exists()
+    rows = mmocap.batch(paths[:1], out_dir=str(out), force=True)
+    with open(out / "summary.csv") as f:
+        table = list(csv.DictReader(f))
+    assert [(t["name"], t["status"], t["samples"]) for t in table] == [("walk1", "ok", "801")]
+    assert rows[0]["ok"]
 
 
 def test_batch_on_a_two_worker_local_cluster_is_the_same(recordings):
@@ -56,5 +74,8 @@ def test_batch_on_a_two_worker_local_cluster_is_the_same(recordings):
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None) as cluster:
         with distributed.Client(cluster) as client:
             assert len(client.scheduler_info()["workers"]) == 2
-            there = mmocap.batch(paths, client=client)
+            there = mmocap.batch(paths, client=client, out_dir=str(d / "dask"))
     assert there == here
+    # The rows come back from the workers as dicts; the summary written from them is the threads' one.
+    mmocap.batch(paths, out_dir=str(d / "threads"))
+    assert (d / "dask" / "summary.csv").read_bytes() == (d / "threads" / "summary.csv").read_bytes()
