@@ -26,7 +26,7 @@ std::string how_bridged(Segment seg) {
   }
   if (is_foot(seg)) {
     return fmt::format("orientation from {} (the last {} -> {} rotation), position from the chain, support judged by "
-                       "{}; its filter and strapdown restart from them after the gap",
+                       "{}; its strapdown restarts from the chain after the gap",
                        name(parent(seg)), name(parent(seg)), name(seg), name(parent(seg)));
   }
   return fmt::format("orientation from {} (their mean {} -> {} rotation), position from the chain, realigned on {} "
@@ -85,7 +85,7 @@ void GapBridge::update(double time_s, const std::array<bool, kSegmentCount>& mea
   for (Segment seg : kSegments) {
     const std::size_t s = index(seg);
     if (!realigning_[s]) continue;
-    if (is_foot(seg)) {  // a foot restarts from its shank and its filter takes it from there
+    if (!restarts_filter(seg)) {  // a foot: its filter goes on from the attitude it held
       realigning_[s] = false;
       continue;
     }

@@ -7,9 +7,10 @@
 //   thigh, shank, foot: from the parent segment (pelvis, thigh, shank), q_WB = q_WB_parent * q_parent_child;
 //   pelvis:             from the thighs, q_WB = q_WB_thigh * q_parent_child^-1 (half way between the two when both
 //                       are measured); with neither, it is held.
-// After the gap the segment's filter restarts from the bridged orientation (streaming_estimator.hpp), which is
-// off by the joint's angle at that moment; over the next realign_window_s the filter's orientation is compared
-// with the neighbour's prediction and their mean difference is taken off once (realigned()).
+// After the gap a thigh's, shank's or the pelvis' filter restarts from the bridged orientation
+// (streaming_estimator.hpp), which is off by the joint's angle at that moment; over the next realign_window_s the
+// filter's orientation is compared with the neighbour's prediction and their mean difference is taken off once
+// (realigned()).
 // Segments are bridged parent first (kSegments order), so a shank and its foot both missing are carried by the
 // thigh. The relative rotations are learnt only at frames where both segments are measured.
 // Frames: W (docs/CONVENTIONS.md), rotations segment B -> W. Streaming, no heap allocation.
@@ -25,9 +26,11 @@
 namespace mmocap::pipeline {
 
 // The feet are the exception, measured on the gap sweep (`mmocap reproduce --gaps`, seeds 3, 8, 9; the choice was
-// made there, docs/RELIABILITY.md): a foot is carried by the last shank -> foot rotation and is not realigned. The
-// ankle's mean over a stride mixes stance (foot flat) and swing, and a 2 s foot gap in the walks ended 0.11 m
-// off with the last rotation against 0.96 m with the mean; realigning a foot on that mean did not help either.
+// made there, docs/RELIABILITY.md): a foot is carried by the last shank -> foot rotation, and after the gap its
+// filter neither restarts from it nor is realigned. The ankle's mean over a stride mixes stance (foot flat) and
+// swing: a 2 s foot gap in the walks ended 0.11 m off with the last rotation against 0.96 m with the mean; and
+// the filter's held attitude keeps the foot's heading, which the shank's rotation gives less well (the feet's
+// mean end error 0.165 m restarted, 0.130 m not).
 struct GapBridgeParams {
   // The relative rotation a missing segment is carried by is the exponential mean over this time of the two
   // segments' relative rotation (a stride's mean, not the last sample's angle of a swinging joint), s.
@@ -48,6 +51,9 @@ class GapBridge {
   // ends here turned by that realignment (realigned() says which).
   void update(double time_s, const std::array<bool, kSegmentCount>& measured, kinematics::Orientations& q_WB);
 
+  // Whether a segment's filter restarts from the bridged orientation after a gap: not a foot's (its held attitude
+  // keeps the heading, which the shank's gives less well; measured, see above).
+  static bool restarts_filter(Segment seg) { return seg != Segment::foot_l && seg != Segment::foot_r; }
   // The segments turned at the last update() (their filters are to restart from the turned q_WB).
   const std::array<bool, kSegmentCount>& realigned() const { return realigned_; }
 

@@ -103,6 +103,7 @@ const FrameOutput* StreamingEstimator::update(double time_s, const std::array<co
   if (acc_compensation_) compensate(imu);
   for (std::size_t s = 0; s < kSegmentCount; ++s) {
     if (params_.bridge_gaps && measured[s] && measured_once_[s] && q_WE_ &&
+        GapBridge::restarts_filter(kSegments[s]) &&
         time_s - last_measured_t_[s] > ckf_.max_step) {
       // The first sample after a gap the filter did not integrate through: its attitude restarts from the
       // orientation the neighbours carried the segment with (last frame's q_WB), not from the gap's start.

@@ -31,7 +31,8 @@
 //   and orientations are this class's frames to the bit (tested).
 // - Gaps (PipelineParams::bridge_gaps, on by default): a sensor without a valid sample has its segment's
 //   orientation carried by its neighbours (pipeline/gap_bridge.hpp) instead of its filter's held attitude; after
-//   a gap longer than the filter's max_step its filter restarts from that bridged orientation.
+//   a gap longer than the filter's max_step a thigh's, shank's or the pelvis' filter restarts from that bridged
+//   orientation (a foot's goes on from its held attitude).
 
 #include <array>
 #include <cstddef>
