@@ -4,10 +4,12 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 
 #include "body_option.hpp"
 #include "commands.hpp"
+#include "overlap.hpp"
 #include "terminal_progress.hpp"
 #include "mmocap/core/error.hpp"
 #include "mmocap/core/sensor_configuration.hpp"
@@ -15,6 +17,7 @@
 #include "mmocap/io/recording_input.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
 #include "mmocap/pipeline/estimate_recording.hpp"
+#include "mmocap/pipeline/estimate_stream.hpp"
 #include "estimate_flags.hpp"
 #include "recording_options.hpp"
 
@@ -37,6 +40,52 @@ struct EstimateConfig {
   EstimateFlags flags;
 };
 
+// Rows per chunk of a streamed recording (~4.5 MB of samples for the seven sensors), and chunks queued between
+// the threads.
+constexpr std::size_t kChunkRows = 8192;
+constexpr std::size_t kQueueChunks = 3;
+
+void print_root_summary(const EstimateConfig& c, std::size_t samples, const Eigen::Vector3d& end,
+                        std::size_t flights) {
+  fmt::print("wrote {} ({} samples, method {}): end at [{:.3f}, {:.3f}, {:.3f}] m, {} jumps\n", c.output, samples,
+             c.method, end.x(), end.y(), end.z(), flights);
+}
+
+// The full suit from the project's CSV: read, estimated and written a chunk at a time (pipeline/estimate_stream.hpp),
+// so that the memory does not grow with the recording, the reading and the writing each on a thread of its own
+// beside the estimate (overlap.hpp).
+void run_streamed(const EstimateConfig& c, RecordingInputStream& stream, const Body& body,
+                  const pipeline::EstimateOptions& opt, Progress& progress) {
+  std::unique_ptr<TrajectoryCsvWriter> writer;
+  ReadAhead<Recording> reader([&](Recording& chunk) { return stream.next(chunk, kChunkRows); }, kQueueChunks);
+  WriteBehind<Trajectory> behind(
+      [&](const Trajectory& rows) {
+        if (!writer) {
+          writer = std::make_unique<TrajectoryCsvWriter>(c.output, TrajectoryColumns::of(rows), WriteOptions{c.force});
+        }
+        writer->write(rows);
+      },
+      kQueueChunks);
+  const auto warn = [&] {
+    for (const std::string& w : stream.warnings()) fmt::print(stderr, "mmocap: warning: {}\n", w);
+  };
+  pipeline::StreamedEstimate est;
+  try {
+    est = pipeline::estimate_stream(
+        stream.header(), [&](Recording& chunk) { return reader.next(chunk); }, body, opt,
+        [&](const Trajectory& rows) { behind.put(rows); });
+    behind.finish();
+  } catch (const InputError&) {
+    reader.stop();
+    if (stream.finished()) warn();  // as the recording's warnings come before the estimate's error when read whole
+    throw;
+  }
+  warn();
+  writer->commit();
+  progress.finish();
+  print_root_summary(c, est.samples, est.p_W_root_end, est.flights);
+}
+
 void run_estimate(const EstimateConfig& c) {
   if (!c.force && std::filesystem::exists(c.output)) {
     throw InputError(c.output + ": exists; pass --force to overwrite it");
@@ -48,6 +97,13 @@ void run_estimate(const EstimateConfig& c) {
   Progress progress = make_terminal_progress(c.quiet);
   opt.progress = &progress;
   progress.begin("reading", 0);
+  const RecordingInput input = c.recording.input();
+  if (can_stream_input(input)) {
+    RecordingInputStream stream(input);
+    std::optional<Body> body;
+    if (!c.body.empty()) body = read_body_json(c.body, {.allow_any_lengths = c.allow_any_body});
+    if (body && pipeline::can_stream(stream.header(), &*body, opt)) return run_streamed(c, stream, *body, opt, progress);
+  }
   const Recording rec = c.recording.load();
   std::optional<Body> body;
   if (!c.body.empty()) body = read_body_json(c.body, {.allow_any_lengths = c.allow_any_body});
@@ -78,8 +134,7 @@ void run_estimate(const EstimateConfig& c) {
     flights += traj.phase[i] == Phase::flight && traj.phase[i - 1] != Phase::flight ? 1 : 0;
   }
   const Eigen::Vector3d& end = traj.p_W_root.empty() ? Eigen::Vector3d::Zero().eval() : traj.p_W_root.back();
-  fmt::print("wrote {} ({} samples, method {}): end at [{:.3f}, {:.3f}, {:.3f}] m, {} jumps\n", c.output,
-             traj.size(), c.method, end.x(), end.y(), end.z(), flights);
+  print_root_summary(c, traj.size(), end, flights);
 }
 
 }  // namespace

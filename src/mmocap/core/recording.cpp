@@ -44,6 +44,18 @@ double median_time_step(const std::vector<double>& time_s) {
   return *mid;
 }
 
+double TimeStepCounter::median() const {
+  if (samples_ < 2) return kNaN;
+  // median_time_step() takes the element at index n/2 of the sorted steps.
+  const std::size_t target = (samples_ - 1) / 2;
+  std::size_t seen = 0;
+  for (const auto& [step, count] : steps_) {
+    seen += count;
+    if (seen > target) return step;
+  }
+  return kNaN;  // not reached: the counts add up to samples_ - 1
+}
+
 std::size_t count_dropped(const Recording& rec, const SensorSeries& sensor) {
   std::size_t dropped = 0;
   for (const auto& s : sensor.samples) dropped += s.has_inertial() ? 0 : 1;

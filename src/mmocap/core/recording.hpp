@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -64,6 +65,26 @@ std::array<const SensorSeries*, kSegmentCount> require_body_sensors(const Record
 
 // The typical sample interval: the median of the time steps (s). NaN for fewer than two samples.
 double median_time_step(const std::vector<double>& time_s);
+
+// median_time_step() of a time axis that arrives in pieces (a recording read in chunks): the steps are counted
+// by value, so the memory is the number of distinct steps (a handful for a steady clock), and value() is the
+// same number median_time_step() gives for the whole axis.
+class TimeStepCounter {
+ public:
+  void add(double time_s) {
+    if (samples_ > 0) ++steps_[time_s - last_s_];
+    last_s_ = time_s;
+    ++samples_;
+  }
+  double median() const;  // NaN for fewer than two samples
+  std::size_t samples() const { return samples_; }
+  const std::map<double, std::size_t>& steps() const { return steps_; }  // step (s) -> how many
+
+ private:
+  std::map<double, std::size_t> steps_;
+  double last_s_ = 0.0;
+  std::size_t samples_ = 0;
+};
 
 // Samples missing from a sensor: rows absent from the time axis (gaps longer than 1.5 median steps, each
 // counted as the number of samples that would fit) plus rows whose accelerometer or gyroscope is NaN.

@@ -17,54 +17,97 @@ bool within(const Eigen::Vector3d& v, double limit) { return (v.array().abs() <=
 
 }  // namespace
 
-RecordingQuality screen_recording(Recording& rec, const PlausibleRanges& ranges) {
-  RecordingQuality q;
-  const double step = median_time_step(rec.time_s);
-  for (SensorSeries& s : rec.sensors) {
-    SensorQuality sq;
-    sq.sensor = s.name;
-    bool any_mag = false;
-    for (ImuSample& sample : s.samples) {
+RecordingScreen::RecordingScreen(const Recording& header, const PlausibleRanges& ranges) : ranges_(ranges) {
+  for (const SensorSeries& s : header.sensors) sensors_.push_back({.name = s.name, .has_mag_channels = s.has_mag_channels});
+}
+
+void RecordingScreen::screen(Recording& chunk) {
+  for (std::size_t k = 0; k < sensors_.size() && k < chunk.sensors.size(); ++k) {
+    Sensor& sq = sensors_[k];
+    std::vector<ImuSample>& samples = chunk.sensors[k].samples;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      ImuSample& sample = samples[i];
       // NaN is a lost sample already; anything else beyond the range (inf included) is dropped here.
       const bool lost = sample.acc_S.hasNaN() || sample.gyr_S.hasNaN();
-      if (!lost && !(within(sample.acc_S, ranges.acc_mps2) && within(sample.gyr_S, ranges.gyr_radps))) {
+      if (!lost && !(within(sample.acc_S, ranges_.acc_mps2) && within(sample.gyr_S, ranges_.gyr_radps))) {
         sample = ImuSample{};
         ++sq.out_of_range;
+      } else if (!sample.mag_S.hasNaN() && !within(sample.mag_S, ranges_.mag)) {
+        sample.mag_S.setConstant(kNaN);
+      }
+      sq.any_mag = sq.any_mag || sample.has_mag();
+      if (!sample.has_inertial()) {
+        ++sq.lost;
         continue;
       }
-      if (!sample.mag_S.hasNaN() && !within(sample.mag_S, ranges.mag)) sample.mag_S.setConstant(kNaN);
-      any_mag = any_mag || sample.has_mag();
+      const double t = chunk.time_s[i];
+      if (std::isnan(sq.first_valid_s)) {
+        sq.first_valid_s = t;
+      } else if (t - sq.last_valid_s > sq.widest_s) {
+        sq.widest_s = t - sq.last_valid_s;
+        sq.widest_start_s = sq.last_valid_s;
+      }
+      sq.last_valid_s = t;
     }
-    sq.mag_missing = s.has_mag_channels && !any_mag;
-    sq.dropped = count_dropped(rec, s);
-    if (rec.size() >= 2 && step > 0) {
-      const double expected = (rec.time_s.back() - rec.time_s.front()) / step + 1.0;
+  }
+  for (const double t : chunk.time_s) steps_.add(t);
+  if (!chunk.time_s.empty()) {
+    if (std::isnan(first_s_)) first_s_ = chunk.time_s.front();
+    last_s_ = chunk.time_s.back();
+  }
+}
+
+RecordingQuality RecordingScreen::quality() const {
+  RecordingQuality q;
+  const double step = steps_.median();
+  const std::size_t n = steps_.samples();
+  // Rows absent from the time axis (count_dropped's rule): gaps longer than 1.5 steps, each counted as the samples
+  // that would fit.
+  std::size_t absent = 0;
+  if (step > 0) {
+    for (const auto& [gap, count] : steps_.steps()) {
+      if (gap > 1.5 * step) absent += count * (static_cast<std::size_t>(std::lround(gap / step)) - 1);
+    }
+  }
+  for (const Sensor& s : sensors_) {
+    SensorQuality sq;
+    sq.sensor = s.name;
+    sq.out_of_range = s.out_of_range;
+    sq.mag_missing = s.has_mag_channels && !s.any_mag;
+    sq.dropped = s.lost + absent;
+    if (n >= 2 && step > 0) {
+      const double expected = (last_s_ - first_s_) / step + 1.0;
       sq.dropped_fraction = static_cast<double>(sq.dropped) / expected;
     }
     // The longest stretch without a valid sample: between two valid ones, or from the start or to the end (as if
     // a valid sample sat one step outside the recording there). Missing time = distance - one step.
-    if (rec.size() > 0) {
+    if (n > 0) {
       const double h = step > 0 ? step : 0.0;
-      double prev = rec.time_s.front() - h;
+      double prev = first_s_ - h;
       bool seen = false;
-      const auto consider = [&](double t) {
-        const double gap = t - prev - h;
+      const auto consider = [&](double gap, double start) {
         if (gap > sq.longest_gap_s) {
           sq.longest_gap_s = gap;
-          sq.longest_gap_start_s = seen ? prev : rec.time_s.front();
+          sq.longest_gap_start_s = start;
         }
       };
-      for (std::size_t i = 0; i < rec.size(); ++i) {
-        if (!s.samples[i].has_inertial()) continue;
-        consider(rec.time_s[i]);
-        prev = rec.time_s[i];
+      if (!std::isnan(s.first_valid_s)) {
+        consider(s.first_valid_s - prev - h, first_s_);
+        if (s.widest_s >= 0) consider(s.widest_s - h, s.widest_start_s);
+        prev = s.last_valid_s;
         seen = true;
       }
-      consider(rec.time_s.back() + h);
+      consider(last_s_ + h - prev - h, seen ? prev : first_s_);
     }
     q.sensors.push_back(std::move(sq));
   }
   return q;
+}
+
+RecordingQuality screen_recording(Recording& rec, const PlausibleRanges& ranges) {
+  RecordingScreen screen(rec, ranges);
+  screen.screen(rec);
+  return screen.quality();
 }
 
 std::vector<std::string> quality_warnings(const RecordingQuality& quality) {

@@ -43,6 +43,35 @@ struct RecordingQuality {
 // missing.
 RecordingQuality screen_recording(Recording& rec, const PlausibleRanges& ranges = {});
 
+// screen_recording() over a recording that arrives in chunks of rows (same sensors in each, in order): screen()
+// drops each chunk's out-of-range samples in place, quality() measures the whole. The memory is per sensor, not
+// per sample (and the distinct time steps, core/recording.hpp TimeStepCounter). screen_recording() is this on one
+// chunk.
+class RecordingScreen {
+ public:
+  RecordingScreen(const Recording& header, const PlausibleRanges& ranges = {});
+  void screen(Recording& chunk);
+  RecordingQuality quality() const;
+
+ private:
+  struct Sensor {
+    std::string name;
+    bool has_mag_channels = false;
+    bool any_mag = false;
+    std::size_t out_of_range = 0;
+    std::size_t lost = 0;           // samples without acc or gyr (after screening)
+    double first_valid_s = kNaN;    // the first and last valid sample's times
+    double last_valid_s = kNaN;
+    double widest_s = -1.0;         // the widest distance between two consecutive valid samples (first of equals)
+    double widest_start_s = kNaN;   // ... and where it starts
+  };
+  PlausibleRanges ranges_;
+  std::vector<Sensor> sensors_;
+  TimeStepCounter steps_;
+  double first_s_ = kNaN;
+  double last_s_ = kNaN;
+};
+
 // One line per finding, naming the sensor, how much and where: "foot_r: no data for 2.00 s from t = 10.00 s
 // (200 samples)". Empty when nothing is degraded (a missing sample here and there, under 1 %, is not worth a
 // warning; a gap over 0.1 s is).

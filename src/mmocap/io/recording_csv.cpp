@@ -1,5 +1,6 @@
 #include "mmocap/io/recording_csv.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <iterator>
@@ -15,14 +16,6 @@ namespace {
 
 constexpr std::array<std::string_view, 3> kChannels = {"acc", "gyr", "mag"};
 constexpr std::array<std::string_view, 3> kAxes = {"x", "y", "z"};
-
-// A header column that belongs to a sensor: "<sensor>_<channel>_<axis>".
-struct ChannelColumn {
-  std::size_t column = 0;
-  std::size_t sensor = 0;
-  std::size_t channel = 0;  // index into kChannels
-  std::size_t axis = 0;     // index into kAxes
-};
 
 bool parse_channel_name(std::string_view name, std::string_view& sensor, std::size_t& channel, std::size_t& axis) {
   // The shortest sensor column is "s_acc_x": a one-letter prefix and the six-character suffix.
@@ -51,22 +44,20 @@ const Eigen::Vector3d& channel_of(const ImuSample& s, std::size_t channel) {
 
 }  // namespace
 
-Recording read_recording_csv(const std::string& path) {
-  CsvReader csv(path);
-  Recording rec;
+RecordingCsvStream::RecordingCsvStream(const std::string& path) : csv_(std::make_unique<CsvReader>(path)) {
+  CsvReader& csv = *csv_;
+  Recording& rec = header_;
   rec.source = path;
   rec.metadata = csv.comments();
-  const std::size_t time_col = csv.require_column("time");
+  time_col_ = csv.require_column("time");
 
-  std::vector<ChannelColumn> channels;
-  std::vector<std::size_t> extra_cols;
   std::vector<std::array<std::array<bool, 3>, 3>> present;  // per sensor, channel, axis
   for (std::size_t c = 0; c < csv.header().size(); ++c) {
-    if (c == time_col) continue;
+    if (c == time_col_) continue;
     std::string_view sensor;
     std::size_t channel = 0, axis = 0;
     if (!parse_channel_name(csv.header()[c], sensor, channel, axis)) {
-      extra_cols.push_back(c);
+      extra_cols_.push_back(c);
       rec.extra.push_back({csv.header()[c], {}});
       continue;
     }
@@ -78,7 +69,7 @@ Recording read_recording_csv(const std::string& path) {
     }
     const auto si = static_cast<std::size_t>(s - rec.sensors.data());
     present[si][channel][axis] = true;
-    channels.push_back({c, si, channel, axis});
+    channels_.push_back({c, si, channel, axis});
   }
   for (std::size_t si = 0; si < rec.sensors.size(); ++si) {
     const std::string& sensor = rec.sensors[si].name;
@@ -95,36 +86,62 @@ Recording read_recording_csv(const std::string& path) {
     }
     rec.sensors[si].has_mag_channels = present[si][2][0];
   }
+}
 
-  while (csv.next_row()) {
-    const double t = csv.required_number(time_col);
+RecordingCsvStream::~RecordingCsvStream() = default;
+
+bool RecordingCsvStream::next(Recording& chunk, std::size_t max_rows) {
+  CsvReader& csv = *csv_;
+  if (chunk.sensors.size() != header_.sensors.size() || chunk.extra.size() != header_.extra.size()) {
+    chunk = header_;
+  }
+  chunk.time_s.clear();
+  for (auto& s : chunk.sensors) s.samples.clear();
+  for (auto& e : chunk.extra) e.values.clear();
+  while (chunk.size() < max_rows && csv.next_row()) {
+    const double t = csv.required_number(time_col_);
     if (!std::isfinite(t)) csv.fail("column 'time': expected a finite time in seconds");
-    if (!rec.time_s.empty() && !(t > rec.time_s.back())) {
-      csv.fail("time " + std::string(csv.field(time_col)) +
+    if (steps_.samples() > 0 && !(t > last_time_s_)) {
+      csv.fail("time " + std::string(csv.field(time_col_)) +
                " s is not after the previous sample's: time must be strictly increasing");
     }
-    if (rec.time_s.empty()) {
-      const std::size_t rows = csv.estimate_remaining_rows() + 1;
-      rec.time_s.reserve(rows);
-      for (auto& s : rec.sensors) s.samples.reserve(rows);
+    if (chunk.time_s.empty()) {
+      const std::size_t rows = std::min(max_rows, csv.estimate_remaining_rows() + 1);
+      chunk.time_s.reserve(rows);
+      for (auto& s : chunk.sensors) s.samples.reserve(rows);
     }
-    rec.time_s.push_back(t);
-    for (auto& s : rec.sensors) s.samples.emplace_back();
-    for (const ChannelColumn& cc : channels) {
-      channel_of(rec.sensors[cc.sensor].samples.back(), cc.channel)[static_cast<Eigen::Index>(cc.axis)] =
+    last_time_s_ = t;
+    steps_.add(t);
+    chunk.time_s.push_back(t);
+    for (auto& s : chunk.sensors) s.samples.emplace_back();
+    for (const ChannelColumn& cc : channels_) {
+      channel_of(chunk.sensors[cc.sensor].samples.back(), cc.channel)[static_cast<Eigen::Index>(cc.axis)] =
           csv.number(cc.column);
     }
-    for (std::size_t e = 0; e < extra_cols.size(); ++e) rec.extra[e].values.push_back(csv.number(extra_cols[e]));
+    for (std::size_t e = 0; e < extra_cols_.size(); ++e) chunk.extra[e].values.push_back(csv.number(extra_cols_[e]));
   }
-  if (rec.time_s.empty()) fail_input(path, csv.line(), "no samples after the header");
-  if (rec.size() >= 2) check_rate_hz(1.0 / median_time_step(rec.time_s), path, 0, "column 'time' (median step)");
-
+  if (chunk.time_s.empty()) {
+    if (steps_.samples() == 0) fail_input(header_.source, csv.line(), "no samples after the header");
+    if (steps_.samples() >= 2) {
+      check_rate_hz(1.0 / steps_.median(), header_.source, 0, "column 'time' (median step)");
+    }
+    return false;
+  }
   // A sample with any NaN in acc or gyr is a dropped sample as a whole: no filter sees half a sample.
-  for (auto& s : rec.sensors) {
+  for (auto& s : chunk.sensors) {
     for (auto& sample : s.samples) {
       if (!sample.has_inertial()) sample = ImuSample{};
     }
   }
+  return true;
+}
+
+Recording read_recording_csv(const std::string& path) {
+  RecordingCsvStream stream(path);
+  Recording rec = stream.header();
+  Recording empty;
+  if (!stream.next(rec, static_cast<std::size_t>(-1))) return rec;  // not reached: next() throws for no samples
+  stream.next(empty, 1);  // the checks of the whole file
   return rec;
 }
 

@@ -92,6 +92,31 @@ Recording read_unscreened(const RecordingInput& input) {
 
 }  // namespace
 
+bool can_stream_input(const RecordingInput& input) {
+  std::error_code ec;
+  return input.format == RecordingFormat::csv && input.paths.size() == 1 && input.sensors_json.empty() &&
+         !std::filesystem::is_directory(input.paths[0], ec);
+}
+
+RecordingInputStream::RecordingInputStream(const RecordingInput& input)
+    : csv_(std::make_unique<RecordingCsvStream>(input.paths.at(0))),
+      screen_(std::make_unique<RecordingScreen>(csv_->header(), input.ranges)) {}
+
+RecordingInputStream::~RecordingInputStream() = default;
+
+const Recording& RecordingInputStream::header() const { return csv_->header(); }
+
+bool RecordingInputStream::next(Recording& chunk, std::size_t max_rows) {
+  if (!csv_->next(chunk, max_rows)) {
+    finished_ = true;
+    return false;
+  }
+  screen_->screen(chunk);
+  return true;
+}
+
+std::vector<std::string> RecordingInputStream::warnings() const { return quality_warnings(screen_->quality()); }
+
 Recording read_recording_input(const RecordingInput& input) {
   Recording rec = read_unscreened(input);
   for (std::string& w : quality_warnings(screen_recording(rec, input.ranges))) rec.warnings.push_back(std::move(w));

@@ -3,6 +3,7 @@
 // map (docs/FORMATS-REAL.md). `--format xsens-mt --sensors SENSORS.json` on the command line fills this.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -41,5 +42,32 @@ RecordingFormat guess_recording_format(const std::vector<std::string>& paths, co
 // for anything the format's reader refuses. The recording is screened (screen_recording with input.ranges) and
 // its warnings say what is degraded.
 Recording read_recording_input(const RecordingInput& input);
+
+class RecordingCsvStream;  // io/recording_csv.hpp
+
+// read_recording_input() in chunks of rows, for a recording that should not be held whole (`mmocap estimate`,
+// pipeline/estimate_stream.hpp). Only the project's CSV streams (can_stream_input()); the vendor formats are read
+// whole. Samples, screening and warnings are read_recording_input()'s.
+bool can_stream_input(const RecordingInput& input);
+
+class RecordingInputStream {
+ public:
+  explicit RecordingInputStream(const RecordingInput& input);  // requires can_stream_input(input)
+  ~RecordingInputStream();
+  RecordingInputStream(const RecordingInputStream&) = delete;
+  RecordingInputStream& operator=(const RecordingInputStream&) = delete;
+
+  const Recording& header() const;  // source, metadata, sensors and columns by name, no samples
+  // The next rows, at most max_rows, screened (io/data_quality.hpp); false at the end (RecordingCsvStream::next).
+  bool next(Recording& chunk, std::size_t max_rows);
+  bool finished() const { return finished_; }  // next() has returned false
+  // What is degraded in the whole recording (read_recording_input()'s warnings); once finished().
+  std::vector<std::string> warnings() const;
+
+ private:
+  std::unique_ptr<RecordingCsvStream> csv_;
+  std::unique_ptr<RecordingScreen> screen_;
+  bool finished_ = false;
+};
 
 }  // namespace mmocap

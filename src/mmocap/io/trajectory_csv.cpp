@@ -48,6 +48,22 @@ void write_position(It it, const Eigen::Vector3d& p) {
   fmt::format_to(it, ",{:.6f},{:.6f},{:.6f}", p.x(), p.y(), p.z());
 }
 
+// A NaN or inf in a result is never written as if it were one (docs/RELIABILITY.md): the root's position and the
+// feet's, whichever the trajectory has.
+void require_finite(const Trajectory& traj, const TrajectoryColumns& c, const std::string& path) {
+  const auto check = [&](const std::vector<Eigen::Vector3d>& p, std::string_view what) {
+    for (std::size_t i = 0; i < traj.size(); ++i) {
+      if (p[i].allFinite()) continue;
+      fail_input(path, 0, fmt::format("not written: the {} position at t = {:.3f} s is not finite (the estimate "
+                                      "failed there)", what, traj.time_s[i]));
+    }
+  };
+  if (c.root) check(traj.p_W_root, "root");
+  for (Side side : kSides) {
+    if (c.foot[index(side)]) check(traj.p_W_foot[index(side)], name(foot(side)));
+  }
+}
+
 }  // namespace
 
 Trajectory read_trajectory_csv(const std::string& path, TrajectoryNeeds needs) {
@@ -155,73 +171,82 @@ Trajectory read_trajectory_csv(const std::string& path, TrajectoryNeeds needs) {
   return traj;
 }
 
-void write_trajectory_csv(const Trajectory& traj, const std::string& path, const WriteOptions& options) {
+TrajectoryColumns TrajectoryColumns::of(const Trajectory& traj) {
   const std::size_t n = traj.size();
-  const bool has_phase = traj.phase.size() == n && n > 0;
-  const bool has_support = traj.support.size() == n && n > 0;
-  const bool has_missing = traj.sensors_missing.size() == n && n > 0;
-  std::array<bool, 2> has_contact{};
-  for (Side side : kSides) has_contact[index(side)] = traj.contact[index(side)].size() == n && n > 0;
-  std::array<bool, kSegmentCount> has_quat{};
-  for (Segment seg : kSegments) has_quat[index(seg)] = traj.q_WB[index(seg)].size() == n && n > 0;
-  const bool has_root = traj.p_W_root.size() == n && n > 0;
-  std::array<bool, 2> has_foot{};
-  for (Side side : kSides) has_foot[index(side)] = traj.p_W_foot[index(side)].size() == n && n > 0;
-  // A NaN or inf in a result is never written as if it were one (docs/RELIABILITY.md): the root's position and
-  // the feet's, whichever the trajectory has.
-  const auto require_finite = [&](const std::vector<Eigen::Vector3d>& p, std::string_view what) {
-    for (std::size_t i = 0; i < n; ++i) {
-      if (p[i].allFinite()) continue;
-      fail_input(path, 0, fmt::format("not written: the {} position at t = {:.3f} s is not finite (the estimate "
-                                      "failed there)", what, traj.time_s[i]));
-    }
-  };
-  if (has_root) require_finite(traj.p_W_root, "root");
-  for (Side side : kSides) {
-    if (has_foot[index(side)]) require_finite(traj.p_W_foot[index(side)], name(foot(side)));
-  }
+  TrajectoryColumns c;
+  if (n == 0) return c;
+  c.root = traj.p_W_root.size() == n;
+  c.phase = traj.phase.size() == n;
+  c.support = traj.support.size() == n;
+  c.sensors_missing = traj.sensors_missing.size() == n;
+  for (Side side : kSides) c.contact[index(side)] = traj.contact[index(side)].size() == n;
+  for (Segment seg : kSegments) c.q_WB[index(seg)] = traj.q_WB[index(seg)].size() == n;
+  for (Side side : kSides) c.foot[index(side)] = traj.p_W_foot[index(side)].size() == n;
+  return c;
+}
 
-  OutputFile out(path, options.overwrite);
+TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path, const TrajectoryColumns& columns,
+                                         const WriteOptions& options)
+    : columns_(columns), out_(std::make_unique<OutputFile>(path, options.overwrite)) {
+  OutputFile& out = *out_;
   auto it = std::back_inserter(out.buffer());
   out.write("time");
-  if (has_root) out.write(",pelvis_px,pelvis_py,pelvis_pz");
-  if (has_phase) out.write(",phase");
-  if (has_support) out.write(",support");
-  if (has_missing) out.write(",sensors_missing");
+  if (columns_.root) out.write(",pelvis_px,pelvis_py,pelvis_pz");
+  if (columns_.phase) out.write(",phase");
+  if (columns_.support) out.write(",support");
+  if (columns_.sensors_missing) out.write(",sensors_missing");
   for (Side side : kSides) {
-    if (has_contact[index(side)]) fmt::format_to(it, ",{}", kContactNames[index(side)]);
+    if (columns_.contact[index(side)]) fmt::format_to(it, ",{}", kContactNames[index(side)]);
   }
   for (Segment seg : kSegments) {
-    if (!has_quat[index(seg)]) continue;
+    if (!columns_.q_WB[index(seg)]) continue;
     for (auto suffix : kQuatSuffix) fmt::format_to(it, ",{}{}", name(seg), suffix);
   }
   for (Side side : kSides) {
-    if (!has_foot[index(side)]) continue;
+    if (!columns_.foot[index(side)]) continue;
     for (auto suffix : kPosSuffix) fmt::format_to(it, ",{}{}", name(foot(side)), suffix);
   }
   out.write("\n");
+}
 
+TrajectoryCsvWriter::~TrajectoryCsvWriter() = default;
+
+void TrajectoryCsvWriter::write(const Trajectory& traj) {
+  const std::size_t n = traj.size();
+  const TrajectoryColumns& c = columns_;
+  require_finite(traj, c, out_->path());
+  OutputFile& out = *out_;
+  auto it = std::back_inserter(out.buffer());
   for (std::size_t i = 0; i < n; ++i) {
     fmt::format_to(it, "{:.9f}", traj.time_s[i]);
-    if (has_root) write_position(it, traj.p_W_root[i]);
-    if (has_phase) fmt::format_to(it, ",{}", name(traj.phase[i]));
-    if (has_support) fmt::format_to(it, ",{}", name(traj.support[i]));
-    if (has_missing) fmt::format_to(it, ",{}", int{traj.sensors_missing[i]});
+    if (c.root) write_position(it, traj.p_W_root[i]);
+    if (c.phase) fmt::format_to(it, ",{}", name(traj.phase[i]));
+    if (c.support) fmt::format_to(it, ",{}", name(traj.support[i]));
+    if (c.sensors_missing) fmt::format_to(it, ",{}", int{traj.sensors_missing[i]});
     for (Side side : kSides) {
-      if (has_contact[index(side)]) fmt::format_to(it, ",{}", int{traj.contact[index(side)][i]});
+      if (c.contact[index(side)]) fmt::format_to(it, ",{}", int{traj.contact[index(side)][i]});
     }
     for (Segment seg : kSegments) {
-      if (!has_quat[index(seg)]) continue;
+      if (!c.q_WB[index(seg)]) continue;
       const Eigen::Quaterniond& q = traj.q_WB[index(seg)][i];
       fmt::format_to(it, ",{:.9f},{:.9f},{:.9f},{:.9f}", q.w(), q.x(), q.y(), q.z());
     }
     for (Side side : kSides) {
-      if (has_foot[index(side)]) write_position(it, traj.p_W_foot[index(side)][i]);
+      if (c.foot[index(side)]) write_position(it, traj.p_W_foot[index(side)][i]);
     }
     out.write("\n");
     out.flush_if_full();
   }
-  out.commit();
+}
+
+void TrajectoryCsvWriter::commit() { out_->commit(); }
+
+void write_trajectory_csv(const Trajectory& traj, const std::string& path, const WriteOptions& options) {
+  const TrajectoryColumns columns = TrajectoryColumns::of(traj);
+  require_finite(traj, columns, path);  // before anything else is said about the target
+  TrajectoryCsvWriter writer(path, columns, options);
+  writer.write(traj);
+  writer.commit();
 }
 
 }  // namespace mmocap

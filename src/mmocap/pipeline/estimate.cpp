@@ -51,19 +51,8 @@ void put_frame(EstimatePair& out, std::size_t i, const FrameOutput& f, const kin
   }
 }
 
-// How far the root is below its standing height: the gait detector's standing height minus the root's height
-// above the lower contact point.
-double depth_below_standing(const FrameOutput& f, const gait::GaitPatternDetector& gait) {
-  return gait.stand_height_m() + std::min(f.pose.leg(Side::left).contact.z(), f.pose.leg(Side::right).contact.z());
-}
-
-// The offline part of the gait labels: a flight too short to be one is taken back (gait::label_short_flights),
-// a squat is the whole way down and up (gait::label_squats), each flight's
-// countermovement is push-off (gait::label_countermovements).
 void relabel_offline(EstimatePair& out, const std::vector<double>& depth_m, const EstimateOptions& options) {
-  gait::label_short_flights(out.paper.time_s, out.paper.phase, options.params.gait.min_flight_s);
-  gait::label_squats(depth_m, out.paper.phase);
-  gait::label_countermovements(out.paper.time_s, depth_m, out.paper.phase);
+  relabel_phases(out.paper.time_s, depth_m, options.params, out.paper.phase);
   out.int_baseline.phase = out.zupt.phase = out.paper.phase;
 }
 
@@ -97,6 +86,17 @@ void check_headings(const Recording& rec, const Body& body, const std::array<Eig
 }
 
 }  // namespace
+
+double depth_below_standing(const FrameOutput& f, const gait::GaitPatternDetector& gait) {
+  return gait.stand_height_m() + std::min(f.pose.leg(Side::left).contact.z(), f.pose.leg(Side::right).contact.z());
+}
+
+void relabel_phases(const std::vector<double>& time_s, const std::vector<double>& depth_m,
+                    const PipelineParams& params, std::vector<Phase>& phase) {
+  gait::label_short_flights(time_s, phase, params.gait.min_flight_s);
+  gait::label_squats(depth_m, phase);
+  gait::label_countermovements(time_s, depth_m, phase);
+}
 
 std::array<Eigen::Quaterniond, kSegmentCount> require_mountings(const Body& body, const std::string& source) {
   std::array<Eigen::Quaterniond, kSegmentCount> q_BS;
@@ -237,12 +237,15 @@ Trajectory estimate(const Recording& rec, const Body& body, const EstimateOption
   return std::move(both.of(options.method));
 }
 
+void fail_not_finite(const std::string& source, std::size_t sample, double time_s) {
+  throw InputError(fmt::format("{}: the root position at sample {} (t = {:.3f} s) is not finite: the estimate "
+                               "diverged (check the parameters and the samples near that time)",
+                               source, sample + 1, time_s));
+}
+
 void require_finite_positions(const Trajectory& traj, const std::string& source) {
   for (std::size_t i = 0; i < traj.size(); ++i) {
-    if (traj.p_W_root[i].allFinite()) continue;
-    throw InputError(fmt::format("{}: the root position at sample {} (t = {:.3f} s) is not finite: the estimate "
-                                 "diverged (check the parameters and the samples near that time)",
-                                 source, i + 1, traj.time_s[i]));
+    if (!traj.p_W_root[i].allFinite()) fail_not_finite(source, i, traj.time_s[i]);
   }
 }
 

@@ -31,6 +31,17 @@ struct EstimateOptions {
   Progress* progress = nullptr;
 };
 
+// How far the root is below its standing height (m): the gait detector's standing height minus the root's height
+// above the lower contact point.
+double depth_below_standing(const FrameOutput& f, const gait::GaitPatternDetector& gait);
+
+// The offline part of the gait labels, over a whole run of frames: a flight too short to be one is taken back
+// (gait::label_short_flights), a squat is the whole way down and up (gait::label_squats), each flight's
+// countermovement is push-off (gait::label_countermovements). depth_m: depth_below_standing() per frame (NaN
+// where there is no estimate).
+void relabel_phases(const std::vector<double>& time_s, const std::vector<double>& depth_m,
+                    const PipelineParams& params, std::vector<Phase>& phase);
+
 // The mountings q_BS of the body's seven sensors; throws InputError naming the first sensor without one
 // (`source` names the body file).
 std::array<Eigen::Quaterniond, kSegmentCount> require_mountings(const Body& body, const std::string& source);
@@ -61,6 +72,8 @@ Trajectory estimate(const Recording& rec, const Body& body, const EstimateOption
 // estimate() and estimate_both() run it on what they return, and evaluate on the trajectory it scores, so that no
 // command exits 0 with NaN in its output.
 void require_finite_positions(const Trajectory& traj, const std::string& source);
+// The same error for sample `sample` (0-based) at time_s.
+[[noreturn]] void fail_not_finite(const std::string& source, std::size_t sample, double time_s);
 EstimatePair estimate_both(const Recording& rec, const Body& body, const EstimateOptions& options = {});
 
 // Segment orientations q_WB per sample from the sensors' q_ES (NaN before a filter's first estimate: those
