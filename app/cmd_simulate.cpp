@@ -13,6 +13,7 @@
 #include "mmocap/io/bvh_legs.hpp"
 #include "mmocap/io/output_file.hpp"
 #include "mmocap/io/recording_csv.hpp"
+#include "mmocap/io/recording_hdf5.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
 #include "mmocap/simulation/simulate.hpp"
 #include "terminal_progress.hpp"
@@ -24,6 +25,7 @@ namespace {
 struct SimulateArgs {
   std::string scenario;
   std::string prefix;
+  std::string recording_format = "csv";  // or hdf5
   std::string bvh;
   std::string bvh_unit;  // empty: inferred
   std::string bvh_up;    // empty: inferred
@@ -115,7 +117,11 @@ void run_simulate(const SimulateArgs& a) {
   cfg.drop_rate = a.drop_rate;
   cfg.jitter_s = a.jitter_s;
 
-  const std::string rec_path = a.prefix + ".csv", truth_path = a.prefix + ".truth.csv",
+  if (a.recording_format != "csv" && a.recording_format != "hdf5") {
+    throw InputError("--recording-format: expected csv or hdf5, got '" + a.recording_format + "'");
+  }
+  const bool hdf5 = a.recording_format == "hdf5";
+  const std::string rec_path = a.prefix + (hdf5 ? ".h5" : ".csv"), truth_path = a.prefix + ".truth.csv",
                     body_path = a.prefix + ".body.json";
   // Refuse before anything is written, so that no file of a set is replaced alone.
   for (const auto& p : {rec_path, truth_path, body_path}) check_can_write(p, a.force);
@@ -125,7 +131,11 @@ void run_simulate(const SimulateArgs& a) {
   const sim::Simulation s = sim::simulate(cfg);
   const WriteOptions w{a.force};
   progress.begin("writing", 0);
-  write_recording_csv(s.recording, rec_path, w);
+  if (hdf5) {
+    write_recording_hdf5(s.recording, rec_path, w);
+  } else {
+    write_recording_csv(s.recording, rec_path, w);
+  }
   write_trajectory_csv(s.truth, truth_path, w);
   write_body_json(s.measured_body, body_path, w);
   progress.finish();
@@ -162,6 +172,8 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_flag("--mag-disturbance", a->mag_disturbance, "Bend the magnetic field near the floor");
   cmd->add_option("--drop-rate", a->drop_rate, "Probability that a sample is lost (default 0)");
   cmd->add_option("--jitter", a->jitter_s, "Time-stamp jitter, standard deviation in s (default 0)");
+  cmd->add_option("--recording-format", a->recording_format,
+                  "csv (PREFIX.csv, default) or hdf5 (PREFIX.h5: the same recording as binary doubles; docs/FORMATS.md)");
   cmd->add_flag("--force", a->force, "Overwrite existing output files");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress line (there is none anyway where stderr is not a terminal)");
   cmd->callback([a] { run_simulate(*a); });

@@ -22,7 +22,7 @@ struct RecordingOptions {
     RecordingInput in;
     in.paths = paths;
     const auto f = format == "auto" ? guess_recording_format(paths, sensors_json) : find_recording_format(format);
-    if (!f) throw InputError("--format " + format + ": expected auto, csv, xsens-mt, csv-map, xio or gaitmap");
+    if (!f) throw InputError("--format " + format + ": expected auto, csv, xsens-mt, csv-map, xio, gaitmap or hdf5");
     in.format = *f;
     in.sensors_json = sensors_json;
     for (const std::string& p : plausible) set_plausible_range(in.ranges, p, "--plausible");
@@ -50,8 +50,9 @@ inline void add_recording_options(CLI::App* cmd, RecordingOptions& o) {
   cmd->add_option("--format", o.format,
                   "Recording format: auto (a folder or .txt files are xsens-mt; x-io Gait-Tracking and gaitmap CSVs "
                   "by their header; csv-map with a column map; anything else csv), csv, xsens-mt, csv-map (any CSV "
-                  "with --sensors MAP.json, docs/FORMATS-REAL.md), xio or gaitmap")
-      ->check(CLI::IsMember({"auto", "csv", "xsens-mt", "csv-map", "xio", "gaitmap"}))
+                  "with --sensors MAP.json, docs/FORMATS-REAL.md), xio, gaitmap or hdf5 (the project's binary "
+                  "recording, docs/FORMATS.md; auto for *.h5 and *.hdf5)")
+      ->check(CLI::IsMember({"auto", "csv", "xsens-mt", "csv-map", "xio", "gaitmap", "hdf5"}))
       ->capture_default_str();
   cmd->add_option("--sensors", o.sensors_json,
                   "SENSORS.json mapping sensor IDs or file names to segments (xsens-mt), or a column map (csv-map); "

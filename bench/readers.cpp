@@ -1,5 +1,7 @@
-// Throughput of the recording CSV reader and writer on a seven-sensor, nine-axis recording (bytes per second).
-// Goal (issue 2): reading at least 200 MB/s per core.
+// Throughput of the recording CSV reader and writer on a seven-sensor, nine-axis recording (bytes per second), of
+// the HDF5 recording's reader on the same recording, and of the trajectory writer on an estimate's columns.
+// Goals: CSV reading at least 200 MB/s per core (issue 2); issue 17: CSV 500 MB/s, HDF5 1 GB/s, trajectory
+// written at 300 MB/s.
 
 #include <benchmark/benchmark.h>
 #include <unistd.h>
@@ -9,6 +11,8 @@
 #include <random>
 
 #include "mmocap/io/recording_csv.hpp"
+#include "mmocap/io/recording_hdf5.hpp"
+#include "mmocap/io/trajectory_csv.hpp"
 
 namespace {
 
@@ -50,6 +54,42 @@ void BM_ReadRecordingCsv(benchmark::State& state) {
   std::filesystem::remove(path);
 }
 BENCHMARK(BM_ReadRecordingCsv)->Arg(20000)->Unit(benchmark::kMillisecond);
+
+void BM_ReadRecordingHdf5(benchmark::State& state) {
+  const std::string path = temp_path("-read.h5");
+  mmocap::write_recording_hdf5(make_recording(static_cast<std::size_t>(state.range(0))), path, {.overwrite = true});
+  const auto bytes = static_cast<std::int64_t>(std::filesystem::file_size(path));
+  for (auto _ : state) {
+    mmocap::Recording rec = mmocap::read_recording_hdf5(path);
+    benchmark::DoNotOptimize(rec.time_s.data());
+  }
+  state.SetBytesProcessed(bytes * static_cast<std::int64_t>(state.iterations()));
+  state.counters["rows_per_s"] =
+      benchmark::Counter(static_cast<double>(state.range(0)), benchmark::Counter::kIsIterationInvariantRate);
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_ReadRecordingHdf5)->Arg(20000)->Unit(benchmark::kMillisecond);
+
+// The columns `mmocap estimate` writes: time, the root, phase, support, sensors_missing.
+void BM_WriteTrajectoryCsv(benchmark::State& state) {
+  const std::string path = temp_path("-write.traj.csv");
+  const auto rows = static_cast<std::size_t>(state.range(0));
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  mmocap::Trajectory traj;
+  for (std::size_t i = 0; i < rows; ++i) {
+    traj.time_s.push_back(0.01 * static_cast<double>(i));
+    traj.p_W_root.emplace_back(0.013 * static_cast<double>(i), noise(rng), 0.01 * noise(rng));
+    traj.phase.push_back(i % 300 < 100 ? mmocap::Phase::stand : mmocap::Phase::walk);
+    traj.support.push_back(i % 100 < 50 ? mmocap::Support::left : mmocap::Support::right);
+    traj.sensors_missing.push_back(0);
+  }
+  for (auto _ : state) mmocap::write_trajectory_csv(traj, path, {.overwrite = true});
+  state.SetBytesProcessed(static_cast<std::int64_t>(std::filesystem::file_size(path)) *
+                          static_cast<std::int64_t>(state.iterations()));
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_WriteTrajectoryCsv)->Arg(20000)->Unit(benchmark::kMillisecond);
 
 void BM_WriteRecordingCsv(benchmark::State& state) {
   const std::string path = temp_path("-write.csv");

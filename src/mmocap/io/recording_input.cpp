@@ -7,6 +7,7 @@
 #include "mmocap/io/mapped_csv.hpp"
 #include "mmocap/io/input_limits.hpp"
 #include "mmocap/io/recording_csv.hpp"
+#include "mmocap/io/recording_hdf5.hpp"
 #include "mmocap/io/xsens_mt.hpp"
 
 namespace mmocap {
@@ -17,6 +18,7 @@ std::optional<RecordingFormat> find_recording_format(std::string_view text) {
   if (text == "csv-map") return RecordingFormat::csv_map;
   if (text == "xio") return RecordingFormat::xio;
   if (text == "gaitmap") return RecordingFormat::gaitmap;
+  if (text == "hdf5") return RecordingFormat::hdf5;
   return std::nullopt;
 }
 
@@ -31,6 +33,8 @@ RecordingFormat guess_recording_format(const std::vector<std::string>& paths, co
     return RecordingFormat::csv_map;
   }
   if (paths.size() == 1) {
+    const auto ext = std::filesystem::path(paths[0]).extension();
+    if (ext == ".h5" || ext == ".hdf5") return RecordingFormat::hdf5;
     if (const auto d = sniff_foot_dataset(paths[0])) {
       return *d == FootDataset::xio ? RecordingFormat::xio : RecordingFormat::gaitmap;
     }
@@ -86,6 +90,7 @@ Recording read_unscreened(const RecordingInput& input) {
       return read_mapped_csv(one_csv_file(input, "csv-map"), read_column_map_json(input.sensors_json));
     case RecordingFormat::xio: return read_mapped_csv(one_csv_file(input, "xio"), xio_gait_tracking_map());
     case RecordingFormat::gaitmap: return read_mapped_csv(one_csv_file(input, "gaitmap"), gaitmap_map());
+    case RecordingFormat::hdf5: return read_recording_hdf5(one_csv_file(input, "hdf5"));
   }
   throw InputError("unknown recording format");
 }

@@ -20,6 +20,7 @@ enum class RecordingFormat : std::uint8_t {
   csv_map,   // any CSV with a column map (--sensors MAP.json, io/mapped_csv.hpp)
   xio,       // x-io Gait-Tracking CSV (io/foot_datasets.hpp)
   gaitmap,   // gaitmap's two-header-row CSV (io/foot_datasets.hpp)
+  hdf5,      // the project's HDF5 recording (io/recording_hdf5.hpp), one file
 };
 
 struct RecordingInput {
@@ -30,11 +31,11 @@ struct RecordingInput {
   PlausibleRanges ranges;           // samples beyond these are dropped and counted (io/data_quality.hpp)
 };
 
-// "csv", "xsens-mt", "csv-map", "xio", "gaitmap"; none for anything else.
+// "csv", "xsens-mt", "csv-map", "xio", "gaitmap", "hdf5"; none for anything else.
 std::optional<RecordingFormat> find_recording_format(std::string_view text);
 
 // What "--format auto" means: xsens-mt for a folder or .txt files; for one file, xio or gaitmap when its first
-// line is theirs (io/foot_datasets.hpp); csv-map with a sensor map that is a column map ("format":
+// line is theirs (io/foot_datasets.hpp); hdf5 for one file named *.h5 or *.hdf5; csv-map with a sensor map that is a column map ("format":
 // "csv-columns"); csv for anything else.
 RecordingFormat guess_recording_format(const std::vector<std::string>& paths, const std::string& sensors_json = "");
 
