@@ -115,7 +115,7 @@ Recording py_read_recording(const std::string& path, const std::string& format, 
     in.format = guess_recording_format(in.paths, sensors);
   } else {
     const auto f = find_recording_format(format);
-    if (!f) throw InputError("format: expected auto, csv, xsens-mt, csv-map, xio or gaitmap, got '" + format + "'");
+    if (!f) throw InputError("format: expected auto, csv, xsens-mt, csv-map, xio, gaitmap or hdf5, got '" + format + "'");
     in.format = *f;
   }
   in.sensors_json = sensors;
