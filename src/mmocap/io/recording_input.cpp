@@ -7,6 +7,7 @@
 #include "mmocap/io/mapped_csv.hpp"
 #include "mmocap/io/input_limits.hpp"
 #include "mmocap/io/recording_csv.hpp"
+#include "mmocap/io/recording_hdf5.hpp"
 #include "mmocap/io/xsens_mt.hpp"
 
 namespace mmocap {
@@ -17,6 +18,7 @@ std::optional<RecordingFormat> find_recording_format(std::string_view text) {
   if (text == "csv-map") return RecordingFormat::csv_map;
   if (text == "xio") return RecordingFormat::xio;
   if (text == "gaitmap") return RecordingFormat::gaitmap;
+  if (text == "hdf5") return RecordingFormat::hdf5;
   return std::nullopt;
 }
 
@@ -31,6 +33,8 @@ RecordingFormat guess_recording_format(const std::vector<std::string>& paths, co
     return RecordingFormat::csv_map;
   }
   if (paths.size() == 1) {
+    const auto ext = std::filesystem::path(paths[0]).extension();
+    if (ext == ".h5" || ext == ".hdf5") return RecordingFormat::hdf5;
     if (const auto d = sniff_foot_dataset(paths[0])) {
       return *d == FootDataset::xio ? RecordingFormat::xio : RecordingFormat::gaitmap;
     }
@@ -86,11 +90,37 @@ Recording read_unscreened(const RecordingInput& input) {
       return read_mapped_csv(one_csv_file(input, "csv-map"), read_column_map_json(input.sensors_json));
     case RecordingFormat::xio: return read_mapped_csv(one_csv_file(input, "xio"), xio_gait_tracking_map());
     case RecordingFormat::gaitmap: return read_mapped_csv(one_csv_file(input, "gaitmap"), gaitmap_map());
+    case RecordingFormat::hdf5: return read_recording_hdf5(one_csv_file(input, "hdf5"));
   }
   throw InputError("unknown recording format");
 }
 
 }  // namespace
+
+bool can_stream_input(const RecordingInput& input) {
+  std::error_code ec;
+  return input.format == RecordingFormat::csv && input.paths.size() == 1 && input.sensors_json.empty() &&
+         !std::filesystem::is_directory(input.paths[0], ec);
+}
+
+RecordingInputStream::RecordingInputStream(const RecordingInput& input)
+    : csv_(std::make_unique<RecordingCsvStream>(input.paths.at(0))),
+      screen_(std::make_unique<RecordingScreen>(csv_->header(), input.ranges)) {}
+
+RecordingInputStream::~RecordingInputStream() = default;
+
+const Recording& RecordingInputStream::header() const { return csv_->header(); }
+
+bool RecordingInputStream::next(Recording& chunk, std::size_t max_rows) {
+  if (!csv_->next(chunk, max_rows)) {
+    finished_ = true;
+    return false;
+  }
+  screen_->screen(chunk);
+  return true;
+}
+
+std::vector<std::string> RecordingInputStream::warnings() const { return quality_warnings(screen_->quality()); }
 
 Recording read_recording_input(const RecordingInput& input) {
   Recording rec = read_unscreened(input);
