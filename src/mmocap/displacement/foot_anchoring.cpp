@@ -20,7 +20,7 @@ FootAnchoring::FootAnchoring(const FootAnchoringParams& params) : params_(params
 }
 
 const Eigen::Vector3d& FootAnchoring::update(double time_s, const Eigen::Vector3d& p_W_root_chain, double heading_rad,
-                                             const std::array<FootObservation, 2>& feet) {
+                                             const std::array<FootObservation, 2>& feet, bool chain_degraded) {
   if (!started_) {
     started_ = true;
     heading0_ = heading_rad;
@@ -39,7 +39,9 @@ const Eigen::Vector3d& FootAnchoring::update(double time_s, const Eigen::Vector3
     P_.topRows<2>() += step * P_.row(6);
     P_.leftCols<2>() += P_.col(6) * step.transpose();
     if (dt > 0) {
-      P_.topLeftCorner<2, 2>().diagonal().array() += params_.drift_m_per_sqrt_s * params_.drift_m_per_sqrt_s * dt;
+      const double extra = chain_degraded ? params_.degraded_drift_m_per_sqrt_s : 0.0;
+      P_.topLeftCorner<2, 2>().diagonal().array() +=
+          (params_.drift_m_per_sqrt_s * params_.drift_m_per_sqrt_s + extra * extra) * dt;
       P_(6, 6) += params_.scale_per_sqrt_s * params_.scale_per_sqrt_s * dt;
     }
   }

@@ -47,6 +47,11 @@ namespace mmocap::displacement {
 
 struct FootAnchoringParams {
   double drift_m_per_sqrt_s = 0.02;  // random walk of the chain's horizontal error beyond s, m / sqrt(s)
+  // The same while the chain is degraded (update's chain_degraded: a thigh, shank or the pelvis bridged over a
+  // gap, pipeline/gap_bridge.hpp), added in quadrature: the root then follows the feet's strapdowns rather than a
+  // chain whose middle is guessed, and the gate does not refuse the feet for the chain's error (docs/RELIABILITY.md:
+  // chosen on the gap sweep's seeds 3, 8, 9, 0.2 / 0.5 / 1 / 2 / 5 tried, the error flat from 1 on), m / sqrt(s).
+  double degraded_drift_m_per_sqrt_s = 2.0;
   double bias_prior_m = 0.10;        // prior std of each leg's root -> foot bias, per axis, m
   double scale_prior = 0.10;         // prior std of the chain's step scale error (0.1: steps 10 % off)
   double scale_per_sqrt_s = 0.002;   // its random walk, 1 / sqrt(s)
@@ -76,9 +81,10 @@ class FootAnchoring {
   explicit FootAnchoring(const FootAnchoringParams& params = {});
 
   // One frame: the chain's root, the pelvis' heading (rad, about W's z), and both feet (left, right).
-  // Returns the re-anchored root.
+  // chain_degraded: the chain's error may grow by degraded_drift_m_per_sqrt_s in this frame. Returns the re-anchored
+  // root.
   const Eigen::Vector3d& update(double time_s, const Eigen::Vector3d& p_W_root_chain, double heading_rad,
-                                const std::array<FootObservation, 2>& feet);
+                                const std::array<FootObservation, 2>& feet, bool chain_degraded = false);
   const Eigen::Vector3d& position() const { return pos_; }
   Eigen::Vector2d chain_error() const { return x_.head<2>(); }  // d, m
   Eigen::Vector2d bias(std::size_t side) const { return x_.segment<2>(2 + 2 * side); }  // b_k, m

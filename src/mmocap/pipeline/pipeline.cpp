@@ -9,6 +9,8 @@ namespace mmocap::pipeline {
 namespace {
 // A sensor's last sample stands in for the dropped ones this long; beyond, it is a gap, s.
 constexpr double kMaxHold_s = 0.1;
+// The chain counts as degraded this long after a thigh, shank or pelvis gap (the realignment takes 1 s), s.
+constexpr double kDegradedAfter_s = 2.0;
 
 const PipelineParams& validated(const PipelineParams& params) {
   validate(params, "PipelineParams");
@@ -135,7 +137,17 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
     feet[i].epoch = foot_ins_[i].epoch();
   }
   const Eigen::Vector3d x_W_pelvis = q_WB[index(Segment::pelvis)] * Eigen::Vector3d::UnitX();
-  out_.p_W_root_zupt = anchoring_.update(time_s, out_.p_W_root, std::atan2(x_W_pelvis.y(), x_W_pelvis.x()), feet);
+  // A thigh, shank or the pelvis in a gap, and for a while after it (the realignment, gap_bridge.hpp): the chain's
+  // middle is guessed, the feet's strapdowns are not.
+  for (Segment seg : kSegments) {
+    if (seg != foot(Side::left) && seg != foot(Side::right) && in_gap[index(seg)]) {
+      chain_degraded_until_ = time_s + kDegradedAfter_s;
+      chain_degraded_ = true;
+    }
+  }
+  if (chain_degraded_ && time_s > chain_degraded_until_) chain_degraded_ = false;
+  out_.p_W_root_zupt = anchoring_.update(time_s, out_.p_W_root, std::atan2(x_W_pelvis.y(), x_W_pelvis.x()), feet,
+                                         chain_degraded_);
 
   prev_phase_ = out_.phase;
   prev_pose_ = out_.pose;

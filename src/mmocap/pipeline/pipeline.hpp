@@ -42,8 +42,10 @@ struct PipelineParams {
   // but with the simulated MEMS errors and on neura-s02 the result was worse (the filters' heading errors).
   bool acc_compensation = false;
   // Bridge a gap in one sensor from the others (docs/RELIABILITY.md, "Bridging a gap"): its segment's orientation
-  // carried by its neighbours (gap_bridge.hpp, streaming estimator), and a foot in a gap neither read as standing
-  // by the anchoring nor judged by its last sample held for the support leg (its shank's sensor stands in).
+  // carried by its neighbours (gap_bridge.hpp, streaming estimator), a foot in a gap neither read as standing
+  // by the anchoring nor judged by its last sample held for the support leg (its shank's sensor stands in), and
+  // during a thigh, shank or pelvis gap the anchoring's chain error free to follow the feet
+  // (FootAnchoringParams::degraded_drift_m_per_sqrt_s).
   // false: the filters' held attitudes and the last samples, as before issue 14's item 3 (for comparison).
   bool bridge_gaps = true;
 };
@@ -99,6 +101,8 @@ class Pipeline {
   Eigen::Vector3d acc_prev_S_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d gyr_prev_S_ = Eigen::Vector3d::Zero();
   std::array<double, kSegmentCount> measured_t_{};  // each sensor's last valid sample, s
+  bool chain_degraded_ = false;        // a thigh, shank or pelvis gap ...
+  double chain_degraded_until_ = 0.0;  // ... until then, s
   Phase prev_phase_ = Phase::stand;
   kinematics::BodyPose prev_pose_;
 };
