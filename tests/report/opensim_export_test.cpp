@@ -161,9 +161,13 @@ TEST(OpenSimExport, ALineLongerThanTheBoundIsRefusedNamingItsLine) {
   };
   { std::ofstream(path) << "inDegrees=yes\n" << std::string(std::size_t{3} << 20, 'x'); }
   EXPECT_THAT(message(read_opensim_motion), AllOf(HasSubstr("long.mot:2"), HasSubstr("a line longer than 1048576")));
-  { std::ofstream(path) << "DataType=Quaternion\nendheader\ntime\tpelvis_imu\n0\t" << std::string(std::size_t{2} << 20, '1'); }
+  {
+    std::ofstream(path) << "DataType=Quaternion\nendheader\ntime\tpelvis_imu\n0\t"
+                        << std::string(std::size_t{2} << 20, '1');
+  }
   EXPECT_THAT(message(read_opensense_orientations), AllOf(HasSubstr("long.mot:4"), HasSubstr("a line longer")));
-  EXPECT_THAT(message([](const std::string&) { read_opensim_motion("/dev/zero"); }), HasSubstr("/dev/zero:1: a line longer"));
+  EXPECT_THAT(message([](const std::string&) { read_opensim_motion("/dev/zero"); }),
+              HasSubstr("/dev/zero:1: a line longer"));
 }
 
 TEST(OpenSimExport, CommandWritesBothFilesAndRefusesToOverwrite) {

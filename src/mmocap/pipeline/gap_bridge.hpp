@@ -2,8 +2,8 @@
 // A gap in one sensor bridged from its neighbours (issue 14, docs/RELIABILITY.md "Bridging a gap"): while a
 // sensor gives no valid sample, its segment's orientation q_WB is carried by a neighbour's, turned by the mean
 // relative rotation the two had while both were measured (GapBridgeParams), instead of the orientation filter's
-// attitude held from the gap's start. The chain then places the segment (root + chain), so a foot's position during the gap is
-// the leg chain's.
+// attitude held from the gap's start. The chain then places the segment (root + chain), so a foot's position
+// during the gap is the leg chain's.
 //   thigh, shank, foot: from the parent segment (pelvis, thigh, shank), q_WB = q_WB_parent * q_parent_child;
 //   pelvis:             from the thighs, q_WB = q_WB_thigh * q_parent_child^-1 (half way between the two when both
 //                       are measured); with neither, it is held.
