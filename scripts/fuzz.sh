@@ -13,7 +13,7 @@ seconds="${FUZZ_SECONDS:-20}"
 shared="$root/../shared/data"
 fixtures="$root/tests/fixtures"
 harnesses=(recording_csv trajectory_csv body_json sensors_json xsens_mt vicon_csv bvh broad_hdf5_layout
-           column_map_json mapped_csv foot_csv)
+           column_map_json mapped_csv foot_csv recording_hdf5_layout)
 # broad_hdf5 mutates a BROAD trial's bytes: it runs only when asked (FUZZ_ONLY=broad_hdf5), because within a minute
 # it finds memory errors inside Debian's HDF5 1.10.8 itself, not in mmocap (docs/RELIABILITY.md, "Fuzzing").
 extra=(broad_hdf5)
