@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "input_error.hpp"
+#include "test_paths.hpp"
 #include "mmocap/core/sensor_configuration.hpp"
 #include "mmocap/gait/stride_summary.hpp"
 #include "mmocap/gait/strides.hpp"
@@ -19,9 +20,10 @@ namespace {
 
 // The simulation with only the named sensors kept.
 sim::Simulation simulate_with(sim::Scenario scenario, std::uint64_t seed, std::initializer_list<Segment> keep,
-                              sim::NoisePreset noise = sim::NoisePreset::mems) {
+                              sim::NoisePreset noise = sim::NoisePreset::mems, const std::string& bvh_path = "") {
   sim::SimulationConfig cfg;
   cfg.scenario = scenario;
+  cfg.bvh_path = bvh_path;
   cfg.seed = seed;
   cfg.noise = noise;
   cfg.rate_hz = 200.0;
@@ -138,6 +140,25 @@ TEST(FeetAlone, SimulatedRunStridesWithinTwoPercent) {
   EXPECT_GT(run, feet.trajectory.size() / 4);
   // No stride width without the feet's start apart.
   for (const auto& st : strides) EXPECT_TRUE(std::isnan(st.width_m));
+}
+
+TEST(FeetAlone, RollingFeetGetAZeroVelocityInstantPerCycle) {
+  MMOCAP_NEEDS_SHARED_DATA();
+  // CMU 16_15 driving the simulator: the mocap feet roll through every contact (never 50 ms under 0.5 rad/s), so
+  // the still test alone stands them at the start and the end only; each contact's least-motion instant
+  // (displacement/rolling_rest.hpp) ends a stride. Measured: 7 of 7 strides, 4.0 % total (docs/GAIT.md).
+  const auto s = simulate_with(sim::Scenario::walk_line, 1, {Segment::foot_l, Segment::foot_r}, sim::NoisePreset::mems,
+                               test::shared_data("bvh/cmu_16_15_walk.bvh"));
+  pipeline::FeetOptions still_test_only;
+  still_test_only.rolling_rest.reset();
+  EXPECT_NE(test::input_error_of([&] { pipeline::estimate_feet(s.recording, nullptr, still_test_only); })
+                .find("never stands still"),
+            std::string::npos);
+  const auto feet = pipeline::estimate_feet(s.recording, nullptr);
+  const auto truth = true_strides(s.truth);
+  const StrideComparison c = compare(feet.strides, truth);
+  EXPECT_EQ(c.matched, truth.size());
+  EXPECT_LT(c.total_error, 0.05);
 }
 
 TEST(FeetAlone, OneFootWritesItsPathAndContactOnly) {

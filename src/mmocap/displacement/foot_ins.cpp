@@ -14,8 +14,8 @@ namespace {
 constexpr double kMaxGap_s = 0.1;
 }  // namespace
 
-void FootIns::update(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,
-                     const Eigen::Vector3d& omega_S, const Eigen::Vector3d& p_W_start) {
+void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,
+                   const Eigen::Vector3d& omega_S, const Eigen::Vector3d& p_W_start, bool at_rest) {
   if (!f_S.allFinite() || !omega_S.allFinite() || !q_WS.coeffs().allFinite()) return;
   const double f_norm = f_S.norm();
   const bool after_gap = started_ && time_s - t_prev_ > kMaxGap_s;
@@ -43,7 +43,8 @@ void FootIns::update(double time_s, const Eigen::Quaterniond& q_WS, const Eigen:
   } else if (still_since_ < 0) {
     still_since_ = time_s;
   }
-  const bool still = still_sample && (standing_ || time_s - still_since_ >= params_.min_still_s - 1e-9);
+  const bool still =
+      at_rest || (still_sample && (standing_ || time_s - still_since_ >= params_.min_still_s - 1e-9));
   // The orientation the specific force is turned with: the filter's while standing, and in the swing the
   // gyroscope alone from the last standing one (a filter's accelerometer correction is wrong there: the foot's
   // own acceleration pulls its "up").
@@ -75,8 +76,10 @@ void FootIns::update(double time_s, const Eigen::Quaterniond& q_WS, const Eigen:
     p_stand_ = p_W_;
     swing_t0_ = time_s;
     swing_moment_ = 0.0;
-    const double k = std::min(1.0, dt / params_.gravity_time_constant_s);
-    g_ += k * (f_norm - g_);
+    if (still_sample) {
+      const double k = std::min(1.0, dt / params_.gravity_time_constant_s);
+      g_ += k * (f_norm - g_);
+    }
   } else {
     standing_ = false;
     v_ += 0.5 * (a_W + a_prev_) * dt;

@@ -53,7 +53,16 @@ class FootIns {
 
   // One frame. A sample with a non-finite f_S or omega_S is skipped (a dropped sample). Starts at p_W_start.
   void update(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,
-              const Eigen::Vector3d& omega_S, const Eigen::Vector3d& p_W_start = Eigen::Vector3d::Zero());
+              const Eigen::Vector3d& omega_S, const Eigen::Vector3d& p_W_start = Eigen::Vector3d::Zero()) {
+    step(time_s, q_WS, f_S, omega_S, p_W_start, false);
+  }
+  // The same for a sample an offline detector knows to be at zero velocity although the still test does not pass
+  // it (a rolling or running foot's least-motion instant, rolling_rest.hpp): the foot stands at this sample (a
+  // landing if it was swinging). Its own |f| only updates g if the sample passes the still test.
+  void update_at_rest(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,
+                      const Eigen::Vector3d& omega_S) {
+    step(time_s, q_WS, f_S, omega_S, Eigen::Vector3d::Zero(), true);
+  }
 
   bool standing() const { return standing_; }
   const Eigen::Vector3d& position() const { return p_W_; }  // the sensor's origin in W, m
@@ -67,6 +76,9 @@ class FootIns {
   bool swing_untrusted() const { return swing_untrusted_; }
 
  private:
+  void step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,
+            const Eigen::Vector3d& omega_S, const Eigen::Vector3d& p_W_start, bool at_rest);
+
   FootInsParams params_;
   bool started_ = false;
   bool standing_ = false;

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "mmocap/core/error.hpp"
+#include "mmocap/core/physics.hpp"
+#include "mmocap/displacement/rolling_rest.hpp"
 
 namespace mmocap::pipeline {
 
@@ -17,6 +19,57 @@ struct FootRun {
   std::vector<std::uint8_t> standing;
 };
 
+// Where the still test misses a gait cycle's stance (displacement/rolling_rest.hpp): the least-motion instants
+// inside a swing that the strapdown could not close otherwise (longer than foot_ins.max_swing_s, or running to
+// the end of the recording) get a zero-velocity update (`zupt`); inside a swing that two stances close, the
+// integration goes on through them (a zero-velocity update at an instant where the foot still moves a little
+// costs more than the swing's integration error) and they only end a stride (`stride_ends`).
+struct RestPlan {
+  std::vector<std::uint8_t> zupt;
+  std::vector<std::size_t> stride_ends;
+};
+
+RestPlan plan_rest(const Recording& rec, const SensorSeries& series, const std::vector<Eigen::Quaterniond>& q_ES,
+                   const FeetOptions& options) {
+  const std::size_t n = rec.size();
+  RestPlan plan;
+  plan.zupt.assign(n, 0);
+  if (!options.rolling_rest) return plan;
+  // The still test alone, as the strapdown applies it.
+  std::vector<std::uint8_t> standing(n, 1);
+  displacement::FootIns still(options.foot_ins);
+  double g_sum = 0.0;
+  std::size_t g_count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const ImuSample& s = series.samples[i];
+    if (s.has_inertial() && q_ES[i].coeffs().allFinite()) {
+      still.update(rec.time_s[i], q_ES[i], s.acc_S, s.gyr_S);
+      if (still.standing()) {
+        g_sum += s.acc_S.norm();
+        ++g_count;
+      }
+    } else if (i > 0) {
+      standing[i] = standing[i - 1];
+      continue;
+    }
+    standing[i] = still.standing() ? 1 : 0;
+  }
+  const double g = g_count > 0 ? g_sum / static_cast<double>(g_count) : kGravity_mps2;
+  const auto instants = displacement::find_rolling_rest(rec.time_s, series.samples, standing, g, *options.rolling_rest);
+  for (std::size_t i : instants) {
+    std::size_t a = i, b = i;  // the still test's swing around i: (a, b)
+    while (a > 0 && !standing[a]) --a;
+    while (b < n && !standing[b]) ++b;
+    const bool closed = b < n && rec.time_s[b] - rec.time_s[a] <= options.foot_ins.max_swing_s;
+    if (closed) {
+      plan.stride_ends.push_back(i);
+    } else {
+      plan.zupt[i] = 1;
+    }
+  }
+  return plan;
+}
+
 // The strapdown over the whole series, in the filter's frame E, with each swing's landing correction spread
 // over its samples.
 FootRun run_foot(const Recording& rec, const SensorSeries& series, const FeetOptions& options) {
@@ -27,6 +80,7 @@ FootRun run_foot(const Recording& rec, const SensorSeries& series, const FeetOpt
   out.q_ES = estimate_orientation(rec.time_s, series.samples, cfg);
   out.p_E.assign(n, Eigen::Vector3d::Zero());
   out.standing.assign(n, 1);
+  const RestPlan plan = plan_rest(rec, series, out.q_ES, options);
   std::vector<Eigen::Vector3d> v(n, Eigen::Vector3d::Zero());
   displacement::FootIns ins(options.foot_ins);
   std::size_t last_stand = 0;  // the last standing sample
@@ -38,7 +92,11 @@ FootRun run_foot(const Recording& rec, const SensorSeries& series, const FeetOpt
     if (s.has_inertial() && q.coeffs().allFinite()) {
       const bool was_standing = ins.standing();
       const std::uint32_t epoch = ins.epoch();
-      ins.update(rec.time_s[i], q, s.acc_S, s.gyr_S);
+      if (plan.zupt[i]) {
+        ins.update_at_rest(rec.time_s[i], q, s.acc_S, s.gyr_S);
+      } else {
+        ins.update(rec.time_s[i], q, s.acc_S, s.gyr_S);
+      }
       if (started && ins.standing() && !was_standing) {
         // Landing: the samples of the swing (last_stand, i) get the linearly growing share of its end velocity.
         ++swings;
@@ -52,6 +110,7 @@ FootRun run_foot(const Recording& rec, const SensorSeries& series, const FeetOpt
           for (std::size_t j = last_stand + 1; j <= last; ++j) {
             moment += (rec.time_s[j] - t0) * (rec.time_s[j] - rec.time_s[j - 1]);
             out.p_E[j] -= rate * moment;
+            v[j] -= rate * (rec.time_s[j] - t0);
           }
           // What the strapdown moved the landing by beyond that (foot_ins.level_ground's height), spread
           // linearly in time over the swing.
@@ -74,6 +133,19 @@ FootRun run_foot(const Recording& rec, const SensorSeries& series, const FeetOpt
     if (ins.standing()) last_stand = i;
   }
   if (!started) throw InputError(rec.source + ": " + series.name + ": no sample with accelerometer and gyroscope");
+  // An instant that only ends a stride moves to the least speed of the corrected strapdown near it (the foot's
+  // zero-velocity point), and is dropped where even that is not slow (a swing's turning point).
+  const auto& rr = *options.rolling_rest;
+  for (std::size_t i : plan.stride_ends) {
+    std::size_t best = i;
+    for (std::size_t j = i; j > 0 && !out.standing[j] && rec.time_s[i] - rec.time_s[j] <= rr.instant_search_s; --j) {
+      if (v[j].norm() < v[best].norm()) best = j;
+    }
+    for (std::size_t j = i; j < n && !out.standing[j] && rec.time_s[j] - rec.time_s[i] <= rr.instant_search_s; ++j) {
+      if (v[j].norm() < v[best].norm()) best = j;
+    }
+    if (v[best].norm() <= rr.max_stride_end_speed_mps) out.standing[best] = 1;
+  }
   const bool moved = std::find(out.standing.begin(), out.standing.end(), 0) != out.standing.end();
   if (moved && landings == 0) {
     const auto& p = options.foot_ins;

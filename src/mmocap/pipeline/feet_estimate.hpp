@@ -21,6 +21,7 @@
 #include "mmocap/core/recording.hpp"
 #include "mmocap/core/trajectory.hpp"
 #include "mmocap/displacement/foot_ins.hpp"
+#include "mmocap/displacement/rolling_rest.hpp"
 #include "mmocap/gait/strides.hpp"
 #include "mmocap/orientation/estimate.hpp"
 #include "mmocap/pipeline/estimate.hpp"
@@ -36,6 +37,8 @@ struct FeetOptions {
     return c;
   }();
   displacement::FootInsParams foot_ins;
+  // The stances the still test misses (rolling and running feet; displacement/rolling_rest.hpp); none: off.
+  std::optional<displacement::RollingRestParams> rolling_rest = displacement::RollingRestParams{};
   double stand_margin_s = 0.5;        // phase `stand`: no foot in a swing within this time before or after, s
   // A stride this fast or faster is `run`: people change from walking to running at about 2 m/s (Froude number
   // v^2 / (g L) near 0.5 for a leg of 0.9 m). The feet's own stance times cannot tell: their strict stillness
