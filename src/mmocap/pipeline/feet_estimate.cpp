@@ -152,8 +152,8 @@ FootRun run_foot(const Recording& rec, const SensorSeries& series, const FeetOpt
     throw InputError(fmt::format(
         "{}: {}: the foot moves but never stands still ({} swing{} ended, none within {:.1f} s): there is no stance to "
         "anchor its strapdown on. Still takes |gyr| < {} rad/s and ||acc| - g| < {} m/s^2 for {} s in a row "
-        "(foot_ins.max_gyro_rad_s, max_acc_deviation_m_s2, min_still_s); check the units (rad/s, m/s^2) and that "
-        "the sensor is on a foot",
+        "(foot_ins.max_gyro_rad_s, max_acc_deviation_m_s2, min_still_s), and no gait cycle (a swing, a contact, a "
+        "swing) was found in its motion either; check the units (rad/s, m/s^2) and that the sensor is on a foot",
         rec.source, series.name, swings, swings == 1 ? "" : "s", p.max_swing_s, p.max_gyro_rad_s,
         p.max_acc_deviation_m_s2, p.min_still_s));
   }
