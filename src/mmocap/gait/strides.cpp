@@ -142,6 +142,13 @@ std::vector<Stride> find_strides(const Trajectory& traj, const Recording& rec, b
       std::size_t ic = mid_swing;
       while (ic + 1 < b.mid_in && rate(ic + 1) <= 0.0) ++ic;
       s.ic_s = ic + 1 < b.mid_in ? crossing(ic) : t[b.begin];
+      if (b.begin == b.end) {
+        // A one-sample stance is a rolling foot's least-motion instant (displacement/rolling_rest.hpp), inside
+        // its contact: the IC is the last rise of r through zero before it.
+        std::size_t j = b.begin;
+        while (j > mid_swing + 1 && !(rate(j - 1) <= 0.0 && rate(j) > 0.0)) --j;
+        if (j > mid_swing + 1) s.ic_s = crossing(j - 1);
+      }
       s.swing_s = s.ic_s - s.tc_s;
       s.stance_s = s.time_s - s.swing_s;
       s.cadence_spm = 120.0 / s.time_s;
