@@ -30,6 +30,15 @@ echo "== gaitmap 2 x 20 m walk (both feet, mocap truth)"
 "$mmocap" gait "$data/gaitmap/imu_sample.csv" -o "$out/gaitmap.csv" > /dev/null
 python3 "$here/compare.py" gaitmap "$out/gaitmap.csv" "$data/gaitmap"
 
+echo "== opt-in: the swing's velocity error grown with the foot's rotation (--param foot_ins.error_growth_per_rad=3;"
+echo "   set looking at gaitmap, x-io held out): gaitmap's stride lengths and x-io's loops"
+"$mmocap" gait "$data/gaitmap/imu_sample.csv" --param foot_ins.error_growth_per_rad=3 -o "$out/gaitmap-rot.csv" > /dev/null
+python3 "$here/compare.py" gaitmap "$out/gaitmap-rot.csv" "$data/gaitmap" | sed -n 2p
+for f in short long; do
+  line=$("$mmocap" gait "$data/xio-gait-tracking/${f}_walk.csv" --param foot_ins.error_growth_per_rad=3 -o "$out/$f-rot.csv" | grep "ends")
+  echo "${f}_walk.csv error_growth_per_rad=3: mmocap ${line#*: }"
+done
+
 echo "== simulated (mems noise, 200 Hz; the feet only), stride length against the simulator's foot truth"
 for scenario in walk-line walk-circle run; do
   for seed in 1 2 3; do

@@ -28,6 +28,8 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
     standing_ = true;
     swing_t0_ = time_s;
     swing_moment_ = 0.0;
+    swing_weight_ = 0.0;
+    swing_turn_ = 0.0;
     still_since_ = -1.0;
     v_.setZero();
     a_prev_.setZero();
@@ -63,7 +65,7 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
       // comes off its path (and the velocity from there to now is zero).
       const double T = t_last - swing_t0_;
       if (T > 0 && T <= params_.max_swing_s) {
-        p_W_ -= v_ / T * swing_moment_;
+        p_W_ -= v_ / swing_weight_ * swing_moment_;
         if (params_.level_ground) p_W_.z() = p_stand_.z();
       } else if (T > params_.max_swing_s) {
         p_W_ = p_stand_;
@@ -76,6 +78,8 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
     p_stand_ = p_W_;
     swing_t0_ = time_s;
     swing_moment_ = 0.0;
+    swing_weight_ = 0.0;
+    swing_turn_ = 0.0;
     if (still_sample) {
       const double k = std::min(1.0, dt / params_.gravity_time_constant_s);
       g_ += k * (f_norm - g_);
@@ -84,7 +88,10 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
     standing_ = false;
     v_ += 0.5 * (a_W + a_prev_) * dt;
     p_W_ += v_ * dt;
-    swing_moment_ += (time_s - swing_t0_) * dt;
+    // The error's growth over this step (error_growth_per_rad): dt, and more as the foot has turned.
+    swing_turn_ += omega_S.norm() * dt;
+    swing_weight_ += (1.0 + params_.error_growth_per_rad * swing_turn_) * dt;
+    swing_moment_ += swing_weight_ * dt;
   }
   a_prev_ = a_W;
 }

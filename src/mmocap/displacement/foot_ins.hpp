@@ -23,7 +23,8 @@
 // cancels its accelerometer's scale error along the vertical. A swing longer than max_swing_s (a foot that never
 // stood still) is not trusted: the position restarts from the foot's last standing one and epoch() counts up.
 // With level_ground (an explicit assumption, off by default) each stance is put at the height of the one before
-// it: the swing's height error at landing comes off like its velocity's.
+// it: the swing's height error at landing comes off like its velocity's. With error_growth_per_rad > 0 the end
+// error is taken as growing with the foot's rotation as well as with time (W(t) below instead of t - t0).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -45,6 +46,12 @@ struct FootInsParams {
   double saturation_mps2 = 150.0;
   // A clipped swing whose horizontal end velocity error exceeds this is not trusted (swing_untrusted()), m/s.
   double clipped_max_end_error_mps = 0.5;
+  // How the swing's velocity error is taken to grow between its two zero-velocity updates: at the rate
+  // 1 + error_growth_per_rad * theta(t), theta the foot's rotation since the swing began (the integral of
+  // |omega|, rad): 0 (the default) is linear in time; > 0 says the error comes from the tilt that the gyroscope
+  // loses as the foot turns (its scale and bias), so the quiet start of a swing takes less of the end error than
+  // its fast rotation. The end error v_end is spread as v_end W(t) / W(T), W the integral of that rate, 1/rad.
+  double error_growth_per_rad = 0.0;
 };
 
 class FootIns {
@@ -74,6 +81,9 @@ class FootIns {
   // with a horizontal velocity error (what the landing took off the path) above clipped_max_end_error_mps: its
   // stride is not to be trusted (docs/METHOD.md, "A clipped swing").
   bool swing_untrusted() const { return swing_untrusted_; }
+  // W(t), the swing's error growth up to this sample (error_growth_per_rad; the time since the last standing
+  // sample where that is 0); 0 while standing. An offline caller spreads the end error by W(t) / W(T), s.
+  double swing_weight() const { return standing_ ? 0.0 : swing_weight_; }
 
  private:
   void step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,
@@ -85,7 +95,9 @@ class FootIns {
   double t_prev_ = 0.0;
   double g_ = 0.0;
   double swing_t0_ = 0.0;
-  double swing_moment_ = 0.0;  // sum (t - t0) dt over the swing, s^2
+  double swing_weight_ = 0.0;  // W(t): the swing's error growth so far, sum (1 + error_growth_per_rad theta) dt, s
+  double swing_moment_ = 0.0;  // sum W(t) dt over the swing, s^2
+  double swing_turn_ = 0.0;    // theta(t): the foot's rotation since the swing began, rad
   double still_since_ = -1.0;  // time of the first sample of the current run of still samples; < 0: none
   std::uint32_t epoch_ = 0;
   bool clipped_ = false;        // a clipped sample in this swing

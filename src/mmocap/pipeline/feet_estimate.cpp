@@ -82,6 +82,7 @@ FootRun run_foot(const Recording& rec, const SensorSeries& series, const FeetOpt
   out.standing.assign(n, 1);
   const RestPlan plan = plan_rest(rec, series, out.q_ES, options);
   std::vector<Eigen::Vector3d> v(n, Eigen::Vector3d::Zero());
+  std::vector<double> w(n, 0.0);  // FootIns::swing_weight
   displacement::FootIns ins(options.foot_ins);
   std::size_t last_stand = 0;  // the last standing sample
   bool started = false;
@@ -105,12 +106,12 @@ FootRun run_foot(const Recording& rec, const SensorSeries& series, const FeetOpt
         const double T = rec.time_s[last] - t0;
         if (ins.epoch() == epoch && T > 0) {
           ++landings;
-          const Eigen::Vector3d rate = v[last] / T;
+          const Eigen::Vector3d rate = v[last] / w[last];
           double moment = 0.0;
           for (std::size_t j = last_stand + 1; j <= last; ++j) {
-            moment += (rec.time_s[j] - t0) * (rec.time_s[j] - rec.time_s[j - 1]);
+            moment += w[j] * (rec.time_s[j] - rec.time_s[j - 1]);
             out.p_E[j] -= rate * moment;
-            v[j] -= rate * (rec.time_s[j] - t0);
+            v[j] -= rate * w[j];
           }
           // What the strapdown moved the landing by beyond that (foot_ins.level_ground's height), spread
           // linearly in time over the swing.
@@ -125,10 +126,12 @@ FootRun run_foot(const Recording& rec, const SensorSeries& series, const FeetOpt
       out.p_E[i] = out.p_E[i - 1];
       out.standing[i] = out.standing[i - 1];
       v[i] = v[i - 1];
+      w[i] = w[i - 1];
       continue;
     }
     out.p_E[i] = ins.position();
     v[i] = ins.velocity();
+    w[i] = ins.swing_weight();
     out.standing[i] = ins.standing() ? 1 : 0;
     if (ins.standing()) last_stand = i;
   }
