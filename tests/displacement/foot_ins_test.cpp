@@ -68,6 +68,28 @@ TEST(FootIns, LandsWhereTheStepEndsDespiteABias) {
   EXPECT_EQ(r.ins.epoch(), 0u);
 }
 
+TEST(FootIns, AKnownRestSampleEndsTheSwingWhereTheStillTestWouldNot) {
+  // A rolling foot: at the end of the step it still turns at 1 rad/s, which the still test never passes, but an
+  // offline detector (rolling_rest.hpp) knows its velocity is zero there: the landing correction applies at once.
+  const Eigen::Vector3d bias(0.0, 0.2, 0.0);
+  Foot r;
+  r.stand(1.0, bias);
+  r.swing(0.7, 0.6, bias);
+  const Eigen::Vector3d rolling(0.0, 1.0, 0.0);
+  r.ins.update(r.t, Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, kG) + bias, rolling);
+  EXPECT_FALSE(r.ins.standing());  // the still test alone: still swinging
+  r.t += 0.01;
+  r.ins.update_at_rest(r.t, Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, kG) + bias, rolling);
+  ASSERT_TRUE(r.ins.standing());
+  EXPECT_NEAR(r.ins.position().x(), 0.7, 0.01);
+  EXPECT_NEAR(r.ins.position().y(), 0.0, 0.01);
+  EXPECT_EQ(r.ins.velocity(), Eigen::Vector3d::Zero());
+  // The next rolling sample is a swing again.
+  r.t += 0.01;
+  r.ins.update(r.t, Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, kG + 2.0) + bias, rolling);
+  EXPECT_FALSE(r.ins.standing());
+}
+
 TEST(FootIns, LevelGroundTakesATiltErrorsHeightDriftOff) {
   // The filter's pitch 2 degrees off while standing: the swing's forward acceleration leaks into the vertical,
   // sin(2 deg) * 0.7 m = 2.4 cm of height per stride, which the linear velocity correction does not see.

@@ -99,7 +99,8 @@ FootRun run_foot(const Recording& rec, const SensorSeries& series, const FeetOpt
         ins.update(rec.time_s[i], q, s.acc_S, s.gyr_S);
       }
       if (started && ins.standing() && !was_standing) {
-        // Landing: the samples of the swing (last_stand, i) get the linearly growing share of its end velocity.
+        // Landing: the samples of the swing (last_stand, i) get their growing share of its end velocity (linear in
+        // time by default; FootIns::swing_weight).
         ++swings;
         const std::size_t last = i - 1;
         const double t0 = rec.time_s[last_stand];
@@ -138,8 +139,8 @@ FootRun run_foot(const Recording& rec, const SensorSeries& series, const FeetOpt
   if (!started) throw InputError(rec.source + ": " + series.name + ": no sample with accelerometer and gyroscope");
   // An instant that only ends a stride moves to the least speed of the corrected strapdown near it (the foot's
   // zero-velocity point), and is dropped where even that is not slow (a swing's turning point).
-  const auto& rr = *options.rolling_rest;
   for (std::size_t i : plan.stride_ends) {
+    const auto& rr = *options.rolling_rest;  // stride_ends come from it
     std::size_t best = i;
     for (std::size_t j = i; j > 0 && !out.standing[j] && rec.time_s[i] - rec.time_s[j] <= rr.instant_search_s; --j) {
       if (v[j].norm() < v[best].norm()) best = j;
