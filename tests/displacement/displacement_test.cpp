@@ -16,6 +16,14 @@ Orientations turned(const Eigen::Quaterniond& q) {
   return o;
 }
 
+// The default body with a sole of heel and toe tips only: the toe tip is a material pivot.
+kinematics::KinematicModel corner_model() {
+  kinematics::SoleParams corners;
+  corners.heel_radius_m = 0.0;
+  corners.forefoot_radius_m = 0.0;
+  return kinematics::make_kinematic_model(Body{}, corners);
+}
+
 // The whole body, rigid and upright, tips forward about the left toe tip as an inverted pendulum.
 // The truth root is the toe tip plus the turned toe -> root vector; the chain must reproduce it.
 TEST(Displacement, RootPivotsAboutTheFixedToe) {
@@ -65,13 +73,33 @@ TEST(Displacement, HandOverBetweenLegsDoesNotJump) {
   }
 }
 
+// One frame of a slow rigid pivot about the left toe tip at omega from 0.05 rad: the root is the toe plus
+// r(angle), its velocity omega x r, its acceleration -omega^2 r (centripetal).
+struct PivotFrame {
+  Orientations o;
+  kinematics::BodyPose pose;
+  Eigen::Vector3d r_toe_root;
+  DisplacementInput in;
+  Eigen::Vector3d v_root;
+  PivotFrame(const kinematics::KinematicModel& model, double t, double omega)
+      : o(turned(Eigen::Quaterniond(Eigen::AngleAxisd(0.05 + omega * t, Eigen::Vector3d::UnitY())))),
+        pose(kinematics::calc_body_pose(model, o)),
+        r_toe_root(-pose.leg(Side::left).contact),
+        v_root(Eigen::Vector3d(0, omega, 0).cross(r_toe_root)) {
+    in.time_s = t;
+    in.pose = &pose;
+    in.q_WB = &o;
+    in.phase = Phase::walk;
+    in.anchor = Side::left;
+    in.a_W_root = -omega * omega * r_toe_root;
+  }
+  PivotFrame(const PivotFrame&) = delete;  // in points at pose and o
+  PivotFrame& operator=(const PivotFrame&) = delete;
+};
+
 // Flight: eq. 8 is exact for constant acceleration, from the velocity the ground filter ends with.
 TEST(Displacement, FlightIsBallisticFromTheTakeOffVelocity) {
-  Body body;
-  kinematics::SoleParams corners;
-  corners.heel_radius_m = 0.0;
-  corners.forefoot_radius_m = 0.0;
-  const auto model = kinematics::make_kinematic_model(body, corners);
+  const auto model = corner_model();
   PatternAwareDisplacement disp(model, DisplacementParams{0.0, 2.0});
   const double rate = 100.0;
   // On the ground: a slow rigid pivot about the left toe at a constant rate; the filter's velocity must
@@ -82,22 +110,10 @@ TEST(Displacement, FlightIsBallisticFromTheTakeOffVelocity) {
   Eigen::Vector3d p_takeoff;
   Eigen::Vector3d a_last;
   for (; i <= 200; ++i) {
-    const double t = i / rate;
-    const double angle = 0.05 + omega * t;
-    const Orientations o = turned(Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY())));
-    const kinematics::BodyPose pose = kinematics::calc_body_pose(model, o);
-    // Root = toe + r(angle): velocity omega x r, acceleration -omega^2 r (centripetal).
-    const Eigen::Vector3d r_toe_root = -pose.leg(Side::left).contact;
-    DisplacementInput in;
-    in.time_s = t;
-    in.pose = &pose;
-    in.q_WB = &o;
-    in.phase = Phase::walk;
-    in.anchor = Side::left;
-    in.a_W_root = -omega * omega * r_toe_root;
-    p_takeoff = disp.update(in);
-    a_last = in.a_W_root;
-    v_truth = Eigen::Vector3d(0, omega, 0).cross(r_toe_root);
+    const PivotFrame f(model, i / rate, omega);
+    p_takeoff = disp.update(f.in);
+    a_last = f.in.a_W_root;
+    v_truth = f.v_root;
   }
   EXPECT_LT((disp.velocity() - v_truth).norm(), 0.01 * v_truth.norm());
   // Then a free-fall flight of 0.3 s (a = -g) from there.
@@ -123,6 +139,31 @@ TEST(Displacement, FlightIsBallisticFromTheTakeOffVelocity) {
   const Eigen::Vector3d v1 = v_start + 0.5 * (a_last + gW) * dt;
   const Eigen::Vector3d expected = p1 + v1 * T + 0.5 * gW * T * T;
   EXPECT_LT((p - expected).norm(), 1e-9);
+}
+
+// A clipped pelvis sample is no measurement: the take-off filter takes the chain's velocity over that frame
+// instead of integrating it (and holds the last acceleration). The same spike, taken as a measurement, leaves
+// the velocity off by a quarter metre per second half a second later (the 1 Hz crossover is slow to forget it).
+TEST(Displacement, AClippedAccelerometerSampleGivesWayToTheChainsVelocity) {
+  const auto model = corner_model();
+  auto velocity_error = [&](bool flag_clipped) {
+    PatternAwareDisplacement disp(model, DisplacementParams{0.0, 1.0});
+    const double rate = 100.0;
+    const double omega = 0.5;  // rad/s, a rigid pivot about the left toe as above
+    Eigen::Vector3d v_truth = Eigen::Vector3d::Zero();
+    for (int i = 0; i <= 200; ++i) {
+      PivotFrame f(model, i / rate, omega);
+      if (i == 150) {  // one sample at the sensor's range, far from the truth
+        f.in.a_W_root = Eigen::Vector3d(-157.0, 0.0, 0.0);
+        f.in.acc_clipped = flag_clipped;
+      }
+      disp.update(f.in);
+      v_truth = f.v_root;
+    }
+    return (disp.velocity() - v_truth).norm();
+  };
+  EXPECT_LT(velocity_error(true), 0.05);
+  EXPECT_GT(velocity_error(false), 0.2);
 }
 
 TEST(IntegrationBaseline, DoubleIntegratesFromRest) {

@@ -8,7 +8,7 @@ namespace mmocap::displacement {
 
 const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput& in) {
   const kinematics::BodyPose& pose = *in.pose;
-  const Eigen::Vector3d a = in.a_W_root.allFinite() ? in.a_W_root : a_prev_;
+  const Eigen::Vector3d a = in.a_W_root.allFinite() && !in.acc_clipped ? in.a_W_root : a_prev_;
   if (!started_) {
     started_ = true;
     pos_.setZero();
@@ -29,8 +29,10 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
     pos_ += (vel_ + (2.0 * a_prev_ + a) * (dt / 6.0)) * dt;
     vel_ += 0.5 * (a_prev_ + a) * dt;
     pos_filt_ = pos_;
+    acc_lost_ = acc_lost_ || in.acc_clipped;
   } else {
     airborne_ = false;
+    const Eigen::Vector3d pos_before = pos_;
     const Side s = in.anchor;
     const std::size_t k = prev_.leg(s).lowest_sole_point;
     const Eigen::Vector3d c_now = kinematics::calc_sole_point(*model_, *in.q_WB, pose.leg(s), s, k);
@@ -42,7 +44,13 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
       pos_.z() += gain * (floor_z_ - pose.leg(s).contact.z() - pos_.z());
     }
     // Complementary filter: the chain's position, with the measured acceleration for what is faster.
-    if (dt > 0) {
+    if (dt > 0 && (in.acc_clipped || acc_lost_)) {
+      // The accelerometer did not measure this frame, or a stretch in the air since the last: the velocity is
+      // the chain's over the frame.
+      vel_ = (pos_ - pos_before) / dt;
+      pos_filt_ = pos_;
+      acc_lost_ = false;
+    } else if (dt > 0) {
       const double w = 2.0 * std::numbers::pi * p_.velocity_bandwidth_hz;
       const double kp = 2.0 * w;  // critically damped: 2 zeta w with zeta = 1
       const double kv = w * w;

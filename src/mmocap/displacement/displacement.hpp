@@ -36,6 +36,13 @@ struct DisplacementParams {
   // push-off comes mostly from the accelerometer. Forward jumps, X RMSE (reproduce, seeds 1-5 / 11-20): 2 Hz
   // 0.022 / 0.034 m, 1 Hz 0.010 / 0.024 m (docs/METHOD.md).
   double velocity_bandwidth_hz = 1.0;
+  // A pelvis accelerometer sample with an axis at or beyond this has clipped at the sensor's range (16 g,
+  // 157 m/s^2, on most body-worn MEMS): it is no measurement of the root's acceleration. The pipeline holds the
+  // last unclipped one instead, as for a dropped sample (the gait pattern and this stage; INT takes the sample
+  // as read), and the take-off filter takes the chain's velocity over that frame (or over the first frame on
+  // the ground after an airborne stretch with such a sample). A single clipped push-off sample of CMU 83_45
+  // turned its take-off velocity by 2.5 m/s (docs/METHOD.md, "Take-off velocity"), m/s^2.
+  double pelvis_saturation_mps2 = 150.0;
 };
 
 struct DisplacementInput {
@@ -46,6 +53,10 @@ struct DisplacementInput {
   Phase phase = Phase::stand;
   bool airborne = false;                               // integrate (eq. 8) instead of the chain
   Side anchor = Side::left;                            // support leg
+  // a_W_root is no measurement at this frame (the pelvis accelerometer clipped, pelvis_saturation_mps2): on the
+  // ground the take-off filter takes the chain's velocity over the frame; in the air, at the next ground frame.
+  // The last acceleration is held.
+  bool acc_clipped = false;
 };
 
 class PatternAwareDisplacement {
@@ -65,6 +76,7 @@ class PatternAwareDisplacement {
   DisplacementParams p_;
   bool started_ = false;
   bool airborne_ = false;
+  bool acc_lost_ = false;  // a clipped sample in the air since the last frame on the ground
   double t_prev_ = 0.0;
   double floor_z_ = 0.0;
   kinematics::BodyPose prev_;

@@ -137,6 +137,8 @@ constexpr std::array kFields = {
           "vertical pull towards the floor; <= 0 turns it off, s", kFinite},
     Field{"displacement.velocity_bandwidth_hz", [](PipelineParams& p) -> double& { return p.displacement.velocity_bandwidth_hz; },
           "complementary filter that gives the take-off velocity, Hz", kPositive},
+    Field{"displacement.pelvis_saturation_mps2", [](PipelineParams& p) -> double& { return p.displacement.pelvis_saturation_mps2; },
+          "a pelvis accelerometer axis this large has clipped: the sample is held like a dropped one (not for INT), m/s^2", kPositive},
     Field{"foot_ins.max_gyro_rad_s", [](PipelineParams& p) -> double& { return p.foot_ins.max_gyro_rad_s; },
           "a foot sample is still below this |omega|, rad/s", kPositive},
     Field{"foot_ins.max_acc_deviation_m_s2", [](PipelineParams& p) -> double& { return p.foot_ins.max_acc_deviation_m_s2; },

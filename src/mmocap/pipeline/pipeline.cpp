@@ -31,14 +31,16 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
   const double dt = started_ ? time_s - t_prev_ : 0.0;
   out_.pose = kinematics::calc_body_pose(model_, q_WB);
 
-  // Root acceleration in W from the pelvis sensor (a dropped sample holds the last one).
+  // Root acceleration in W from the pelvis sensor (a dropped sample holds the last one; so does a clipped one,
+  // displacement.pelvis_saturation_mps2, except for INT, which takes the sensor as it reads).
   const ImuSample& pel = *imu[index(Segment::pelvis)];
-  const Eigen::Vector3d acc_S = pel.acc_S.allFinite() ? pel.acc_S : acc_prev_S_;
+  const Eigen::Vector3d acc_read_S = pel.acc_S.allFinite() ? pel.acc_S : acc_prev_S_;
+  const bool clipped = acc_read_S.cwiseAbs().maxCoeff() >= params_.displacement.pelvis_saturation_mps2;
+  const Eigen::Vector3d acc_S = clipped ? acc_prev_S_ : acc_read_S;
   const Eigen::Vector3d gyr_S = pel.gyr_S.allFinite() ? pel.gyr_S : gyr_prev_S_;
   const Eigen::Quaterniond q_WS = q_WB[index(Segment::pelvis)] * q_BS_[index(Segment::pelvis)];
   const Eigen::Vector3d f_W = q_WS * acc_S;
-  const Eigen::Vector3d a_W_sensor = f_W + kGravity_W;
-  Eigen::Vector3d a_W_root = a_W_sensor;
+  Eigen::Vector3d a_W_root = f_W + kGravity_W;
   Eigen::Vector3d f_W_root = f_W;
   if (params_.lever_arm) {
     const Eigen::Vector3d omega_W = q_WS * gyr_S;
@@ -93,9 +95,10 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
   din.phase = out_.phase;
   din.airborne = gait_.airborne();
   din.anchor = out_.anchor;
+  din.acc_clipped = clipped;
   if (headings_turned) disp_.rebase(out_.pose);
   out_.p_W_root = disp_.update(din);
-  out_.p_W_root_int = int_.update(time_s, a_W_sensor);
+  out_.p_W_root_int = int_.update(time_s, q_WS * acc_read_S + kGravity_W);
 
   // The feet's own paths, and where the chain puts the same points.
   std::array<displacement::FootObservation, 2> feet;
