@@ -10,6 +10,19 @@ namespace mmocap::sim {
 
 namespace {
 
+// A hop on one leg (hop-one-leg, and skip's hops): 0.6 m/s forward, a 0.3 s countermovement of the given depth,
+// landing 8 cm deep, 0.3 s to recover; the take-off speed (vertical, m/s) and the countermovement (m) differ.
+JumpParams one_legged_hop(double takeoff_speed_mps, double countermovement_m) {
+  JumpParams j;
+  j.takeoff_speed_mps = takeoff_speed_mps;
+  j.forward_speed_mps = 0.6;
+  j.countermovement_m = countermovement_m;
+  j.countermovement_s = 0.3;
+  j.landing_depth_m = 0.08;
+  j.recovery_s = 0.3;
+  return j;
+}
+
 constexpr std::array<ScenarioInfo, 17> kScenarios = {{
     {Scenario::stand, "stand", "quiet standing with millimetres of postural sway (default 10 s)"},
     {Scenario::walk_line, "walk-line", "walk straight ahead and stop (default 10 m; --duration lengthens it)"},
@@ -188,13 +201,7 @@ MotionPlan build_scenario(Scenario s, const ScenarioOptions& o, const Body& body
       break;
     }
     case Scenario::hop_one_leg: {
-      JumpParams j;
-      j.takeoff_speed_mps = 1.4;
-      j.forward_speed_mps = 0.6;
-      j.countermovement_m = 0.10;
-      j.countermovement_s = 0.3;
-      j.landing_depth_m = 0.08;
-      j.recovery_s = 0.3;
+      const JumpParams j = one_legged_hop(1.4, 0.10);
       b.hop_one_leg(Side::left, count_or(4), j);
       b.stand(1.0);
       b.hop_one_leg(Side::right, count_or(4), j);
@@ -202,13 +209,7 @@ MotionPlan build_scenario(Scenario s, const ScenarioOptions& o, const Body& body
       break;
     }
     case Scenario::skip: {
-      JumpParams j;
-      j.takeoff_speed_mps = 1.3;
-      j.forward_speed_mps = 0.6;
-      j.countermovement_m = 0.08;
-      j.countermovement_s = 0.3;
-      j.landing_depth_m = 0.08;
-      j.recovery_s = 0.3;
+      const JumpParams j = one_legged_hop(1.3, 0.08);
       b.skip(count_or(6), j, 0.35);
       b.stand(1.5);
       break;
