@@ -229,16 +229,35 @@ TEST(GaitPattern, NaNInputsHoldTheLastValues) {
 
 // The landing lasts until the body has straightened out of its crouch, not only until the feet are still: here
 // the feet and the root's force settle at 2.0 s, the root is 12 cm low until 2.4 s and back up by 2.6 s.
+Signals jump_with_crouched_landing(double t) {
+  Signals s = jump(t);
+  if (t >= 1.7 && t < 2.4) s.height = 0.84;
+  if (t >= 2.4 && t < 2.6) s.height = 0.84 + 0.12 * (t - 2.4) / 0.2;
+  return s;
+}
+
 TEST(GaitPattern, LandingLastsUntilTheRootIsBackUp) {
   GaitPatternDetector det;
+  const auto phases = run(100, 4.0, jump_with_crouched_landing, det);
+  EXPECT_EQ(det.jumps(), 1u);
+  EXPECT_EQ(phases[230], Phase::landing);  // feet still, root still low: not yet a squat or a stand
+  EXPECT_EQ(phases[250], Phase::landing);
+  EXPECT_EQ(phases[270], Phase::stand);
+}
+
+// A landing's recovery that reads free fall for a moment while the feet stay on the ground (the simulated hops'
+// rise out of their crouch and decelerate) arms a rebound, which the feet never confirm: the landing goes on
+// until the root is back up, as it would without the dip; it was `walk` or `squat` after the dip before.
+TEST(GaitPattern, ARecoveryDipThatIsNoFlightKeepsTheLanding) {
+  GaitPatternDetector det;
   const auto phases = run(100, 4.0, [](double t) {
-    Signals s = jump(t);
-    if (t >= 1.7 && t < 2.4) s.height = 0.84;
-    if (t >= 2.4 && t < 2.6) s.height = 0.84 + 0.12 * (t - 2.4) / 0.2;
+    Signals s = jump_with_crouched_landing(t);
+    if (t >= 2.1 && t < 2.15) s.root_z = 1.0;  // the feet stay in the band (foot_acc = g)
     return s;
   }, det);
   EXPECT_EQ(det.jumps(), 1u);
-  EXPECT_EQ(phases[230], Phase::landing);  // feet still, root still low: not yet a squat or a stand
+  EXPECT_EQ(phases[212], Phase::landing);  // during the dip: the candidate keeps the label it began with
+  EXPECT_EQ(phases[220], Phase::landing);
   EXPECT_EQ(phases[250], Phase::landing);
   EXPECT_EQ(phases[270], Phase::stand);
 }

@@ -83,6 +83,8 @@ Phase GaitPatternDetector::update(const GaitInput& raw) {
     loaded_ = false;
     takeoff_side_ = lower_of(last_);  // the foot that carried the last stance frame
     takeoff_single_ = one_foot || on_one_foot(last_);  // the last stance frame, or this one
+    resume_landing_ = mode_ == Mode::landing;
+    resume_since_ = mode_since_;
     enter(Mode::flight);
   };
   switch (mode_) {
@@ -120,7 +122,12 @@ Phase GaitPatternDetector::update(const GaitInput& raw) {
           // the floor): no jump. label_short_flights() takes the label back offline.
           if (counted_) --jumps_;
           events_.false_flight = true;
-          enter(Mode::ground);
+          // A rebound from a landing that never left the ground: the landing goes on.
+          enter(resume_landing_ ? Mode::landing : Mode::ground);
+          if (resume_landing_) {
+            mode_since_ = resume_since_;
+            loaded_ = true;  // it had carried the body: it may still rebound
+          }
         }
       }
       break;

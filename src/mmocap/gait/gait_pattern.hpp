@@ -25,7 +25,9 @@
 // landing from EoJ until the feet are still and the root is back up within stand_tolerance_m of its standing
 // height (the body has straightened out of the landing's crouch), or landing_max_s has passed.
 // Rebounds: a landing that has carried the body (the root's force above g) may take off again at once (hops,
-// rope jumps, running): the next flight starts from the landing as from the ground.
+// rope jumps, running): the next flight starts from the landing as from the ground. A rebound candidate the
+// feet never confirm (the root's force dips while the body rises out of the landing's crouch) was no flight:
+// the landing goes on from where it began.
 // Running: a stride is a flight that leaves from one foot, the other one in the air (its contact run_gap_m
 // above the take-off foot's at the last stance frame), and lands on the other foot (the lower contact at
 // touch-down, the first one again run_gap_m higher). Hops leave from and land on the same foot or on both.
@@ -120,6 +122,8 @@ class GaitPatternDetector {
   bool counted_ = false;          // the current flight is counted in jumps_
   bool takeoff_single_ = false;   // the current flight left from one foot (the other run_gap_m higher)
   Side takeoff_side_ = Side::left;  // the lower contact at take-off
+  bool resume_landing_ = false;  // the airborne candidate left from a landing: if it is no flight, the landing
+  double resume_since_ = 0.0;    // goes on (from when it began)
   GaitInput last_{};
   double armed_until_ = -1e300;
   double mode_since_ = 0.0;
