@@ -45,7 +45,7 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
     }
     // Complementary filter: the chain's position, with the measured acceleration for what is faster.
     if (dt > 0 && (in.acc_clipped || acc_lost_)) {
-      // The accelerometer did not measure this frame, or a stretch in the air since the last: the velocity is
+      // The accelerometer clipped at this frame (or in the airborne stretch that just ended): the velocity is
       // the chain's over the frame.
       vel_ = (pos_ - pos_before) / dt;
       pos_filt_ = pos_;
