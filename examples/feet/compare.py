@@ -57,12 +57,13 @@ def truth_strides(path):
 def cmd_truth(strides_path, truth_path):
     ours = read_strides(strides_path)
     truth = truth_strides(truth_path)
-    errs, sum_o, sum_t = [], 0.0, 0.0
+    errs, ic_errs, sum_o, sum_t = [], [], 0.0, 0.0
     for t in truth:
         s = match(ours, t["ic_s"], t["foot"])
         if s is None:
             continue
         errs.append(abs(s["stride_length_m"] - t["length_m"]) / t["length_m"])
+        ic_errs.append(abs(s["ic_s"] - t["ic_s"]))
         sum_o += s["stride_length_m"]
         sum_t += t["length_m"]
     if not errs:
@@ -70,7 +71,8 @@ def cmd_truth(strides_path, truth_path):
         return
     print(f"{strides_path}: {len(errs)} of {len(truth)} true strides matched; stride length error "
           f"mean {100 * statistics.mean(errs):.2f} %, max {100 * max(errs):.2f} %, "
-          f"total {100 * abs(sum_o - sum_t) / sum_t:.2f} % (target <= 2 %)")
+          f"total {100 * abs(sum_o - sum_t) / sum_t:.2f} % (target <= 2 %); "
+          f"IC error median {1000 * statistics.median(ic_errs):.0f} ms")
 
 
 def read_two_header_csv(path):

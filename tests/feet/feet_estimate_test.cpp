@@ -161,6 +161,28 @@ TEST(FeetAlone, RollingFeetGetAZeroVelocityInstantPerCycle) {
   EXPECT_LT(c.total_error, 0.05);
 }
 
+TEST(FeetAlone, RunningFootsInitialContactIsItsImpact) {
+  MMOCAP_NEEDS_SHARED_DATA();
+  // CMU 09_03 (a run) driving the simulator: the left foot's second contact is found only as its least-motion
+  // instant, and the stride's IC is the touch-down's impact before it (the sagittal rate's first rise after the
+  // mid-swing was 0.3 s early: 0 of 2 strides matched). The right stride ends where the clip's labels put the
+  // contact 0.36 s after the foot has landed (its impact), so it stays unmatched (docs/GAIT.md).
+  const auto s = simulate_with(sim::Scenario::walk_line, 1, {Segment::foot_l, Segment::foot_r}, sim::NoisePreset::mems,
+                               test::shared_data("bvh/cmu_09_03_run.bvh"));
+  const auto feet = pipeline::estimate_feet(s.recording, nullptr);
+  const auto truth = true_strides(s.truth);
+  ASSERT_EQ(truth.size(), 2u);
+  const StrideComparison c = compare(feet.strides, truth);
+  EXPECT_EQ(c.matched, 1u);
+  EXPECT_LT(c.total_error, 0.02);
+  for (const gait::Stride& st : feet.strides) {
+    if (st.foot == Side::left && std::abs(st.ic_s - truth[0].ic_s) < 0.25) {
+      EXPECT_LT(st.ic_s, truth[0].ic_s) << "the impact comes before the clip's kinematic contact label";
+      EXPECT_GT(st.ic_s, truth[0].ic_s - 0.15);
+    }
+  }
+}
+
 TEST(FeetAlone, OneFootWritesItsPathAndContactOnly) {
   const auto s = simulate_with(sim::Scenario::walk_line, 4, {Segment::foot_l});
   const auto feet = pipeline::estimate_feet(s.recording, nullptr);

@@ -143,11 +143,22 @@ std::vector<Stride> find_strides(const Trajectory& traj, const Recording& rec, b
       while (ic + 1 < b.mid_in && rate(ic + 1) <= 0.0) ++ic;
       s.ic_s = ic + 1 < b.mid_in ? crossing(ic) : t[b.begin];
       if (b.begin == b.end) {
-        // A one-sample stance is a rolling foot's least-motion instant (displacement/rolling_rest.hpp), inside
-        // its contact: the IC is the last rise of r through zero before it.
+        // A one-sample stance is a rolling or running foot's least-motion instant (displacement/rolling_rest.hpp),
+        // inside its contact. The IC is the touch-down's impact: the greatest specific force between the last rise
+        // of r through zero before the instant (or the mid-swing) and the instant. The rise alone is a walking
+        // foot's heel strike but 0.3 s early on a running foot, which turns the other way after it (CMU 09_03).
         std::size_t j = b.begin;
         while (j > mid_swing + 1 && !(rate(j - 1) <= 0.0 && rate(j) > 0.0)) --j;
-        if (j > mid_swing + 1) s.ic_s = crossing(j - 1);
+        std::size_t impact = b.begin;
+        double most = 0.0;
+        for (std::size_t i = j - 1; i < b.begin; ++i) {
+          const double f = imu[i].acc_S.norm();
+          if (std::isfinite(f) && f > most) {
+            most = f;
+            impact = i;
+          }
+        }
+        s.ic_s = t[impact];
       }
       s.swing_s = s.ic_s - s.tc_s;
       s.stance_s = s.time_s - s.swing_s;

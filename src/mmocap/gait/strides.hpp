@@ -13,7 +13,9 @@
 // the mid-swing (min r),
 //   TC: where r falls through zero before the mid-swing (the push-off's plantarflexion ends: the toe is off),
 //   IC: where r rises through zero after it (the heel is down and the foot rotates onto its sole),
-// both interpolated between samples; where r does not cross within the stride, the stance's end or begin.
+// both interpolated between samples; where r does not cross within the stride, the stance's end or begin. A stride
+// that ends at a rolling or running foot's least-motion instant (a one-sample stance) takes its IC from the
+// touch-down's impact, the greatest specific force |f| between r's last rise through zero and the instant.
 // Time in s, lengths in m, angles in degrees only in the written table (turning_deg).
 
 #include <cstdint>
