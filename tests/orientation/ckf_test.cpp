@@ -74,6 +74,21 @@ TEST(Ckf, EstimatesTheBiasOfAStillGyroscope) {
   EXPECT_LT(test::angle_between(f.q_ES(), kTilted), 0.5 * kDeg);
 }
 
+TEST(Ckf, CovarianceStaysExactlySymmetric) {
+  // P -= K H P rounds asymmetrically; accumulated over hours (2.4 million samples) the asymmetry made a still
+  // pelvis's filter diverge 6.6 h into a standing recording. The filter keeps P symmetric to the bit.
+  Scenario sc;
+  sc.q0_NS = kTilted;
+  sc.omega_S = Eigen::Vector3d(0.3, -0.2, 0.4);
+  sc.bias_S = Eigen::Vector3d(0.01, -0.015, 0.008);
+  CkfFilter f;
+  for (int i = 0; i <= 2000; ++i) {
+    f.update(sc.sample(i / 100.0), i == 0 ? 0.0 : 0.01);
+    const Eigen::Matrix<double, 6, 6>& P = f.state().P;
+    ASSERT_EQ(P, P.transpose()) << "sample " << i;
+  }
+}
+
 TEST(Ckf, EstimatesTheBiasInMotion) {
   // Turning all the time (no rest): the horizontal bias is observable through the inclination, the rest
   // through the heading.

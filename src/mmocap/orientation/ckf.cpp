@@ -179,6 +179,9 @@ void CkfFilter::update(const ImuSample& s, double dt) {
   if (acc_ok) update_inclination(R_NS, s.acc_S, h);
   if (use_mag_ && s.has_mag()) update_heading(R_NS, s.mag_S, s.gyr_S, h);
   if (!dx_.isZero(0.0)) correct(dx_);
+  // P -= K H P rounds asymmetrically; over millions of samples the asymmetry grows until P is no covariance and
+  // the filter diverges (a 7 h standing recording lost its pelvis at 6.6 h). Its symmetric part is the covariance.
+  st.P = 0.5 * (st.P + st.P.transpose()).eval();
 }
 
 void CkfFilter::propagate(const Eigen::Vector3d& gyr_S, double h) {
