@@ -129,13 +129,28 @@ TEST(FootIns, AClippedSwingWithALargeEndErrorIsUntrusted) {
   }
 }
 
+TEST(FootIns, AFootHeldUpThroughAHopIsStillIntegrated) {
+  // A skip's held-up foot swings 2.2 s (lifted, held through the hop, stepped down): within max_swing_s, so its
+  // stride counts (a 2 s limit restarted it, and the anchoring lost every skip's strides).
+  const Eigen::Vector3d bias(0.0, 0.2, 0.0);
+  Foot r;
+  r.stand(1.0, bias);
+  // Turning all the while (no still-looking stretch in the slow swing), one whole turn: it lands level.
+  r.swing(0.7, 2.2, bias, 2 * std::numbers::pi / 2.2);
+  r.stand(0.5, bias);
+  EXPECT_EQ(r.ins.epoch(), 0u);
+  // Within 2 cm (100 Hz integration through a whole turn); a restart would leave it at 0.
+  EXPECT_NEAR(r.ins.position().x(), 0.7, 0.02);
+  EXPECT_NEAR(r.ins.position().y(), 0.0, 0.02);
+}
+
 TEST(FootIns, ASwingTooLongToTrustRestartsFromTheLastStance) {
   Foot r;
   r.stand(1.0, Eigen::Vector3d::Zero());
   r.swing(0.7, 0.6, Eigen::Vector3d::Zero());
   r.stand(0.5, Eigen::Vector3d::Zero());
   const Eigen::Vector3d first = r.ins.position();
-  r.swing(0.7, 2.5, Eigen::Vector3d(0.5, 0, 0), 3.0);  // longer than max_swing_s, never still
+  r.swing(0.7, 3.5, Eigen::Vector3d(0.5, 0, 0), 3.0);  // longer than max_swing_s (3 s), never still
   r.stand(0.5, Eigen::Vector3d::Zero());
   EXPECT_EQ(r.ins.epoch(), 1u);
   EXPECT_EQ(r.ins.position(), first);

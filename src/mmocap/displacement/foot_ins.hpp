@@ -22,6 +22,11 @@
 // integration. g is the foot's own mean |f| while it stands (exponential mean, gravity_time_constant_s), which
 // cancels its accelerometer's scale error along the vertical. A swing longer than max_swing_s (a foot that never
 // stood still) is not trusted: the position restarts from the foot's last standing one and epoch() counts up.
+// What the drift correction leaves is the error that is not linear in time: a gyroscope bias b tilts the
+// strapdown by b t, so the velocity error is quadratic, g b t^2 / 2, and its residual after the linear
+// correction moves the landing by g b T^3 / 12: at 0.3 deg/s (the mems preset's residual bias is 0.2 deg/s, 1 sd)
+// 3 cm for a 2 s swing and 12 cm, the anchoring's observation_m, for 3 s. Hence 3 s (it was 2 s): a foot held up
+// through a hop (skipping) swings 2.2 s, and the anchoring's gate catches a swing that went wrong.
 // With level_ground (an explicit assumption, off by default) each stance is put at the height of the one before
 // it: the swing's height error at landing comes off like its velocity's. With error_growth_per_rad > 0 the end
 // error is taken as growing with the foot's rotation as well as with time (W(t) below instead of t - t0).
@@ -36,7 +41,7 @@ struct FootInsParams {
   double max_gyro_rad_s = 0.5;          // still: the foot turns slower than this ...
   double max_acc_deviation_m_s2 = 0.4;  // ... and |f| is this close to g
   double min_still_s = 0.05;            // still this long (consecutively) before it counts as standing
-  double max_swing_s = 2.0;             // a longer swing is not integrated (the strapdown's error grows as t^3)
+  double max_swing_s = 3.0;             // a longer swing is not integrated (the strapdown's error grows as t^3)
   double gravity_time_constant_s = 2.0; // the exponential mean of |f| while standing
   // Assume level ground: every stance at the height of the one before it (the swing's vertical error at
   // landing taken off its path like the velocity's). Wrong on stairs, ramps and hills; off by default.
