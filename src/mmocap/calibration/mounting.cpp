@@ -18,7 +18,6 @@ namespace mmocap {
 namespace {
 
 bool is_leg(Segment s) { return s != Segment::pelvis; }
-bool is_foot(Segment s) { return s == Segment::foot_l || s == Segment::foot_r; }
 bool is_thigh(Segment s) { return s == Segment::thigh_l || s == Segment::thigh_r; }
 
 // The stance: mean specific force and angular rate of one sensor over the still samples.

@@ -31,6 +31,7 @@ constexpr Side other(Side s) { return s == Side::left ? Side::right : Side::left
 constexpr Segment thigh(Side s) { return s == Side::left ? Segment::thigh_l : Segment::thigh_r; }
 constexpr Segment shank(Side s) { return s == Side::left ? Segment::shank_l : Segment::shank_r; }
 constexpr Segment foot(Side s) { return s == Side::left ? Segment::foot_l : Segment::foot_r; }
+constexpr bool is_foot(Segment s) { return s == Segment::foot_l || s == Segment::foot_r; }
 
 // The name used in file columns and JSON keys ("thigh_l").
 std::string_view name(Segment s);

@@ -52,8 +52,6 @@ constexpr std::array<Mapping, kSegmentCount> kSegmentColumns = {{{Segment::pelvi
                                                                  {Segment::shank_r, "qRSK"},
                                                                  {Segment::foot_r, "qRFT"}}};
 
-bool is_foot(Segment s) { return s == Segment::foot_l || s == Segment::foot_r; }
-
 }  // namespace
 
 const std::vector<Eigen::Vector3d>& ViconCsv::require_point(const std::string& point) const {

@@ -7,7 +7,6 @@
 namespace mmocap::pipeline {
 
 namespace {
-bool is_foot(Segment seg) { return seg == Segment::foot_l || seg == Segment::foot_r; }
 
 // The segment a thigh, shank or foot hangs from.
 Segment parent(Segment seg) {

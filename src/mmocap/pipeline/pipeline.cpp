@@ -143,7 +143,7 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
   // A thigh, shank or the pelvis in a gap, and for a while after it (the realignment, gap_bridge.hpp): the chain's
   // middle is guessed, the feet's strapdowns are not.
   for (Segment seg : kSegments) {
-    if (seg != foot(Side::left) && seg != foot(Side::right) && in_gap[index(seg)]) {
+    if (!is_foot(seg) && in_gap[index(seg)]) {
       chain_degraded_until_ = time_s + kDegradedAfter_s;
       chain_degraded_ = true;
     }

@@ -108,8 +108,7 @@ std::string format_gap_sweep(const std::vector<GapCase>& cases, const GapSweepOp
   const std::array<const char*, 4> labels = {"feet", "thighs and shanks", "pelvis", "all"};
   std::array<std::array<double, 4>, 4> sums{};
   for (const GapCase& c : cases) {
-    const bool is_foot = c.sensor == Segment::foot_l || c.sensor == Segment::foot_r;
-    for (std::size_t k : {std::size_t{is_foot ? 0u : c.sensor == Segment::pelvis ? 2u : 1u}, std::size_t{3}}) {
+    for (std::size_t k : {std::size_t{is_foot(c.sensor) ? 0u : c.sensor == Segment::pelvis ? 2u : 1u}, std::size_t{3}}) {
       sums[k][0] += c.clean.end_m;
       sums[k][1] += c.bridged.end_m;
       sums[k][2] += c.held.end_m;
