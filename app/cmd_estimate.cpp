@@ -98,15 +98,20 @@ void run_estimate(const EstimateConfig& c) {
   opt.progress = &progress;
   progress.begin("reading", 0);
   const RecordingInput input = c.recording.input();
-  if (can_stream_input(input)) {
-    RecordingInputStream stream(input);
-    std::optional<Body> body;
+  // The body is read after the recording's header (or the whole recording where it cannot stream), so that a
+  // bad recording is named before a bad body either way, and only once.
+  std::optional<Body> body;
+  const auto read_body = [&] {
     if (!c.body.empty()) body = read_body_json(c.body, {.allow_any_lengths = c.allow_any_body});
+  };
+  const bool streamable = can_stream_input(input);
+  if (streamable) {
+    RecordingInputStream stream(input);
+    read_body();
     if (body && pipeline::can_stream(stream.header(), &*body, opt)) return run_streamed(c, stream, *body, opt, progress);
   }
   const Recording rec = c.recording.load();
-  std::optional<Body> body;
-  if (!c.body.empty()) body = read_body_json(c.body, {.allow_any_lengths = c.allow_any_body});
+  if (!streamable) read_body();
   if (!body && find_sensor_set(rec).configuration == SensorConfiguration::full_suit) {
     throw InputError(rec.source + ": a full suit: --body BODY.json is needed (segment lengths for the chain)");
   }
