@@ -24,6 +24,57 @@ constexpr double kKnotStep = 0.05;  // s
 constexpr double kReadyKnee = deg(8.0);
 
 
+// The dents by which walk_impl lowers the root where a leg could not reach (see there): smooth bumps
+// depth * (1 - u^2)^3, u = (t - centre) / half_width, summed. They are kept in time bins as wide as the widest
+// dent, so that a sum looks at the dents of the neighbouring bins only: the repair scans a 5 ms grid over the whole
+// walk up to 60 times, and an hour's walk makes thousands of dents (a loop over all of them made simulating
+// quadratic in the duration). The sum adds the dents in the order they were made, as that loop did.
+class Dents {
+ public:
+  explicit Dents(double t0_s) : t0_s_(t0_s) {}
+
+  void add(double t_s, double half_width_s, double depth_m) {
+    if (!(half_width_s <= kBin_s)) throw std::logic_error("a dent wider than its bins");
+    const std::size_t b = bin(t_s);
+    if (b >= bins_.size()) bins_.resize(b + 1);
+    bins_[b].push_back(dents_.size());
+    dents_.push_back({t_s, half_width_s, depth_m});
+  }
+
+  double sum(double t_s) const {
+    const std::size_t b = bin(t_s);
+    scratch_.clear();
+    for (std::size_t k = b == 0 ? 0 : b - 1; k <= b + 1 && k < bins_.size(); ++k) {
+      scratch_.insert(scratch_.end(), bins_[k].begin(), bins_[k].end());
+    }
+    std::sort(scratch_.begin(), scratch_.end());
+    double d = 0.0;
+    for (std::size_t i : scratch_) {
+      const Dent& dn = dents_[i];
+      const double u = (t_s - dn.t) / dn.half_width;
+      if (u > -1.0 && u < 1.0) {
+        const double w = 1.0 - u * u;
+        d += dn.depth * w * w * w;
+      }
+    }
+    return d;
+  }
+
+ private:
+  static constexpr double kBin_s = 0.15;  // the widest dent walk_impl makes
+  struct Dent {
+    double t, half_width, depth;
+  };
+  std::size_t bin(double t_s) const {
+    const double b = std::floor((t_s - t0_s_) / kBin_s);
+    return b > 0.0 ? static_cast<std::size_t>(b) : 0;
+  }
+  double t0_s_;
+  std::vector<Dent> dents_;
+  std::vector<std::vector<std::size_t>> bins_;  // indices into dents_, per bin, in the order made
+  mutable std::vector<std::size_t> scratch_;
+};
+
 Eigen::Quaterniond rpy(double yaw, double pitch, double roll) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
                             Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
@@ -556,35 +607,35 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
       }
       return z;
     };
-    struct Dent {
-      double t, half_width, depth;
+    Dents dents(t_w);
+    // The flight windows (kz[i], kz[i + 1]): in time order, and fixed from here on (only their heights change).
+    struct Window {
+      std::size_t i;
+      double begin_s, end_s;
     };
-    std::vector<Dent> dents;
-    auto dent_sum = [&](double tt) {
-      double d = 0.0;
-      for (const Dent& dn : dents) {
-        const double u = (tt - dn.t) / dn.half_width;
-        if (u > -1.0 && u < 1.0) {
-          const double w = 1.0 - u * u;
-          d += dn.depth * w * w * w;
-        }
-      }
-      return d;
+    std::vector<Window> windows;
+    for (std::size_t i = 0; i + 1 < kz.size(); ++i) {
+      if (is_flight(kz[i]) && is_flight(kz[i + 1])) windows.push_back({i, kz[i].t_s, kz[i + 1].t_s});
+    }
+    // The first window that ends after tt - margin, if it has begun by tt + margin (no later one has).
+    auto window_near = [&](double tt, double margin) -> const Window* {
+      const auto it = std::partition_point(windows.begin(), windows.end(),
+                                           [&](const Window& w) { return !(tt <= w.end_s + margin); });
+      return it != windows.end() && tt >= it->begin_s - margin ? &*it : nullptr;
     };
-    // The flight windows as knot index pairs (i, i + 1), and the room a dent at t has before one or the ends.
+    // The room a dent at tt has before a flight or the ends.
     auto room = [&](double tt) {
       double r = std::min(tt - t_w, t_end - tt);
-      for (std::size_t i = 0; i + 1 < kz.size(); ++i) {
-        if (!is_flight(kz[i]) || !is_flight(kz[i + 1])) continue;
-        if (tt < kz[i].t_s) r = std::min(r, kz[i].t_s - tt);
-        if (tt > kz[i + 1].t_s) r = std::min(r, tt - kz[i + 1].t_s);
-      }
+      const auto after = std::partition_point(windows.begin(), windows.end(),
+                                              [&](const Window& w) { return !(tt < w.begin_s); });
+      if (after != windows.end()) r = std::min(r, after->begin_s - tt);
+      const auto before = std::partition_point(windows.begin(), windows.end(),
+                                               [&](const Window& w) { return tt > w.end_s; });
+      if (before != windows.begin()) r = std::min(r, tt - std::prev(before)->end_s);
       return r;
     };
     auto flight_at = [&](double tt) -> std::optional<std::size_t> {
-      for (std::size_t i = 0; i + 1 < kz.size(); ++i) {
-        if (is_flight(kz[i]) && is_flight(kz[i + 1]) && tt >= kz[i].t_s - 0.03 && tt <= kz[i + 1].t_s + 0.03) return i;
-      }
+      if (const Window* w = window_near(tt, 0.03)) return w->i;
       return std::nullopt;
     };
     Track Z;
@@ -601,7 +652,7 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
       std::vector<std::pair<double, double>> fixes;  // (time, violation) of the worst point of each region
       double worst = 0.0, t_worst = 0.0;
       for (const auto& [tt, z_limit] : grid) {
-        const double v = Z.value(tt) - dent_sum(tt) - z_limit;
+        const double v = Z.value(tt) - dents.sum(tt) - z_limit;
         if (v > 0.0) {
           if (v > worst) {
             worst = v;
@@ -623,16 +674,15 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
           std::size_t i = fl ? *fl : 0;
           if (!fl) {
             double best = 1e9;
-            for (std::size_t j = 0; j + 1 < kz.size(); ++j) {
-              if (!is_flight(kz[j]) || !is_flight(kz[j + 1])) continue;
-              const double d = std::min(std::abs(tf - kz[j].t_s), std::abs(tf - kz[j + 1].t_s));
+            for (const Window& w : windows) {
+              const double d = std::min(std::abs(tf - w.begin_s), std::abs(tf - w.end_s));
               if (d < best) {
                 best = d;
-                i = j;
+                i = w.i;
               }
             }
             if (best > 0.1) {
-              dents.push_back({tf, std::max(0.02, r), viol + 0.002});  // at the walk's ends: a narrow dent
+              dents.add(tf, std::max(0.02, r), viol + 0.002);  // at the walk's ends: a narrow dent
               continue;
             }
           }
@@ -640,7 +690,7 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
           kz[i + 1].x -= viol + 0.002;
           knots_changed = true;
         } else {
-          dents.push_back({tf, std::min(0.15, r), viol + 0.002});
+          dents.add(tf, std::min(0.15, r), viol + 0.002);
         }
       }
       if (knots_changed) {
@@ -650,14 +700,10 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
     }
     kz = fill_z(kz);
     // Into the plan: samples of spline minus dents, and every flight by its two exact end knots.
-    auto z_total = [&](double tt) { return Z.value(tt) - dent_sum(tt) + settle_offset; };
+    auto z_total = [&](double tt) { return Z.value(tt) - dents.sum(tt) + settle_offset; };
     std::vector<Knot> out;
     for (double tt = t_w + kKnotStep; tt < t_end - 0.5 * kKnotStep; tt += kKnotStep) {
-      bool in_flight = false;
-      for (std::size_t i = 0; i + 1 < kz.size() && !in_flight; ++i) {
-        in_flight = is_flight(kz[i]) && is_flight(kz[i + 1]) && tt > kz[i].t_s - 0.01 && tt < kz[i + 1].t_s + 0.01;
-      }
-      if (!in_flight) out.push_back(sample_knot(z_total, tt));
+      if (!window_near(tt, 0.01)) out.push_back(sample_knot(z_total, tt));
     }
     for (const Knot& k : kz) {
       if (is_flight(k)) out.push_back({k.t_s, k.x + settle_offset, k.v, k.a});
