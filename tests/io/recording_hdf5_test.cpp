@@ -53,44 +53,90 @@ Recording random_recording(std::mt19937& rng) {
   return rec;
 }
 
+// Every value, NaN where a was NaN (a lost sample).
+void expect_same_samples(const Recording& b, const Recording& a) {
+  EXPECT_EQ(b.metadata, a.metadata);
+  EXPECT_EQ(b.time_s, a.time_s);
+  ASSERT_EQ(b.sensors.size(), a.sensors.size());
+  for (std::size_t s = 0; s < a.sensors.size(); ++s) {
+    const SensorSeries& x = a.sensors[s];
+    const SensorSeries& y = b.sensors[s];
+    EXPECT_EQ(y.name, x.name);
+    EXPECT_EQ(y.has_mag_channels, x.has_mag_channels);
+    ASSERT_EQ(y.samples.size(), x.samples.size());
+    for (std::size_t i = 0; i < x.samples.size(); ++i) {
+      for (Eigen::Index k = 0; k < 3; ++k) {
+        ASSERT_TRUE(same(y.samples[i].acc_S[k], x.samples[i].acc_S[k])) << s << " " << i;
+        ASSERT_TRUE(same(y.samples[i].gyr_S[k], x.samples[i].gyr_S[k])) << s << " " << i;
+        ASSERT_TRUE(same(y.samples[i].mag_S[k], x.samples[i].mag_S[k])) << s << " " << i;
+      }
+    }
+  }
+  ASSERT_EQ(b.extra.size(), a.extra.size());
+  for (std::size_t e = 0; e < a.extra.size(); ++e) {
+    EXPECT_EQ(b.extra[e].name, a.extra[e].name);
+    ASSERT_EQ(b.extra[e].values.size(), a.size());
+    for (std::size_t i = 0; i < a.size(); ++i) ASSERT_TRUE(same(b.extra[e].values[i], a.extra[e].values[i]));
+  }
+}
+
 TEST(RecordingHdf5, WhatIsWrittenIsReadBackBitForBit) {
   test::TempDir dir;
   std::mt19937 rng(17);
   for (int trial = 0; trial < 25; ++trial) {
+    SCOPED_TRACE(trial);
     const Recording rec = random_recording(rng);
     const std::string path = dir.file("rec.h5");
     write_recording_hdf5(rec, path, {.overwrite = true});
     ASSERT_TRUE(is_recording_hdf5(path));
     const Recording back = read_recording_hdf5(path);
     EXPECT_EQ(back.source, path);
-    EXPECT_EQ(back.metadata, rec.metadata);
-    EXPECT_EQ(back.time_s, rec.time_s);
-    ASSERT_EQ(back.sensors.size(), rec.sensors.size());
-    for (std::size_t s = 0; s < rec.sensors.size(); ++s) {
-      const SensorSeries& a = rec.sensors[s];
-      const SensorSeries& b = back.sensors[s];
-      EXPECT_EQ(b.name, a.name);
-      EXPECT_EQ(b.has_mag_channels, a.has_mag_channels);
-      ASSERT_EQ(b.samples.size(), a.samples.size());
-      for (std::size_t i = 0; i < a.samples.size(); ++i) {
-        for (Eigen::Index k = 0; k < 3; ++k) {
-          ASSERT_TRUE(same(b.samples[i].acc_S[k], a.samples[i].acc_S[k])) << trial << " " << s << " " << i;
-          ASSERT_TRUE(same(b.samples[i].gyr_S[k], a.samples[i].gyr_S[k]));
-          ASSERT_TRUE(same(b.samples[i].mag_S[k], a.samples[i].mag_S[k]));
-        }
-      }
-    }
-    ASSERT_EQ(back.extra.size(), rec.extra.size());
-    for (std::size_t e = 0; e < rec.extra.size(); ++e) {
-      EXPECT_EQ(back.extra[e].name, rec.extra[e].name);
-      for (std::size_t i = 0; i < rec.size(); ++i) ASSERT_TRUE(same(back.extra[e].values[i], rec.extra[e].values[i]));
-    }
+    expect_same_samples(back, rec);
     // The command line's way in finds it by its name and screens it as it screens a CSV.
     RecordingInput in;
     in.paths = {path};
     in.format = guess_recording_format(in.paths);
     EXPECT_EQ(in.format, RecordingFormat::hdf5);
     EXPECT_EQ(read_recording_input(in).size(), rec.size());
+  }
+}
+
+// `estimate` streams an HDF5 recording in chunks (an 8-hour file is never whole in memory): the chunks joined are
+// the whole file's samples, screened alike, with the same warnings.
+TEST(RecordingHdf5, StreamedInChunksIsTheWholeFile) {
+  test::TempDir dir;
+  std::mt19937 rng(29);
+  for (int trial = 0; trial < 25; ++trial) {
+    SCOPED_TRACE(trial);
+    Recording rec = random_recording(rng);
+    rec.sensors[0].samples.back().acc_S.x() = 1e6;  // beyond the plausible range: screened out, with a warning
+    const std::string path = dir.file("rec.h5");
+    write_recording_hdf5(rec, path, {.overwrite = true});
+    RecordingInput in;
+    in.paths = {path};
+    in.format = RecordingFormat::hdf5;
+    ASSERT_TRUE(can_stream_input(in));
+    const Recording whole = read_recording_input(in);
+    RecordingInputStream stream(in);
+    Recording joined = stream.header();
+    Recording chunk;
+    const std::size_t rows = std::uniform_int_distribution<std::size_t>(1, 60)(rng);
+    while (stream.next(chunk, rows)) {
+      EXPECT_LE(chunk.size(), rows);
+      joined.time_s.insert(joined.time_s.end(), chunk.time_s.begin(), chunk.time_s.end());
+      for (std::size_t k = 0; k < chunk.sensors.size(); ++k) {
+        auto& to = joined.sensors[k].samples;
+        to.insert(to.end(), chunk.sensors[k].samples.begin(), chunk.sensors[k].samples.end());
+      }
+      for (std::size_t e = 0; e < chunk.extra.size(); ++e) {
+        auto& to = joined.extra[e].values;
+        to.insert(to.end(), chunk.extra[e].values.begin(), chunk.extra[e].values.end());
+      }
+    }
+    EXPECT_TRUE(chunk.time_s.empty());
+    expect_same_samples(joined, whole);
+    EXPECT_FALSE(whole.warnings.empty());
+    EXPECT_EQ(stream.warnings(), whole.warnings);
   }
 }
 

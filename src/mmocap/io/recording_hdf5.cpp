@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <deque>
 #include <filesystem>
 
 #include "mmocap/core/error.hpp"
@@ -105,76 +106,170 @@ bool is_recording_hdf5(const std::string& path) {
   return file.ok() && H5Aexists(file.get(), kMark) > 0;
 }
 
-Recording read_recording_hdf5(const std::string& path) {
+struct RecordingHdf5Stream::Impl {
+  struct Channel {
+    std::size_t sensor = 0;
+    std::size_t channel = 0;  // acc, gyr, mag
+    hid_t dset = -1;
+  };
+
+  std::string path;
+  std::uint64_t file_bytes = 0;
+  std::deque<Handle> handles;  // the file and every dataset, closed in reverse
+  hid_t file = -1;
+  Recording header;
+  std::size_t rows = 0;  // time's rows: every dataset has them
+  std::size_t next_row = 0;
+  hid_t time = -1;
+  std::vector<Channel> channels;
+  std::vector<hid_t> extra;
+  TimeStepCounter steps;
+  double last_time_s = 0.0;
+  std::vector<double> buffer;  // one dataset's rows of a chunk
+
+  // Opens a dataset and checks its shape against the file's size, its columns and (but for time) time's rows.
+  hid_t open(const std::string& name, std::size_t cols) {
+    hid_t dset = handles.emplace_back(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose).get();
+    if (dset < 0) fail_input(path, 0, "no dataset '" + name + "' (" + kExpected + ")");
+    const hdf5::Shape shape = hdf5::dataset_shape(path, name, dset, file_bytes);
+    if (shape.cols != cols) {
+      fail_input(path, 0, "dataset '" + name + "': expected " + std::to_string(cols) + " columns, found " +
+                              std::to_string(shape.cols));
+    }
+    Handle type(H5Dget_type(dset), H5Tclose);
+    const H5T_class_t cls = H5Tget_class(type.get());
+    if (cls != H5T_FLOAT && cls != H5T_INTEGER) fail_input(path, 0, "dataset '" + name + "': expected numbers");
+    if (time >= 0 && shape.rows != rows) {
+      fail_input(path, 0, "dataset '" + name + "': expected " + std::to_string(rows) + " rows (as time), found " +
+                              std::to_string(shape.rows));
+    }
+    if (time < 0) rows = shape.rows;
+    return dset;
+  }
+
+  // Rows [next_row, next_row + m) of a dataset of cols columns into buffer.
+  void read(hid_t dset, std::size_t m, std::size_t cols, const char* what) {
+    buffer.resize(m * cols);
+    Handle file_space(H5Dget_space(dset), H5Sclose);
+    const int rank = H5Sget_simple_extent_ndims(file_space.get());
+    const hsize_t start[2] = {next_row, 0}, count[2] = {m, cols};
+    Handle memory_space(H5Screate_simple(rank, count, nullptr), H5Sclose);
+    if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0 ||
+        H5Dread(dset, H5T_NATIVE_DOUBLE, memory_space.get(), file_space.get(), H5P_DEFAULT, buffer.data()) < 0) {
+      fail_input(path, 0, fmt::format("dataset '{}': rows {}-{} could not be read", what, next_row, next_row + m - 1));
+    }
+  }
+};
+
+RecordingHdf5Stream::RecordingHdf5Stream(const std::string& path) : impl_(std::make_unique<Impl>()) {
+  Impl& f = *impl_;
   hdf5::QuietHdf5 quiet;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) fail_input(path, 0, "not a regular file (expected a recording)");
   if (H5Fis_hdf5(path.c_str()) <= 0) fail_input(path, 0, "not an HDF5 file (expected an mmocap recording)");
-  const std::uint64_t file_bytes = std::filesystem::file_size(path, ec);
-  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-  if (!file.ok()) fail_input(path, 0, "cannot open the HDF5 file");
-  if (H5Aexists(file.get(), kMark) <= 0) {
+  f.path = path;
+  f.file_bytes = std::filesystem::file_size(path, ec);
+  f.file = f.handles.emplace_back(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose).get();
+  if (f.file < 0) fail_input(path, 0, "cannot open the HDF5 file");
+  if (H5Aexists(f.file, kMark) <= 0) {
     fail_input(path, 0, std::string("no attribute '") + kMark + "' at the root: not an mmocap recording (a BROAD "
                         "trial is read by `mmocap orient --broad`)");
   }
   {
-    Handle attr(H5Aopen(file.get(), kMark, H5P_DEFAULT), H5Aclose);
+    Handle attr(H5Aopen(f.file, kMark, H5P_DEFAULT), H5Aclose);
     int version = 0;
     if (!attr.ok() || H5Aread(attr.get(), H5T_NATIVE_INT, &version) < 0 || version != kFormatVersion) {
       fail_input(path, 0, std::string("attribute '") + kMark + "': expected format version " +
                               std::to_string(kFormatVersion));
     }
   }
-  Recording rec;
+  Recording& rec = f.header;
   rec.source = path;
-  rec.metadata = split(read_text_attribute(path, file.get(), "metadata", "at the root"), '\n');
-  std::size_t n = 0;
-  rec.time_s = hdf5::read_doubles(path, file.get(), file_bytes, "time", 1, n, kExpected);
-  if (n == 0) fail_input(path, 0, "dataset 'time': no samples");
-  for (std::size_t i = 0; i < n; ++i) {
-    const double t = rec.time_s[i];
-    if (!std::isfinite(t)) fail_input(path, 0, fmt::format("dataset 'time', row {}: expected a finite time in seconds", i));
-    if (i > 0 && !(t > rec.time_s[i - 1])) {
-      fail_input(path, 0, fmt::format("dataset 'time', row {}: {} s is not after the previous sample's: time must "
-                                      "be strictly increasing", i, t));
-    }
-  }
-  if (n >= 2) check_rate_hz(1.0 / median_time_step(rec.time_s), path, 0, "dataset 'time' (median step)");
-
-  const auto read_rows = [&](const std::string& name, std::size_t cols) {
-    std::size_t rows = 0;
-    std::vector<double> v = hdf5::read_doubles(path, file.get(), file_bytes, name, cols, rows, kExpected);
-    if (rows != n) {
-      fail_input(path, 0, "dataset '" + name + "': expected " + std::to_string(n) + " rows (as time), found " +
-                              std::to_string(rows));
-    }
-    return v;
-  };
-  for (const std::string& name : split(read_text_attribute(path, file.get(), "sensors", "at the root"), ',')) {
+  rec.metadata = split(read_text_attribute(path, f.file, "metadata", "at the root"), '\n');
+  f.time = f.open("time", 1);
+  if (f.rows == 0) fail_input(path, 0, "dataset 'time': no samples");
+  for (const std::string& name : split(read_text_attribute(path, f.file, "sensors", "at the root"), ',')) {
     check_name(path, name, "attribute 'sensors': sensor");
     if (rec.find(name) != nullptr) fail_input(path, 0, "attribute 'sensors': '" + name + "' twice");
     SensorSeries s;
     s.name = name;
-    s.has_mag_channels = H5Lexists(file.get(), (name + "/mag").c_str(), H5P_DEFAULT) > 0;
-    s.samples.resize(n);
+    s.has_mag_channels = H5Lexists(f.file, (name + "/mag").c_str(), H5P_DEFAULT) > 0;
     for (std::size_t ch = 0; ch < (s.has_mag_channels ? 3 : 2); ++ch) {
-      const std::vector<double> v = read_rows(name + "/" + kChannelNames[ch], 3);
-      for (std::size_t i = 0; i < n; ++i) {
-        ImuSample& x = s.samples[i];
-        Eigen::Vector3d& to = ch == 0 ? x.acc_S : ch == 1 ? x.gyr_S : x.mag_S;
-        to = Eigen::Vector3d(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
-      }
-    }
-    // A sample with any NaN in acc or gyr is a dropped sample as a whole, as the CSV reader has it.
-    for (ImuSample& x : s.samples) {
-      if (!x.has_inertial()) x = ImuSample{};
+      f.channels.push_back({rec.sensors.size(), ch, f.open(name + "/" + kChannelNames[ch], 3)});
     }
     rec.sensors.push_back(std::move(s));
   }
-  for (const std::string& name : split(read_text_attribute(path, file.get(), "extra", "at the root"), ',')) {
+  for (const std::string& name : split(read_text_attribute(path, f.file, "extra", "at the root"), ',')) {
     check_name(path, name, "attribute 'extra': column");
-    rec.extra.push_back({name, read_rows("extra/" + name, 1)});
+    f.extra.push_back(f.open("extra/" + name, 1));
+    rec.extra.push_back({name, {}});
   }
+}
+
+RecordingHdf5Stream::~RecordingHdf5Stream() {
+  if (!impl_) return;
+  hdf5::QuietHdf5 quiet;
+  while (!impl_->handles.empty()) impl_->handles.pop_back();  // datasets before their file
+}
+
+const Recording& RecordingHdf5Stream::header() const { return impl_->header; }
+
+bool RecordingHdf5Stream::next(Recording& chunk, std::size_t max_rows) {
+  Impl& f = *impl_;
+  hdf5::QuietHdf5 quiet;
+  if (chunk.sensors.size() != f.header.sensors.size() || chunk.extra.size() != f.header.extra.size()) chunk = f.header;
+  const std::size_t m = std::min(max_rows, f.rows - f.next_row);
+  if (m == 0) {
+    chunk.time_s.clear();
+    for (auto& s : chunk.sensors) s.samples.clear();
+    for (auto& e : chunk.extra) e.values.clear();
+    if (f.rows >= 2) check_rate_hz(1.0 / f.steps.median(), f.path, 0, "dataset 'time' (median step)");
+    return false;
+  }
+  f.read(f.time, m, 1, "time");
+  chunk.time_s.assign(f.buffer.begin(), f.buffer.end());
+  for (std::size_t i = 0; i < m; ++i) {
+    const double t = chunk.time_s[i];
+    const std::size_t row = f.next_row + i;
+    if (!std::isfinite(t)) fail_input(f.path, 0, fmt::format("dataset 'time', row {}: expected a finite time in seconds", row));
+    if (row > 0 && !(t > f.last_time_s)) {
+      fail_input(f.path, 0, fmt::format("dataset 'time', row {}: {} s is not after the previous sample's: time must "
+                                        "be strictly increasing", row, t));
+    }
+    f.last_time_s = t;
+    f.steps.add(t);
+  }
+  for (auto& s : chunk.sensors) s.samples.assign(m, ImuSample{});
+  for (const Impl::Channel& c : f.channels) {
+    const std::string& name = f.header.sensors[c.sensor].name;
+    f.read(c.dset, m, 3, (name + "/" + kChannelNames[c.channel]).c_str());
+    std::vector<ImuSample>& samples = chunk.sensors[c.sensor].samples;
+    for (std::size_t i = 0; i < m; ++i) {
+      ImuSample& x = samples[i];
+      Eigen::Vector3d& to = c.channel == 0 ? x.acc_S : c.channel == 1 ? x.gyr_S : x.mag_S;
+      to = Eigen::Vector3d(f.buffer[3 * i], f.buffer[3 * i + 1], f.buffer[3 * i + 2]);
+    }
+  }
+  // A sample with any NaN in acc or gyr is a dropped sample as a whole, as the CSV reader has it.
+  for (auto& s : chunk.sensors) {
+    for (ImuSample& x : s.samples) {
+      if (!x.has_inertial()) x = ImuSample{};
+    }
+  }
+  for (std::size_t e = 0; e < f.extra.size(); ++e) {
+    f.read(f.extra[e], m, 1, ("extra/" + f.header.extra[e].name).c_str());
+    chunk.extra[e].values.assign(f.buffer.begin(), f.buffer.end());
+  }
+  f.next_row += m;
+  return true;
+}
+
+Recording read_recording_hdf5(const std::string& path) {
+  RecordingHdf5Stream stream(path);
+  Recording rec = stream.header();
+  Recording empty;
+  stream.next(rec, static_cast<std::size_t>(-1));  // time has rows (the stream refuses a file without)
+  stream.next(empty, 1);                           // the checks of the whole file
   return rec;
 }
 

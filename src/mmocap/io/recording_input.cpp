@@ -99,20 +99,25 @@ Recording read_unscreened(const RecordingInput& input) {
 
 bool can_stream_input(const RecordingInput& input) {
   std::error_code ec;
-  return input.format == RecordingFormat::csv && input.paths.size() == 1 && input.sensors_json.empty() &&
-         !std::filesystem::is_directory(input.paths[0], ec);
+  return (input.format == RecordingFormat::csv || input.format == RecordingFormat::hdf5) && input.paths.size() == 1 &&
+         input.sensors_json.empty() && !std::filesystem::is_directory(input.paths[0], ec);
 }
 
-RecordingInputStream::RecordingInputStream(const RecordingInput& input)
-    : csv_(std::make_unique<RecordingCsvStream>(input.paths.at(0))),
-      screen_(std::make_unique<RecordingScreen>(csv_->header(), input.ranges)) {}
+RecordingInputStream::RecordingInputStream(const RecordingInput& input) {
+  if (input.format == RecordingFormat::hdf5) {
+    hdf5_ = std::make_unique<RecordingHdf5Stream>(input.paths.at(0));
+  } else {
+    csv_ = std::make_unique<RecordingCsvStream>(input.paths.at(0));
+  }
+  screen_ = std::make_unique<RecordingScreen>(header(), input.ranges);
+}
 
 RecordingInputStream::~RecordingInputStream() = default;
 
-const Recording& RecordingInputStream::header() const { return csv_->header(); }
+const Recording& RecordingInputStream::header() const { return hdf5_ ? hdf5_->header() : csv_->header(); }
 
 bool RecordingInputStream::next(Recording& chunk, std::size_t max_rows) {
-  if (!csv_->next(chunk, max_rows)) {
+  if (!(hdf5_ ? hdf5_->next(chunk, max_rows) : csv_->next(chunk, max_rows))) {
     finished_ = true;
     return false;
   }

@@ -44,11 +44,12 @@ RecordingFormat guess_recording_format(const std::vector<std::string>& paths, co
 // its warnings say what is degraded.
 Recording read_recording_input(const RecordingInput& input);
 
-class RecordingCsvStream;  // io/recording_csv.hpp
+class RecordingCsvStream;   // io/recording_csv.hpp
+class RecordingHdf5Stream;  // io/recording_hdf5.hpp
 
 // read_recording_input() in chunks of rows, for a recording that should not be held whole (`mmocap estimate`,
-// pipeline/estimate_stream.hpp). Only the project's CSV streams (can_stream_input()); the vendor formats are read
-// whole. Samples, screening and warnings are read_recording_input()'s.
+// pipeline/estimate_stream.hpp). The project's CSV and HDF5 recordings stream (can_stream_input()); the vendor
+// formats are read whole. Samples, screening and warnings are read_recording_input()'s.
 bool can_stream_input(const RecordingInput& input);
 
 class RecordingInputStream {
@@ -66,7 +67,8 @@ class RecordingInputStream {
   std::vector<std::string> warnings() const;
 
  private:
-  std::unique_ptr<RecordingCsvStream> csv_;
+  std::unique_ptr<RecordingCsvStream> csv_;    // one of these two
+  std::unique_ptr<RecordingHdf5Stream> hdf5_;
   std::unique_ptr<RecordingScreen> screen_;
   bool finished_ = false;
 };
