@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "mmocap/core/error.hpp"
@@ -119,6 +120,28 @@ TEST(Ckf, SkipsNaNSamplesAndCarriesTheirTime) {
   }
   EXPECT_LT(test::angle_between(f.q_ES(), sc.q_NS(20.0)), 0.1 * kDeg);
   EXPECT_LT(f.state().b_S.norm(), 1e-3);
+}
+
+TEST(Ckf, ARestartMidSwingIsNotPulledOntoThatSamplesTilt) {
+  // After a gap the pipeline restarts a filter from the neighbours' orientation (pipeline/gap_bridge.hpp); the
+  // segment is often moving then. A first sample with 25 m/s^2 of horizontal push must not become the tilt
+  // reference: before, it seeded the 3 s low-pass of the specific force and pulled the attitude 20-50 degrees
+  // off a swinging shank (docs/RELIABILITY.md, "Bridging a gap").
+  Scenario sc;
+  sc.q0_NS = kTilted;
+  CkfFilter f;
+  const double rate = 100.0;
+  for (int i = 0; i <= 500; ++i) f.update(sc.sample(i / rate), i == 0 ? 0.0 : 1.0 / rate);
+  f.restart_attitude(kTilted, 0.2);
+  ImuSample push = sc.sample(5.01);
+  push.acc_S = kTilted.conjugate() * Eigen::Vector3d(25.0, 0.0, test::kG);
+  f.update(push, 1.0 / rate);
+  double worst = 0.0;
+  for (int i = 2; i <= 300; ++i) {
+    f.update(sc.sample(5.0 + i / rate), 1.0 / rate);
+    worst = std::max(worst, test::tilt_error(f.q_ES(), kTilted));
+  }
+  EXPECT_LT(worst, 1.0 * kDeg);
 }
 
 TEST(Ckf, HandlesIrregularTimeSteps) {

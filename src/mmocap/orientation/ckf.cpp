@@ -63,7 +63,11 @@ void CkfFilter::restart_attitude(const Eigen::Quaterniond& q_ES, double sigma_ra
   st.P.topRightCorner<3, 3>().setZero();
   st.P.bottomLeftCorner<3, 3>().setZero();
   st.pending_dt = 0.0;
-  st.f_lp_N.setZero();  // seeded by the next accelerometer sample
+  // The low-passed specific force restarts at gravity as the restarted attitude sees it (no tilt error), not at
+  // the next sample: a segment moving after a gap (a swinging shank reads 30 m/s^2) would seed a tilt far from
+  // the true one that the 3 s low-pass holds for seconds, and the inclination update would pull the attitude onto
+  // it (docs/RELIABILITY.md, "Bridging a gap": 20-50 degrees, metres of end error).
+  st.f_lp_N = Eigen::Vector3d(0.0, 0.0, params_.gravity);
   st.lag_D.setZero();
   st.rest_time = 0.0;
   st.rest = false;

@@ -76,7 +76,7 @@ std::string format_gap_sweep(const std::vector<GapCase>& cases, const GapSweepOp
   }
   double worst_vs_held = -1e9;
   const GapCase* worst_case = nullptr;
-  int better = 0, worse = 0;
+  int better = 0, worse = 0, worse_5cm = 0;  // bridged above held; by more than 5 cm
   for (const auto& [key, group] : rows) {
     GapErrors mc, mb, mh;
     double wc = 0, wb = 0, wh = 0;
@@ -92,6 +92,7 @@ std::string format_gap_sweep(const std::vector<GapCase>& cases, const GapSweepOp
       wh = std::max(wh, c->held.end_m);
       const double d = c->bridged.end_m - c->held.end_m;
       (d <= 0 ? better : worse) += 1;
+      if (d > 0.05) ++worse_5cm;
       if (d > worst_vs_held) {
         worst_vs_held = d;
         worst_case = c;
@@ -121,7 +122,8 @@ std::string format_gap_sweep(const std::vector<GapCase>& cases, const GapSweepOp
     const auto& m = sums[k];
     if (m[3] > 0) out += fmt::format(" {} {:.3f} / {:.3f} / {:.3f};", labels[k], m[0] / m[3], m[1] / m[3], m[2] / m[3]);
   }
-  out += fmt::format("\n{} cases: bridged end error <= held in {}, above in {}", cases.size(), better, worse);
+  out += fmt::format("\n{} cases: bridged end error <= held in {}, above in {} (by more than 5 cm in {})", cases.size(),
+                     better, worse, worse_5cm);
   if (worst_case != nullptr) {
     out += fmt::format("; largest excess over held {:+.3f} m ({} seed {} {} {:.1f} s)", worst_vs_held,
                        sim::name(worst_case->scenario), worst_case->seed, name(worst_case->sensor),
