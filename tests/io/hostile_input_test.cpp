@@ -32,6 +32,7 @@ namespace {
 
 using test::input_error_of;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 void write_text(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
@@ -220,6 +221,21 @@ TEST(HostileXsens, AMissingFolderIsReportedAsMissing) {
   map.sensors.push_back({"00B40B91", Segment::pelvis});
   EXPECT_THAT(input_error_of([&] { read_xsens_mt({"/no/such/folder"}, map); }),
               HasSubstr("/no/such/folder: no such file or folder"));
+}
+
+TEST(HostileXsens, AMissingFolderWithASensorMapIsReportedAsMissingNotAsTheMapsFormat) {
+  // What `mmocap info /no/such/folder --sensors SENSORS.json` does: --format auto guesses csv for a path that is
+  // no folder, and csv refuses a sensor map; the path is what is wrong.
+  test::TempDir dir;
+  const std::string sensors = dir.file("SENSORS.json");
+  write_text(sensors, R"({"format": "xsens-mt", "sensors": {"00B40B91": "pelvis"}})");
+  RecordingInput input;
+  input.paths = {"/no/such/folder"};
+  input.sensors_json = sensors;
+  input.format = guess_recording_format(input.paths, sensors);
+  const std::string m = input_error_of([&] { read_recording_input(input); });
+  EXPECT_THAT(m, HasSubstr("/no/such/folder: no such file or folder"));
+  EXPECT_THAT(m, Not(HasSubstr("SENSORS.json")));
 }
 
 TEST(HostileHdf5, ADatasetShapeTheFileCannotHoldIsRefusedBeforeAllocating) {

@@ -62,6 +62,11 @@ const std::string& one_csv_file(const RecordingInput& input, std::string_view fo
 
 Recording read_unscreened(const RecordingInput& input) {
   if (input.paths.empty()) throw InputError("no recording given");
+  for (const std::string& p : input.paths) {
+    // Before the format's own checks: a missing folder guessed as csv was reported as a SENSORS.json problem.
+    std::error_code ec;
+    if (!std::filesystem::exists(p, ec)) throw InputError(p + ": no such file or folder");
+  }
   switch (input.format) {
     case RecordingFormat::csv:
       if (input.paths.size() != 1) {
