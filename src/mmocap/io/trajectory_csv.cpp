@@ -7,6 +7,7 @@
 #include "mmocap/core/error.hpp"
 #include "mmocap/core/recording.hpp"
 #include "mmocap/io/csv_reader.hpp"
+#include "mmocap/io/fixed_decimal.hpp"
 #include "mmocap/io/input_limits.hpp"
 #include "mmocap/io/output_file.hpp"
 
@@ -43,9 +44,18 @@ std::string allowed_phases() {
   return s;
 }
 
-template <typename It>
-void write_position(It it, const Eigen::Vector3d& p) {
-  fmt::format_to(it, ",{:.6f},{:.6f},{:.6f}", p.x(), p.y(), p.z());
+// Positions in m to the micrometre; the same text as fmt's ",{:.6f}" (fixed_decimal.hpp).
+void write_position(fmt::memory_buffer& out, const Eigen::Vector3d& p) {
+  for (int k = 0; k < 3; ++k) {
+    out.push_back(',');
+    append_fixed(out, p[k], 6);
+  }
+}
+
+void write_count(fmt::memory_buffer& out, std::uint8_t value) {
+  const fmt::format_int text(value);
+  out.push_back(',');
+  out.append(text.data(), text.data() + text.size());
 }
 
 // A NaN or inf in a result is never written as if it were one (docs/RELIABILITY.md): the root's position and the
@@ -216,25 +226,34 @@ void TrajectoryCsvWriter::write(const Trajectory& traj) {
   const TrajectoryColumns& c = columns_;
   require_finite(traj, c, out_->path());
   OutputFile& out = *out_;
-  auto it = std::back_inserter(out.buffer());
+  fmt::memory_buffer& buf = out.buffer();
   for (std::size_t i = 0; i < n; ++i) {
-    fmt::format_to(it, "{:.9f}", traj.time_s[i]);
-    if (c.root) write_position(it, traj.p_W_root[i]);
-    if (c.phase) fmt::format_to(it, ",{}", name(traj.phase[i]));
-    if (c.support) fmt::format_to(it, ",{}", name(traj.support[i]));
-    if (c.sensors_missing) fmt::format_to(it, ",{}", int{traj.sensors_missing[i]});
+    append_fixed(buf, traj.time_s[i], 9);
+    if (c.root) write_position(buf, traj.p_W_root[i]);
+    if (c.phase) {
+      buf.push_back(',');
+      out.write(name(traj.phase[i]));
+    }
+    if (c.support) {
+      buf.push_back(',');
+      out.write(name(traj.support[i]));
+    }
+    if (c.sensors_missing) write_count(buf, traj.sensors_missing[i]);
     for (Side side : kSides) {
-      if (c.contact[index(side)]) fmt::format_to(it, ",{}", int{traj.contact[index(side)][i]});
+      if (c.contact[index(side)]) write_count(buf, traj.contact[index(side)][i]);
     }
     for (Segment seg : kSegments) {
       if (!c.q_WB[index(seg)]) continue;
       const Eigen::Quaterniond& q = traj.q_WB[index(seg)][i];
-      fmt::format_to(it, ",{:.9f},{:.9f},{:.9f},{:.9f}", q.w(), q.x(), q.y(), q.z());
+      for (double v : {q.w(), q.x(), q.y(), q.z()}) {
+        buf.push_back(',');
+        append_fixed(buf, v, 9);
+      }
     }
     for (Side side : kSides) {
-      if (c.foot[index(side)]) write_position(it, traj.p_W_foot[index(side)][i]);
+      if (c.foot[index(side)]) write_position(buf, traj.p_W_foot[index(side)][i]);
     }
-    out.write("\n");
+    buf.push_back('\n');
     out.flush_if_full();
   }
 }
