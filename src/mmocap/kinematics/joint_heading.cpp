@@ -1,5 +1,6 @@
 #include "mmocap/kinematics/joint_heading.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -55,6 +56,8 @@ bool JointHeadingCheck::update_hip(std::size_t j, double dt, const std::array<Ei
 bool JointHeadingCheck::update(double dt, const std::array<Eigen::Quaterniond, kSegmentCount>& q_WS,
                                const std::array<const ImuSample*, kSegmentCount>& imu) {
   if (p_.max_agree_rad >= std::numbers::pi) return false;  // off
+  // Once every joint has decided nothing here changes again (the low-passes serve undecided joints only).
+  if (std::all_of(decided_.begin(), decided_.end(), [](bool d) { return d; })) return false;
   const bool first = !started_ || !(dt > 0);
   std::array<bool, kSegmentCount> ok{};
   for (std::size_t i = 0; i < kSegmentCount; ++i) ok[i] = imu[i]->has_inertial() && q_WS[i].coeffs().allFinite();
@@ -70,7 +73,7 @@ bool JointHeadingCheck::update(double dt, const std::array<Eigen::Quaterniond, k
   bool decided_now = false;
   for (std::size_t j = 0; j < kJoints; ++j) {
     const Joint& jt = joints_[j];
-    if (!ok[index(jt.parent)] || !ok[index(jt.child)]) continue;
+    if (decided_[j] || !ok[index(jt.parent)] || !ok[index(jt.child)]) continue;
     if (jt.parent == Segment::pelvis) decided_now = update_hip(j, dt, q_WS, ok) || decided_now;
     const std::array<Eigen::Vector2d, 2> h = {horizontal(jt.parent, jt.r_S_parent),
                                               horizontal(jt.child, jt.r_S_child)};
