@@ -70,7 +70,14 @@ const Eigen::Vector3d& FootAnchoring::update(double time_s, const Eigen::Vector3
       landed_rebased_[k] = false;
     }
     const Eigen::Vector2d innovation = z_raw + rebase_[k] - H * x_;
-    const Eigen::Matrix<double, kN, 2> PHt = P_ * H.transpose();
+    // P H' from H's nonzero columns (the identity, this foot's bias, its heading), in the order a dense product
+    // sums them: the same values, without a 9x9 general product.
+    const auto b = static_cast<Eigen::Index>(2 + 2 * k);
+    const auto hd = static_cast<Eigen::Index>(7 + k);
+    Eigen::Matrix<double, kN, 2> PHt;
+    for (Eigen::Index row = 0; row < 2; ++row) {
+      PHt.col(row) = P_.col(row) + P_.col(b) * dR(row, 0) + P_.col(b + 1) * dR(row, 1) + P_.col(hd) * H(row, hd);
+    }
     const Eigen::Matrix2d S = H * PHt + r * Eigen::Matrix2d::Identity();
     const Eigen::Matrix2d S_inv = S.inverse();
     if (innovation.dot(S_inv * innovation) > params_.gate_chi2) {
@@ -82,7 +89,7 @@ const Eigen::Vector3d& FootAnchoring::update(double time_s, const Eigen::Vector3
     x_ += K * innovation;
     // Joseph form, as K is not the optimal gain when young: (I - K H) P (I - K H)' + r K K', expanded for a
     // symmetric P into rank-2 terms, P - K PHt' - PHt K' + K S K', instead of three 9x9 products.
-    P_ += K * (S * K.transpose() - PHt.transpose()) - PHt * K.transpose();
+    P_ += K.lazyProduct(S * K.transpose() - PHt.transpose()) - PHt.lazyProduct(K.transpose());
     P_ = 0.5 * (P_ + P_.transpose()).eval();
   }
   pos_ = p_W_root_chain;
