@@ -89,12 +89,14 @@ BodyPose calc_body_pose(const KinematicModel& model, const Orientations& q_WB) {
     const Eigen::Matrix3d R_W_foot = q_WB[index(foot(s))].toRotationMatrix();
     // Only the height decides which sole point is lowest: the third row of R_W_foot suffices.
     const Eigen::RowVector3d z_row = R_W_foot.row(2);
+    // A point must be lower by 1e-12 m than the best so far. The bar changes only when a point wins (rarely, in
+    // a run of neighbours): a predicted branch instead of a select keeps the comparisons off one dependency chain.
     std::size_t best = 0;
-    double best_z = z_row.dot(model.p_foot_sole[i][0]);
+    double bar = z_row.dot(model.p_foot_sole[i][0]) - 1e-12;
     for (std::size_t k = 1; k < model.sole_points; ++k) {
       const double z = z_row.dot(model.p_foot_sole[i][k]);
-      if (z < best_z - 1e-12) {
-        best_z = z;
+      if (__builtin_expect(z < bar, 0)) {
+        bar = z - 1e-12;
         best = k;
       }
     }
