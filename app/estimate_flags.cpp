@@ -10,6 +10,7 @@ pipeline::EstimateOptions EstimateFlags::options() const {
   opt.smooth_orientation = smooth;
   opt.orientation.use_mag = !no_mag;
   opt.params.foot_ins.level_ground = level_ground;
+  opt.params.swing_smoother.enabled = swing_smoother;
   for (const std::string& p : params) apply_param(opt, p, "--param");
   opt.params.heading = heading == "pelvis" ? kinematics::HeadingReference::pelvis : kinematics::HeadingReference::per_sensor;
   return opt;
@@ -22,7 +23,7 @@ void apply_param(pipeline::EstimateOptions& options, const std::string& text, co
 
 const char* const kParamHelp =
     "Parameter NAME=VALUE in SI units, repeatable: the pipeline's sole.*, gait.*, support.*, displacement.*, "
-    "foot_ins.*, foot_anchoring.* (docs/METHOD.md) and the orientation filters' ckf.* (docs/ORIENTATION.md); an "
+    "foot_ins.*, swing_smoother.*, foot_anchoring.* (docs/METHOD.md) and the orientation filters' ckf.* (docs/ORIENTATION.md); an "
     "unknown name lists them all";
 
 std::string EstimateFlags::command_line(std::string (*quote)(const std::string&)) const {
@@ -30,6 +31,7 @@ std::string EstimateFlags::command_line(std::string (*quote)(const std::string&)
   if (smooth) cmd += " --smooth-orientation";
   if (no_mag) cmd += " --no-mag";
   if (level_ground) cmd += " --level-ground";
+  if (swing_smoother) cmd += " --swing-smoother";
   if (heading != "per-sensor") cmd += " --heading " + quote(heading);
   for (const std::string& p : params) cmd += " --param " + quote(p);
   return cmd;
@@ -41,6 +43,9 @@ void add_estimate_flags(CLI::App* cmd, EstimateFlags& flags) {
   cmd->add_flag("--level-ground", flags.level_ground,
                 "Assume level ground: each foot's stance at the height of its one before (the foot strapdowns' "
                 "vertical drift taken off; wrong on stairs, ramps and hills)");
+  cmd->add_flag("--swing-smoother", flags.swing_smoother,
+                "Feet alone: correct each swing with an error-state smoother between its two stances (tilt, "
+                "velocity, position, gyroscope bias; docs/GAIT.md) instead of spreading its end velocity linearly");
   cmd->add_option("--heading", flags.heading,
                   "per-sensor: each sensor's heading from its segment facing forward at the start (the calibration "
                   "pose; for disturbed or absent magnetometers); pelvis: the pelvis' heading for all (one common field)")

@@ -14,6 +14,7 @@ struct EstimateFlags {
   bool smooth = false;
   bool no_mag = false;
   bool level_ground = false;  // foot_ins.level_ground: every stance at the height of the one before
+  bool swing_smoother = false;  // swing_smoother.enabled: the feet-alone strapdowns' per-stride smoother
   std::string heading = "per-sensor";
   std::vector<std::string> params;  // NAME=VALUE
 

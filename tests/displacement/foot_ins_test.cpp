@@ -3,11 +3,13 @@
 
 #include "mmocap/core/physics.hpp"
 #include "mmocap/displacement/foot_ins.hpp"
+#include "mmocap/displacement/swing_smoother.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace mmocap::displacement {
 namespace {
@@ -25,15 +27,32 @@ Eigen::Vector3d step_acc(double t, double L, double T) {
 }
 
 // The foot pitches forward and back once in the swing, theta = A sin(2 pi t / T) about y; its sensor reads
-// f_S = R^T (a + g e_z) + bias and omega_S = (0, theta', 0). A bias along y stays along W's y whatever the pitch.
+// f_S = R^T (a + g e_z) + bias and omega_S = (0, theta', 0) + gyro_bias. A bias along y stays along W's y
+// whatever the pitch.
 struct Foot {
+  // What the strapdown had at each sample (for the swing smoother), when `log` is set.
+  struct Logged {
+    double t;
+    Eigen::Vector3d f_S, v, p;
+    Eigen::Quaterniond q_nominal;
+    bool standing;
+  };
   FootIns ins;
   double t = 0.0;
   // The filter's orientation: right while standing unless set, and kept in the swing, where it is wrong.
   Eigen::Quaterniond q_filter_stand = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();
+  std::vector<Logged>* log = nullptr;
+  // The pitch theta = A (1 - cos(2 pi t / T)) / 2 instead: its rate is zero at both ends (no slap at the
+  // landing, which the gyroscope's sampling would turn into a tilt error of the landing itself).
+  bool smooth_pitch = false;
+  void update(const Eigen::Quaterniond& q, const Eigen::Vector3d& f_S, const Eigen::Vector3d& omega_S) {
+    ins.update(t, q, f_S, omega_S + gyro_bias);
+    if (log) log->push_back({t, f_S, ins.velocity(), ins.position(), ins.strapdown_orientation(), ins.standing()});
+  }
   void stand(double seconds, const Eigen::Vector3d& bias) {
     for (double end = t + seconds; t < end - 1e-9; t += 0.01) {
-      ins.update(t, q_filter_stand, Eigen::Vector3d(0, 0, kG) + bias, Eigen::Vector3d::Zero());
+      update(q_filter_stand, Eigen::Vector3d(0, 0, kG) + bias, Eigen::Vector3d::Zero());
     }
   }
   // spin_rad_s adds a steady turn (a foot that never comes to rest).
@@ -41,10 +60,12 @@ struct Foot {
     const double t0 = t, A = 0.5, w = 2 * std::numbers::pi / T;
     for (double end = t + T; t < end - 1e-9; t += 0.01) {
       const double u = t - t0;
-      const Eigen::Quaterniond q(Eigen::AngleAxisd(A * std::sin(w * u) + spin_rad_s * u, Eigen::Vector3d::UnitY()));
+      const double pitch = smooth_pitch ? A * (1 - std::cos(w * u)) / 2 : A * std::sin(w * u);
+      const double rate = smooth_pitch ? A * w * std::sin(w * u) / 2 : A * w * std::cos(w * u);
+      const Eigen::Quaterniond q(Eigen::AngleAxisd(pitch + spin_rad_s * u, Eigen::Vector3d::UnitY()));
       const Eigen::Vector3d f_S = q.conjugate() * (step_acc(u, L, T) + Eigen::Vector3d(0, 0, kG)) + bias;
       // The filter's orientation in the swing is deliberately wrong: the strapdown must not use it there.
-      ins.update(t, q_filter_stand, f_S, Eigen::Vector3d(0, A * w * std::cos(w * u) + spin_rad_s, 0));
+      update(q_filter_stand, f_S, Eigen::Vector3d(0, rate + spin_rad_s, 0));
     }
   }
 };
@@ -150,6 +171,73 @@ TEST(FootIns, DroppedSamplesAreSkipped) {
   r.stand(0.5, Eigen::Vector3d::Zero());
   EXPECT_NEAR(r.ins.position().x(), 0.7, 0.005);
   EXPECT_TRUE(r.ins.position().allFinite());
+}
+
+// The swing smoother (swing_smoother.hpp) on the logged strapdown of one step: stand, swing, stand. Returns the
+// smoothed landing's position and the bias it found; `linear` gets the strapdown's own (linear in time) landing.
+struct Smoothed {
+  Eigen::Vector3d landing, linear, gyro_bias;
+  double max_correction_m = 0.0;
+};
+Smoothed smooth_one_step(const Eigen::Vector3d& gyro_bias, const Eigen::Quaterniond& q_filter_stand,
+                         const SwingSmootherParams& params = {}) {
+  Foot r;
+  r.gyro_bias = gyro_bias;
+  r.q_filter_stand = q_filter_stand;
+  r.smooth_pitch = true;
+  std::vector<Foot::Logged> log;
+  r.log = &log;
+  r.stand(1.0, Eigen::Vector3d::Zero());
+  r.swing(0.7, 0.6, Eigen::Vector3d::Zero());
+  r.stand(0.5, Eigen::Vector3d::Zero());
+  std::size_t a = 0;
+  while (log[a + 1].standing) ++a;  // the last standing sample
+  std::size_t b = a + 1;
+  while (!log[b].standing) ++b;     // the landing
+  const std::size_t last = b - 1;
+  SwingSmoother sm(params, 200);
+  sm.begin();
+  for (std::size_t j = a + 1; j <= last; ++j) {
+    sm.propagate(log[j].t - log[j - 1].t, log[j - 1].q_nominal, log[j - 1].f_S, log[j].q_nominal, log[j].f_S);
+  }
+  Eigen::Vector3d f_W = Eigen::Vector3d::Zero();  // the still samples before the landing (the last 40 ms)
+  for (std::size_t j = last - 3; j <= last; ++j) f_W += log[j].q_nominal * log[j].f_S;
+  EXPECT_TRUE(sm.finish(log[last].v, tilt_of(f_W)));
+  Smoothed out;
+  out.landing = log[last].p - sm.error(last - a).segment<3>(6);
+  out.linear = log[b].p;
+  out.gyro_bias = sm.error(last - a).tail<3>();
+  for (std::size_t k = 0; k < sm.samples(); ++k) {
+    out.max_correction_m = std::max(out.max_correction_m, sm.error(k).segment<3>(6).norm());
+  }
+  return out;
+}
+
+TEST(SwingSmoother, AGyroscopeBiasIsFoundAndItsPathErrorTakenOff) {
+  // 0.1 rad/s about y: the pitch drifts 3.4 degrees over the 0.6 s swing, the velocity error grows as g b t^2 / 2;
+  // its linear correction leaves g b T^3 / 12 = 1.8 cm at the landing, the smoother (bias, tilt) almost none.
+  SwingSmootherParams p;
+  p.gyro_bias_prior_rad_s = 0.1;  // a prior that admits it
+  const Smoothed s = smooth_one_step(Eigen::Vector3d(0.0, 0.1, 0.0), Eigen::Quaterniond::Identity(), p);
+  EXPECT_GT((s.linear - Eigen::Vector3d(0.7, 0, 0)).head<2>().norm(), 0.012);
+  EXPECT_LT((s.landing - Eigen::Vector3d(0.7, 0, 0)).head<2>().norm(), 0.003);
+  EXPECT_NEAR(s.gyro_bias.y(), 0.1, 0.03);
+}
+
+TEST(SwingSmoother, ACorrectStrapdownIsLeftAlmostAlone) {
+  // Ideal sensors: what is left is the 100 Hz integration's own error (4 mm at the landing, 0.01 m/s).
+  const Smoothed s = smooth_one_step(Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity());
+  EXPECT_LT(s.max_correction_m, 0.005);
+  EXPECT_NEAR(s.landing.x(), 0.7, 0.002);
+  EXPECT_NEAR(s.gyro_bias.y(), 0.0, 0.002);
+}
+
+TEST(SwingSmoother, AStartTiltErrorIsTakenOffAsWellAsTheLinearCorrectionDoes) {
+  // The filter's pitch 1 degree off at the stance: a constant tilt, which the linear correction models exactly.
+  const Smoothed s = smooth_one_step(Eigen::Vector3d::Zero(),
+                                     Eigen::Quaterniond(Eigen::AngleAxisd(0.0175, Eigen::Vector3d::UnitY())));
+  EXPECT_NEAR(s.linear.x(), 0.7, 0.005);
+  EXPECT_NEAR(s.landing.x(), 0.7, 0.005);
 }
 
 }  // namespace

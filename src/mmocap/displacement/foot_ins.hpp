@@ -84,6 +84,10 @@ class FootIns {
   // W(t), the swing's error growth up to this sample (error_growth_per_rad; the time since the last standing
   // sample where that is 0); 0 while standing. An offline caller spreads the end error by W(t) / W(T), s.
   double swing_weight() const { return standing_ ? 0.0 : swing_weight_; }
+  // The orientation the last sample's specific force was turned with: the filter's while standing, the
+  // gyroscope's integration from there in a swing (an offline smoother's nominal, swing_smoother.hpp).
+  const Eigen::Quaterniond& strapdown_orientation() const { return q_swing_; }
+  double gravity_mps2() const { return g_; }  // the foot's own |f| while it stands, m/s^2
 
  private:
   void step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,

@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "mmocap/core/error.hpp"
 #include "mmocap/core/physics.hpp"
 #include "mmocap/displacement/rolling_rest.hpp"
+#include "mmocap/displacement/swing_smoother.hpp"
 
 namespace mmocap::pipeline {
 
@@ -29,33 +31,134 @@ struct RestPlan {
   std::vector<std::size_t> stride_ends;
 };
 
-RestPlan plan_rest(const Recording& rec, const SensorSeries& series, const std::vector<Eigen::Quaterniond>& q_ES,
-                   const FeetOptions& options) {
+// One pass of the strapdown over the whole series, in the filter's frame E, with each swing's landing correction
+// spread over its samples (the per-stride smoother's, or linear in time), and the velocity error at rest taken
+// as zero at the samples `zupt` marks (none: the still test alone).
+struct FootPass {
+  FootRun run;
+  std::vector<Eigen::Vector3d> v;  // the corrected velocity in E, m/s
+  double g_mps2 = kGravity_mps2;   // the foot's mean |f| while standing
+  std::size_t landings = 0, swings = 0;
+  bool started = false;
+};
+
+FootPass integrate(const Recording& rec, const SensorSeries& series, const std::vector<Eigen::Quaterniond>& q_ES,
+                   const std::vector<std::uint8_t>* zupt, const FeetOptions& options) {
   const std::size_t n = rec.size();
-  RestPlan plan;
-  plan.zupt.assign(n, 0);
-  if (!options.rolling_rest) return plan;
-  // The still test alone, as the strapdown applies it.
-  std::vector<std::uint8_t> standing(n, 1);
-  displacement::FootIns still(options.foot_ins);
+  FootPass out;
+  out.run.q_ES = q_ES;
+  out.run.p_E.assign(n, Eigen::Vector3d::Zero());
+  out.run.standing.assign(n, 1);
+  out.v.assign(n, Eigen::Vector3d::Zero());
+  std::vector<double> w(n, 0.0);  // FootIns::swing_weight
+  std::vector<Eigen::Quaterniond> q_nom(n, Eigen::Quaterniond::Identity());  // FootIns::strapdown_orientation
+  const auto& fp = options.foot_ins;
+  const double rate_hz = n > 1 ? static_cast<double>(n - 1) / std::max(rec.time_s[n - 1] - rec.time_s[0], 1e-9) : 1.0;
+  displacement::SwingSmoother smoother(options.swing_smoother,
+                                       static_cast<std::size_t>(std::ceil(fp.max_swing_s * rate_hz * 1.5)) + 2);
+  displacement::FootIns ins(fp);
+  Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // where the smoother put the landings, beyond the strapdown's
+  std::size_t last_stand = 0;                        // the last standing sample
   double g_sum = 0.0;
   std::size_t g_count = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const ImuSample& s = series.samples[i];
-    if (s.has_inertial() && q_ES[i].coeffs().allFinite()) {
-      still.update(rec.time_s[i], q_ES[i], s.acc_S, s.gyr_S);
-      if (still.standing()) {
+    const Eigen::Quaterniond& q = q_ES[i];
+    if (s.has_inertial() && q.coeffs().allFinite()) {
+      const bool was_standing = ins.standing();
+      const std::uint32_t epoch = ins.epoch();
+      if (zupt != nullptr && (*zupt)[i]) {
+        ins.update_at_rest(rec.time_s[i], q, s.acc_S, s.gyr_S);
+      } else {
+        ins.update(rec.time_s[i], q, s.acc_S, s.gyr_S);
+      }
+      if (ins.standing()) {
         g_sum += s.acc_S.norm();
         ++g_count;
       }
+      if (out.started && ins.standing() && !was_standing) {
+        ++out.swings;
+        const std::size_t last = i - 1;
+        const double t0 = rec.time_s[last_stand];
+        const double T = rec.time_s[last] - t0;
+        auto& p = out.run.p_E;
+        auto& v = out.v;
+        if (ins.epoch() == epoch && T > 0) {
+          ++out.landings;
+          bool smoothed = false;
+          if (options.swing_smoother.enabled) {
+            // The forward pass over the swing's samples (last_stand, last], then the backward one.
+            smoother.begin();
+            for (std::size_t j = last_stand + 1; j <= last; ++j) {
+              smoother.propagate(rec.time_s[j] - rec.time_s[j - 1], q_nom[j - 1], series.samples[j - 1].acc_S,
+                                 q_nom[j], series.samples[j].acc_S);
+            }
+            // The landing's tilt: the still samples just before it (within min_still_s), their f turned to E.
+            Eigen::Vector3d f_W = Eigen::Vector3d::Zero();
+            for (std::size_t j = last; j > last_stand && rec.time_s[last] - rec.time_s[j] <= fp.min_still_s; --j) {
+              const ImuSample& sj = series.samples[j];
+              if (!(sj.gyr_S.norm() < fp.max_gyro_rad_s &&
+                    std::abs(sj.acc_S.norm() - ins.gravity_mps2()) < fp.max_acc_deviation_m_s2)) {
+                break;
+              }
+              f_W += q_nom[j] * sj.acc_S;
+            }
+            if (smoother.finish(v[last], displacement::tilt_of(f_W))) {
+              smoothed = true;
+              for (std::size_t j = last_stand + 1; j <= last; ++j) {
+                const auto& x = smoother.error(j - last_stand);
+                p[j] -= x.segment<3>(6);
+                v[j] -= x.segment<3>(3);
+              }
+            }
+          }
+          if (!smoothed) {
+            // Linear in time by default (FootIns::swing_weight), as the strapdown's own landing.
+            const Eigen::Vector3d rate = v[last] / w[last];
+            double moment = 0.0;
+            for (std::size_t j = last_stand + 1; j <= last; ++j) {
+              moment += w[j] * (rec.time_s[j] - rec.time_s[j - 1]);
+              p[j] -= rate * moment;
+              v[j] -= rate * w[j];
+            }
+          }
+          // Where the landing goes beyond that: foot_ins.level_ground's height, spread linearly in time.
+          Eigen::Vector3d target = smoothed ? p[last] : Eigen::Vector3d(ins.position() + shift);
+          if (smoothed && fp.level_ground) target.z() = p[last_stand].z();
+          const Eigen::Vector3d rest = target - p[last];
+          for (std::size_t j = last_stand + 1; j <= last; ++j) p[j] += rest * (rec.time_s[j] - t0) / T;
+          shift = target - ins.position();
+        } else {
+          for (std::size_t j = last_stand + 1; j <= last; ++j) p[j] = p[last_stand];
+        }
+      }
+      out.started = true;
     } else if (i > 0) {
-      standing[i] = standing[i - 1];
+      out.run.p_E[i] = out.run.p_E[i - 1];
+      out.run.standing[i] = out.run.standing[i - 1];
+      out.v[i] = out.v[i - 1];
+      w[i] = w[i - 1];
+      q_nom[i] = q_nom[i - 1];
       continue;
     }
-    standing[i] = still.standing() ? 1 : 0;
+    out.run.p_E[i] = ins.position() + shift;
+    out.v[i] = ins.velocity();
+    w[i] = ins.swing_weight();
+    q_nom[i] = ins.strapdown_orientation();
+    out.run.standing[i] = ins.standing() ? 1 : 0;
+    if (ins.standing()) last_stand = i;
   }
-  const double g = g_count > 0 ? g_sum / static_cast<double>(g_count) : kGravity_mps2;
-  const auto instants = displacement::find_rolling_rest(rec.time_s, series.samples, standing, g, *options.rolling_rest);
+  if (g_count > 0) out.g_mps2 = g_sum / static_cast<double>(g_count);
+  return out;
+}
+
+RestPlan plan_rest(const Recording& rec, const SensorSeries& series, const std::vector<std::uint8_t>& standing,
+                   double g_mps2, const FeetOptions& options) {
+  const std::size_t n = rec.size();
+  RestPlan plan;
+  plan.zupt.assign(n, 0);
+  if (!options.rolling_rest) return plan;
+  const auto instants = displacement::find_rolling_rest(rec.time_s, series.samples, standing, g_mps2, *options.rolling_rest);
   for (std::size_t i : instants) {
     std::size_t a = i, b = i;  // the still test's swing around i: (a, b)
     while (a > 0 && !standing[a]) --a;
@@ -70,73 +173,21 @@ RestPlan plan_rest(const Recording& rec, const SensorSeries& series, const std::
   return plan;
 }
 
-// The strapdown over the whole series, in the filter's frame E, with each swing's landing correction spread
-// over its samples.
+// The strapdown of one foot: a pass with the still test alone, whose stances find the rolling instants
+// (rolling_rest.hpp); a second pass only where some of them take a zero-velocity update.
 FootRun run_foot(const Recording& rec, const SensorSeries& series, const FeetOptions& options) {
   const std::size_t n = rec.size();
   OrientationConfig cfg = options.orientation;
   cfg.use_mag = cfg.use_mag && series.has_mag_channels;
-  FootRun out;
-  out.q_ES = estimate_orientation(rec.time_s, series.samples, cfg);
-  out.p_E.assign(n, Eigen::Vector3d::Zero());
-  out.standing.assign(n, 1);
-  const RestPlan plan = plan_rest(rec, series, out.q_ES, options);
-  std::vector<Eigen::Vector3d> v(n, Eigen::Vector3d::Zero());
-  std::vector<double> w(n, 0.0);  // FootIns::swing_weight
-  displacement::FootIns ins(options.foot_ins);
-  std::size_t last_stand = 0;  // the last standing sample
-  bool started = false;
-  std::size_t landings = 0, swings = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const ImuSample& s = series.samples[i];
-    const Eigen::Quaterniond& q = out.q_ES[i];
-    if (s.has_inertial() && q.coeffs().allFinite()) {
-      const bool was_standing = ins.standing();
-      const std::uint32_t epoch = ins.epoch();
-      if (plan.zupt[i]) {
-        ins.update_at_rest(rec.time_s[i], q, s.acc_S, s.gyr_S);
-      } else {
-        ins.update(rec.time_s[i], q, s.acc_S, s.gyr_S);
-      }
-      if (started && ins.standing() && !was_standing) {
-        // Landing: the samples of the swing (last_stand, i) get their growing share of its end velocity (linear in
-        // time by default; FootIns::swing_weight).
-        ++swings;
-        const std::size_t last = i - 1;
-        const double t0 = rec.time_s[last_stand];
-        const double T = rec.time_s[last] - t0;
-        if (ins.epoch() == epoch && T > 0) {
-          ++landings;
-          const Eigen::Vector3d rate = v[last] / w[last];
-          double moment = 0.0;
-          for (std::size_t j = last_stand + 1; j <= last; ++j) {
-            moment += w[j] * (rec.time_s[j] - rec.time_s[j - 1]);
-            out.p_E[j] -= rate * moment;
-            v[j] -= rate * w[j];
-          }
-          // What the strapdown moved the landing by beyond that (foot_ins.level_ground's height), spread
-          // linearly in time over the swing.
-          const Eigen::Vector3d rest = ins.position() - out.p_E[last];
-          for (std::size_t j = last_stand + 1; j <= last; ++j) out.p_E[j] += rest * (rec.time_s[j] - t0) / T;
-        } else {
-          for (std::size_t j = last_stand + 1; j <= last; ++j) out.p_E[j] = out.p_E[last_stand];
-        }
-      }
-      started = true;
-    } else if (i > 0) {
-      out.p_E[i] = out.p_E[i - 1];
-      out.standing[i] = out.standing[i - 1];
-      v[i] = v[i - 1];
-      w[i] = w[i - 1];
-      continue;
-    }
-    out.p_E[i] = ins.position();
-    v[i] = ins.velocity();
-    w[i] = ins.swing_weight();
-    out.standing[i] = ins.standing() ? 1 : 0;
-    if (ins.standing()) last_stand = i;
+  const std::vector<Eigen::Quaterniond> q_ES = estimate_orientation(rec.time_s, series.samples, cfg);
+  FootPass pass = integrate(rec, series, q_ES, nullptr, options);
+  const RestPlan plan = plan_rest(rec, series, pass.run.standing, pass.g_mps2, options);
+  if (std::find(plan.zupt.begin(), plan.zupt.end(), 1) != plan.zupt.end()) {
+    pass = integrate(rec, series, q_ES, &plan.zupt, options);
   }
-  if (!started) throw InputError(rec.source + ": " + series.name + ": no sample with accelerometer and gyroscope");
+  if (!pass.started) throw InputError(rec.source + ": " + series.name + ": no sample with accelerometer and gyroscope");
+  FootRun out = std::move(pass.run);
+  const auto& v = pass.v;
   // An instant that only ends a stride moves to the least speed of the corrected strapdown near it (the foot's
   // zero-velocity point), and is dropped where even that is not slow (a swing's turning point).
   for (std::size_t i : plan.stride_ends) {
@@ -151,14 +202,14 @@ FootRun run_foot(const Recording& rec, const SensorSeries& series, const FeetOpt
     if (v[best].norm() <= rr.max_stride_end_speed_mps) out.standing[best] = 1;
   }
   const bool moved = std::find(out.standing.begin(), out.standing.end(), 0) != out.standing.end();
-  if (moved && landings == 0) {
+  if (moved && pass.landings == 0) {
     const auto& p = options.foot_ins;
     throw InputError(fmt::format(
         "{}: {}: the foot moves but never stands still ({} swing{} ended, none within {:.1f} s): there is no stance to "
         "anchor its strapdown on. Still takes |gyr| < {} rad/s and ||acc| - g| < {} m/s^2 for {} s in a row "
         "(foot_ins.max_gyro_rad_s, max_acc_deviation_m_s2, min_still_s), and no gait cycle (a swing, a contact, a "
         "swing) was found in its motion either; check the units (rad/s, m/s^2) and that the sensor is on a foot",
-        rec.source, series.name, swings, swings == 1 ? "" : "s", p.max_swing_s, p.max_gyro_rad_s,
+        rec.source, series.name, pass.swings, pass.swings == 1 ? "" : "s", p.max_swing_s, p.max_gyro_rad_s,
         p.max_acc_deviation_m_s2, p.min_still_s));
   }
   return out;
@@ -220,6 +271,7 @@ std::vector<Phase> label_phases(const Trajectory& t, const std::vector<gait::Str
 FeetOptions feet_options(const EstimateOptions& suit) {
   FeetOptions f;
   f.foot_ins = suit.params.foot_ins;
+  f.swing_smoother = suit.params.swing_smoother;
   f.orientation = suit.orientation;
   f.orientation.use_mag = false;
   f.orientation.offline = suit.smooth_orientation;

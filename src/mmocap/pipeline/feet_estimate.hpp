@@ -22,6 +22,7 @@
 #include "mmocap/core/trajectory.hpp"
 #include "mmocap/displacement/foot_ins.hpp"
 #include "mmocap/displacement/rolling_rest.hpp"
+#include "mmocap/displacement/swing_smoother.hpp"
 #include "mmocap/gait/strides.hpp"
 #include "mmocap/orientation/estimate.hpp"
 #include "mmocap/pipeline/estimate.hpp"
@@ -37,6 +38,8 @@ struct FeetOptions {
     return c;
   }();
   displacement::FootInsParams foot_ins;
+  // Each swing corrected by an error-state smoother between its two stances (swing_smoother.hpp).
+  displacement::SwingSmootherParams swing_smoother;
   // The stances the still test misses (rolling and running feet; displacement/rolling_rest.hpp); none: off.
   std::optional<displacement::RollingRestParams> rolling_rest = displacement::RollingRestParams{};
   double stand_margin_s = 0.5;        // phase `stand`: no foot in a swing within this time before or after, s

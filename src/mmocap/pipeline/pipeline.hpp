@@ -13,6 +13,7 @@
 #include "mmocap/displacement/displacement.hpp"
 #include "mmocap/displacement/foot_anchoring.hpp"
 #include "mmocap/displacement/foot_ins.hpp"
+#include "mmocap/displacement/swing_smoother.hpp"
 #include "mmocap/gait/gait_pattern.hpp"
 #include "mmocap/gait/support_leg.hpp"
 #include "mmocap/kinematics/body_kinematics.hpp"
@@ -32,6 +33,7 @@ struct PipelineParams {
   gait::SupportParams support;
   displacement::DisplacementParams displacement;
   displacement::FootInsParams foot_ins;
+  displacement::SwingSmootherParams swing_smoother;  // the feet-alone strapdowns' per-stride smoother
   displacement::FootAnchoringParams foot_anchoring;
   // Move the pelvis sensor's acceleration to the root (rigid-body lever arm from its gyroscope); the INT
   // baseline never does, as in the paper.
