@@ -39,6 +39,15 @@ for f in short long; do
   echo "${f}_walk.csv error_growth_per_rad=3: mmocap ${line#*: }"
 done
 
+echo "== opt-in: the per-stride error-state smoother (--swing-smoother; set looking at gaitmap, x-io and the"
+echo "   simulations held out): gaitmap's stride lengths and x-io's loops"
+"$mmocap" gait --swing-smoother "$data/gaitmap/imu_sample.csv" -o "$out/gaitmap-sm.csv" > /dev/null
+python3 "$here/compare.py" gaitmap "$out/gaitmap-sm.csv" "$data/gaitmap" | sed -n 2,3p
+for f in short long; do
+  line=$("$mmocap" gait --swing-smoother "$data/xio-gait-tracking/${f}_walk.csv" -o "$out/$f-sm.csv" | grep "ends")
+  echo "${f}_walk.csv --swing-smoother: mmocap ${line#*: }"
+done
+
 echo "== simulated (mems noise, 200 Hz; the feet only), stride length against the simulator's foot truth"
 for scenario in walk-line walk-circle run; do
   for seed in 1 2 3; do
@@ -47,6 +56,9 @@ for scenario in walk-line walk-circle run; do
     echo -n "$scenario seed $seed: "
     python3 "$here/compare.py" truth "$out/$scenario-$seed.strides.csv" "$out/$scenario-$seed.truth.csv" | cut -d: -f2-
   done
+  "$mmocap" gait --swing-smoother "$out/$scenario-1.csv" -o "$out/$scenario-1.sm.csv" > /dev/null
+  echo -n "$scenario seed 1 --swing-smoother: "
+  python3 "$here/compare.py" truth "$out/$scenario-1.sm.csv" "$out/$scenario-1.truth.csv" | cut -d: -f2-
 done
 
 echo "== BVH-driven (CMU clips driving the simulator, docs/SIMULATOR.md; mems noise, 200 Hz; the feet only)"
@@ -55,6 +67,9 @@ for clip in cmu_16_15_walk cmu_131_01_start_walk_stop_meters cmu_09_03_run cmu_1
   echo -n "$clip: "
   if msg=$("$mmocap" gait "$out/$clip.csv" -o "$out/$clip.strides.csv" 2>&1 > /dev/null); then
     python3 "$here/compare.py" truth "$out/$clip.strides.csv" "$out/$clip.truth.csv" | cut -d: -f2-
+    "$mmocap" gait --swing-smoother "$out/$clip.csv" -o "$out/$clip.sm.csv" > /dev/null
+    echo -n "$clip --swing-smoother: "
+    python3 "$here/compare.py" truth "$out/$clip.sm.csv" "$out/$clip.truth.csv" | cut -d: -f2-
   else
     echo "refused: ${msg#*: error: }" | cut -c1-200
   fi

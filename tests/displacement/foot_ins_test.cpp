@@ -218,6 +218,7 @@ TEST(SwingSmoother, AGyroscopeBiasIsFoundAndItsPathErrorTakenOff) {
   // its linear correction leaves g b T^3 / 12 = 1.8 cm at the landing, the smoother (bias, tilt) almost none.
   SwingSmootherParams p;
   p.gyro_bias_prior_rad_s = 0.1;  // a prior that admits it
+  p.end_tilt_rad = 0.005;         // the synthetic landing's still samples are truly still: their tilt holds
   const Smoothed s = smooth_one_step(Eigen::Vector3d(0.0, 0.1, 0.0), Eigen::Quaterniond::Identity(), p);
   EXPECT_GT((s.linear - Eigen::Vector3d(0.7, 0, 0)).head<2>().norm(), 0.012);
   EXPECT_LT((s.landing - Eigen::Vector3d(0.7, 0, 0)).head<2>().norm(), 0.003);

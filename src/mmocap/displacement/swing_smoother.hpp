@@ -31,16 +31,20 @@
 namespace mmocap::displacement {
 
 struct SwingSmootherParams {
-  // Off: the swing's end velocity is spread linearly in time (foot_ins.hpp), as before.
+  // Off (the default): the swing's end velocity is spread linearly in time (foot_ins.hpp). On, it helps
+  // gaitmap's strides and hurts x-io's long loop (docs/GAIT.md, "The per-stride smoother"). The values below
+  // were set on gaitmap's walk; x-io's loops and the simulations are held out.
   bool enabled = false;
-  double tilt_prior_rad = 0.01;          // std of the swing's start tilt (the filter's at the stance), rad
+  double tilt_prior_rad = 0.002;         // std of the swing's start tilt (the filter's at the stance), rad
   double heading_prior_rad = 0.001;      // std of its start heading relative to the stance's, rad
   double start_velocity_mps = 0.001;     // std of the start velocity (the stance's zero), m/s
   double gyro_bias_prior_rad_s = 0.01;   // std of the gyroscope's bias in this swing, rad/s
   double gyro_noise_rad_sqrt_s = 0.005;  // angle random walk (with the gyroscope's scale errors), rad/sqrt(s)
   double acc_noise_mps_sqrt_s = 0.05;    // velocity random walk (accelerometer noise and scale), m/s/sqrt(s)
   double end_velocity_mps = 0.001;       // std of the landing's zero velocity, m/s
-  double end_tilt_rad = 0.005;           // std of the landing's tilt from its still samples' specific force, rad
+  // std of the landing's tilt from its still samples' specific force, rad: loose, as |f| near g (the still test)
+  // still lets 2-3 m/s^2 of horizontal deceleration through (0.2-0.3 rad), and a 50 ms mean does not remove it.
+  double end_tilt_rad = 0.05;
 };
 
 // The tilt (dtheta_x, dtheta_y) of the nominal orientation that a standing foot's specific force, turned to W by

@@ -88,10 +88,13 @@ FootPass integrate(const Recording& rec, const SensorSeries& series, const std::
           bool smoothed = false;
           if (options.swing_smoother.enabled) {
             // The forward pass over the swing's samples (last_stand, last], then the backward one.
+            // A dropped sample holds the one before it, as the strapdown's integration steps over it.
             smoother.begin();
+            Eigen::Vector3d f_prev = series.samples[last_stand].acc_S;
             for (std::size_t j = last_stand + 1; j <= last; ++j) {
-              smoother.propagate(rec.time_s[j] - rec.time_s[j - 1], q_nom[j - 1], series.samples[j - 1].acc_S,
-                                 q_nom[j], series.samples[j].acc_S);
+              const Eigen::Vector3d f = series.samples[j].has_inertial() ? series.samples[j].acc_S : f_prev;
+              smoother.propagate(rec.time_s[j] - rec.time_s[j - 1], q_nom[j - 1], f_prev, q_nom[j], f);
+              f_prev = f;
             }
             // The landing's tilt: the still samples just before it (within min_still_s), their f turned to E.
             Eigen::Vector3d f_W = Eigen::Vector3d::Zero();
