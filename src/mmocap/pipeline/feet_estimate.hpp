@@ -13,7 +13,8 @@
 // sensor's own q_WS).
 //
 // Offline: each swing's velocity error at landing is spread over the swing's samples, growing linearly (the
-// same correction foot_ins.hpp applies at landing), so the written path has no jump at the landings.
+// same correction foot_ins.hpp applies at landing), or, with swing_smoother.enabled, by the per-stride
+// error-state smoother (displacement/swing_smoother.hpp), so the written path has no jump at the landings.
 
 #include <optional>
 
