@@ -26,11 +26,23 @@ std::array<bool, kSegmentCount> all_measured() {
   return all;
 }
 
+// The bridge with its gap tracker, as the streaming estimator runs them.
+struct Bridged {
+  pipeline::GapTracker gaps;
+  pipeline::GapBridge bridge;
+  explicit Bridged(const pipeline::GapBridgeParams& params = {}) : bridge(params) {}
+  void update(double time_s, const std::array<bool, kSegmentCount>& measured, kinematics::Orientations& q) {
+    gaps.update(time_s, measured);
+    bridge.update(gaps, q);
+  }
+  const std::array<bool, kSegmentCount>& realigned() const { return bridge.realigned(); }
+};
+
 // One frame with every sensor measured at t = 0: the bridge learns the relative rotations of `q`.
-void learn(pipeline::GapBridge& bridge, kinematics::Orientations q) { bridge.update(0.0, all_measured(), q); }
+void learn(Bridged& bridge, kinematics::Orientations q) { bridge.update(0.0, all_measured(), q); }
 
 TEST(GapBridge, AMissingFootFollowsItsShankByTheLastRelativeRotation) {
-  pipeline::GapBridge bridge;
+  Bridged bridge;
   std::array<bool, kSegmentCount> all{};
   all.fill(true);
   kinematics::Orientations q = pose(0.0);
@@ -51,7 +63,7 @@ TEST(GapBridge, AMissingFootFollowsItsShankByTheLastRelativeRotation) {
 }
 
 TEST(GapBridge, AShankAndItsFootMissingFollowTheThigh) {
-  pipeline::GapBridge bridge;
+  Bridged bridge;
   std::array<bool, kSegmentCount> measured = all_measured();
   const kinematics::Orientations first = pose(0.0);
   learn(bridge, first);
@@ -66,7 +78,7 @@ TEST(GapBridge, AShankAndItsFootMissingFollowTheThigh) {
 }
 
 TEST(GapBridge, AMissingPelvisFollowsItsThighs) {
-  pipeline::GapBridge bridge;
+  Bridged bridge;
   std::array<bool, kSegmentCount> measured = all_measured();
   const kinematics::Orientations first = pose(0.0);
   learn(bridge, first);
@@ -89,7 +101,7 @@ TEST(GapBridge, AMissingPelvisFollowsItsThighs) {
 TEST(GapBridge, ASegmentBackFromAGapIsRealignedOnItsNeighbours) {
   pipeline::GapBridgeParams params;
   params.realign_window_s = 0.05;
-  pipeline::GapBridge bridge(params);
+  Bridged bridge(params);
   std::array<bool, kSegmentCount> measured{};
   measured.fill(true);
   const kinematics::Orientations truth = pose(0.0);

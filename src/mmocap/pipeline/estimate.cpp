@@ -123,12 +123,18 @@ EstimatePair estimate_both_with_orientations(const Recording& rec, const Body& b
   auto pipe = std::make_unique<Pipeline>(body, q_BS, options.params);
   EstimatePair out = make_pair_for(rec, series, options);
   std::array<const ImuSample*, kSegmentCount> imu{};
+  std::array<bool, kSegmentCount> measured{};
+  GapTracker gaps;  // offline the orientations are not bridged: only the pipeline's support and anchoring read it
   std::vector<double> depth(rec.size(), kNaN);
   if (options.progress != nullptr) options.progress->begin("estimating", rec.size());
   for (std::size_t i = 0; i < rec.size(); ++i) {
     if (options.progress != nullptr) options.progress->advance();
-    for (std::size_t s = 0; s < kSegmentCount; ++s) imu[s] = &series[s]->samples[i];
-    const FrameOutput& f = pipe->update(rec.time_s[i], q_WB[i], imu);
+    for (std::size_t s = 0; s < kSegmentCount; ++s) {
+      imu[s] = &series[s]->samples[i];
+      measured[s] = imu[s]->has_inertial();
+    }
+    gaps.update(rec.time_s[i], measured);
+    const FrameOutput& f = pipe->update(rec.time_s[i], q_WB[i], imu, gaps);
     depth[i] = depth_below_standing(f, pipe->gait_detector());
     put_frame(out, i, f, q_WB[i], options);
   }

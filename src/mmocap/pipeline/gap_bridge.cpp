@@ -54,20 +54,20 @@ bool GapBridge::predict(Segment seg, const std::array<bool, kSegmentCount>& usab
   return n > 0;
 }
 
-void GapBridge::update(double time_s, const std::array<bool, kSegmentCount>& measured,
-                       kinematics::Orientations& q_WB) {
+void GapBridge::update(const GapTracker& gaps, kinematics::Orientations& q_WB) {
+  const double time_s = gaps.time_s();
+  const std::array<bool, kSegmentCount>& measured = gaps.measured();
   const double dt = started_ ? time_s - t_prev_ : 0.0;
   const double k = std::min(1.0, dt / params_.mean_time_constant_s);
   // A segment is trusted (to learn from, to carry others) when measured and not realigning.
   std::array<bool, kSegmentCount> trusted{};
   for (std::size_t s = 0; s < kSegmentCount; ++s) {
     realigned_[s] = false;
-    if (measured[s] && started_ && time_s - measured_t_[s] > params_.min_gap_s) {
+    if (started_ && gaps.gap_ended()[s]) {
       realigning_[s] = true;  // the first sample after a gap
       realign_until_[s] = time_s + params_.realign_window_s;
       realign_sum_[s].setZero();
     }
-    if (measured[s]) measured_t_[s] = time_s;
     trusted[s] = measured[s] && !realigning_[s];
   }
   // Bridge the missing segments, parent first; a bridged segment carries its children.

@@ -7,10 +7,10 @@
 //   thigh, shank, foot: from the parent segment (pelvis, thigh, shank), q_WB = q_WB_parent * q_parent_child;
 //   pelvis:             from the thighs, q_WB = q_WB_thigh * q_parent_child^-1 (half way between the two when both
 //                       are measured); with neither, it is held.
-// After the gap a thigh's, shank's or the pelvis' filter restarts from the bridged orientation
-// (streaming_estimator.hpp), which is off by the joint's angle at that moment; over the next realign_window_s the
-// filter's orientation is compared with the neighbour's prediction and their mean difference is taken off once
-// (realigned()).
+// After a gap longer than the filter integrates through (GapTracker::gap_ended) a thigh's, shank's or the pelvis'
+// filter restarts from the bridged orientation (streaming_estimator.hpp), which is off by the joint's angle at that
+// moment; over the next realign_window_s the filter's orientation is compared with the neighbour's prediction and
+// their mean difference is taken off once (realigned()).
 // Segments are bridged parent first (kSegments order), so a shank and its foot both missing are carried by the
 // thigh. The relative rotations are learnt only at frames where both segments are measured.
 // Frames: W (docs/CONVENTIONS.md), rotations segment B -> W. Streaming, no heap allocation.
@@ -22,6 +22,7 @@
 #include "mmocap/core/recording.hpp"
 #include "mmocap/core/segment.hpp"
 #include "mmocap/kinematics/body_kinematics.hpp"
+#include "mmocap/pipeline/gap_tracker.hpp"
 
 namespace mmocap::pipeline {
 
@@ -35,21 +36,21 @@ struct GapBridgeParams {
   // The relative rotation a missing segment is carried by is the exponential mean over this time of the two
   // segments' relative rotation (a stride's mean, not the last sample's angle of a swinging joint), s.
   double mean_time_constant_s = 1.0;
-  // After a gap longer than min_gap_s the segment's filter restarts from the bridged orientation, and for this
-  // long its orientation is compared with what the neighbour and the mean relative rotation say; the mean
+  // After a gap longer than GapTrackerParams::restart_s the filter restarts from the bridged orientation, and for
+  // this long its orientation is compared with what the neighbour and the mean relative rotation say; the mean
   // difference (a constant turn in W: the restart's error carried by the gyroscope) is then taken off, s.
   double realign_window_s = 1.0;
-  double min_gap_s = 0.2;  // the orientation filter's max_step: a shorter gap it integrates through, s
 };
 
 class GapBridge {
  public:
   explicit GapBridge(const GapBridgeParams& params = {}) : params_(params) {}
 
-  // One frame: measured[s] says whether segment s's sensor gave a valid inertial sample; q_WB holds the filters'
-  // orientations and is changed in place: the missing segments bridged, and a segment whose realignment window
-  // ends here turned by that realignment (realigned() says which).
-  void update(double time_s, const std::array<bool, kSegmentCount>& measured, kinematics::Orientations& q_WB);
+  // One frame: gaps (updated for this frame) says which sensors gave a valid inertial sample and which are back
+  // from a gap their filter did not integrate through (GapTracker::gap_ended: their realignment starts); q_WB
+  // holds the filters' orientations and is changed in place: the missing segments bridged, and a segment whose
+  // realignment window ends here turned by that realignment (realigned() says which).
+  void update(const GapTracker& gaps, kinematics::Orientations& q_WB);
 
   // Whether a segment's filter restarts from the bridged orientation after a gap: not a foot's (its held attitude
   // keeps the heading, which the shank's gives less well; measured, see above).
@@ -67,7 +68,6 @@ class GapBridge {
   double t_prev_ = 0.0;
   std::array<Eigen::Quaterniond, kSegmentCount> q_parent_child_{};  // the mean; the pelvis' entry is unused
   std::array<bool, kSegmentCount> known_{};                          // a relative rotation has been learnt
-  std::array<double, kSegmentCount> measured_t_{};                   // each segment's last measured frame, s
   std::array<bool, kSegmentCount> realigning_{};                     // in a realignment window ...
   std::array<double, kSegmentCount> realign_until_{};                // ... which ends then, s
   std::array<Eigen::Vector4d, kSegmentCount> realign_sum_{};         // sum of q_WB * predicted^-1 (coefficients)

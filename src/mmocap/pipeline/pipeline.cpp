@@ -7,8 +7,6 @@
 namespace mmocap::pipeline {
 
 namespace {
-// A sensor's last sample stands in for the dropped ones this long; beyond, it is a gap, s.
-constexpr double kMaxHold_s = 0.1;
 // The chain counts as degraded this long after a thigh, shank or pelvis gap (the realignment takes 1 s), s.
 constexpr double kDegradedAfter_s = 2.0;
 
@@ -32,7 +30,8 @@ Pipeline::Pipeline(const Body& body, const std::array<Eigen::Quaterniond, kSegme
       anchoring_(params.foot_anchoring) {}
 
 const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientations& q_WB,
-                                    const std::array<const ImuSample*, kSegmentCount>& imu, bool headings_turned) {
+                                    const std::array<const ImuSample*, kSegmentCount>& imu, const GapTracker& gaps,
+                                    bool headings_turned) {
   const double dt = started_ ? time_s - t_prev_ : 0.0;
   out_.pose = kinematics::calc_body_pose(model_, q_WB);
 
@@ -60,10 +59,7 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
   gyr_prev_S_ = gyr_S;
   // Which sensors are in a gap: without a valid sample for longer than their last one stands in for.
   std::array<bool, kSegmentCount> in_gap{};
-  for (std::size_t s = 0; s < kSegmentCount; ++s) {
-    if (imu[s]->has_inertial() || !started_) measured_t_[s] = time_s;
-    in_gap[s] = params_.bridge_gaps && time_s - measured_t_[s] > kMaxHold_s;
-  }
+  if (params_.bridge_gaps) in_gap = gaps.in_gap();
 
   gait::GaitInput gin;
   gin.time_s = time_s;

@@ -17,6 +17,7 @@
 #include "mmocap/gait/support_leg.hpp"
 #include "mmocap/kinematics/body_kinematics.hpp"
 #include "mmocap/kinematics/joint_heading.hpp"
+#include "mmocap/pipeline/gap_tracker.hpp"
 
 namespace mmocap::pipeline {
 
@@ -69,10 +70,13 @@ class Pipeline {
   Pipeline& operator=(const Pipeline&) = delete;
 
   // One frame: segment orientations q_WB and the seven sensors' samples (in S), in kSegments order.
-  // headings_turned: some segment's heading was turned since the last frame (kinematics::JointHeadingCheck), so
-  // the chain's contacts are not differenced across it (the root does not move by the turn).
+  // gaps: which sensors are in a gap, updated for this frame by the caller (the same tracker its orientations
+  // were bridged by; read only with bridge_gaps). headings_turned: some segment's heading was turned since the
+  // last frame (kinematics::JointHeadingCheck), so the chain's contacts are not differenced across it (the root
+  // does not move by the turn).
   const FrameOutput& update(double time_s, const kinematics::Orientations& q_WB,
-                            const std::array<const ImuSample*, kSegmentCount>& imu, bool headings_turned = false);
+                            const std::array<const ImuSample*, kSegmentCount>& imu, const GapTracker& gaps,
+                            bool headings_turned = false);
   const FrameOutput& output() const { return out_; }
   const gait::GaitPatternDetector& gait_detector() const { return gait_; }
 
@@ -100,7 +104,6 @@ class Pipeline {
   Eigen::Vector3d omega_prev_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d acc_prev_S_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d gyr_prev_S_ = Eigen::Vector3d::Zero();
-  std::array<double, kSegmentCount> measured_t_{};  // each sensor's last valid sample, s
   bool chain_degraded_ = false;        // a thigh, shank or pelvis gap ...
   double chain_degraded_until_ = 0.0;  // ... until then, s
   Phase prev_phase_ = Phase::stand;

@@ -18,9 +18,9 @@ std::array<CkfFilter, kSegmentCount> make_filters(const CkfParams& ckf, bool use
 // The sample a missing sensor stands for: a dropped one (NaN everywhere), as a recording's dropped row.
 const ImuSample kDropped{};
 
-GapBridgeParams bridge_params(const CkfParams& ckf) {
-  GapBridgeParams p;
-  p.min_gap_s = ckf.max_step;  // a shorter gap the filter integrates through
+GapTrackerParams gap_params(const CkfParams& ckf) {
+  GapTrackerParams p;
+  p.restart_s = ckf.max_step;  // a shorter gap the filter integrates through
   return p;
 }
 
@@ -36,7 +36,7 @@ StreamingEstimator::StreamingEstimator(const Body& body, const std::array<Eigen:
     : body_(body), params_(params), ckf_(ckf), use_mag_(use_mag), q_BS_(q_BS), heading_(params.heading),
       filters_(make_filters(ckf, use_mag)), pipeline_(std::make_unique<Pipeline>(body, q_BS, params)),
       heading_check_(body, q_BS, params.joint_heading), acc_compensation_(params.acc_compensation),
-      bridge_(bridge_params(ckf)) {
+      gaps_(gap_params(ckf)) {
   for (Segment seg : kSegments) p_B_sensor_[index(seg)] = sensor_position(body, seg);
 }
 
@@ -95,6 +95,7 @@ const FrameOutput* StreamingEstimator::update(double time_s, const std::array<co
     measured[s] = imu[s]->has_inertial();
     if (!measured[s]) ++dropped_[s];
   }
+  gaps_.update(time_s, measured);
   const double dt = started_ ? time_s - t_prev_ : 0.0;
   started_ = true;
   t_prev_ = time_s;
@@ -102,16 +103,10 @@ const FrameOutput* StreamingEstimator::update(double time_s, const std::array<co
   bool all = true;
   if (acc_compensation_) compensate(imu);
   for (std::size_t s = 0; s < kSegmentCount; ++s) {
-    if (params_.bridge_gaps && measured[s] && measured_once_[s] && q_WE_ &&
-        GapBridge::restarts_filter(kSegments[s]) &&
-        time_s - last_measured_t_[s] > ckf_.max_step) {
+    if (params_.bridge_gaps && gaps_.gap_ended()[s] && q_WE_ && GapBridge::restarts_filter(kSegments[s])) {
       // The first sample after a gap the filter did not integrate through: its attitude restarts from the
       // orientation the neighbours carried the segment with (last frame's q_WB), not from the gap's start.
       filters_[s].restart_attitude((*q_WE_)[s].conjugate() * q_WB_[s] * q_BS_[s], kRestartSigma_rad);
-    }
-    if (measured[s]) {
-      last_measured_t_[s] = time_s;
-      measured_once_[s] = true;
     }
     filters_[s].update(acc_compensation_ ? comp_[s] : *imu[s], dt);
     all = all && filters_[s].initialised();
@@ -132,14 +127,14 @@ const FrameOutput* StreamingEstimator::update(double time_s, const std::array<co
   }
   kinematics::calc_segment_orientations(q_ES_, q_BS_, *q_WE_, q_WB_);
   if (params_.bridge_gaps) {
-    bridge_.update(time_s, measured, q_WB_);
+    bridge_.update(gaps_, q_WB_);
     for (std::size_t s = 0; s < kSegmentCount; ++s) {
       if (bridge_.realigned()[s]) {
         filters_[s].restart_attitude((*q_WE_)[s].conjugate() * q_WB_[s] * q_BS_[s], kRealignedSigma_rad);
       }
     }
   }
-  const FrameOutput& f = pipeline_->update(time_s, q_WB_, imu, turned);
+  const FrameOutput& f = pipeline_->update(time_s, q_WB_, imu, gaps_, turned);
   if (acc_compensation_) push_sensor_positions(time_s, f);
   return &f;
 }

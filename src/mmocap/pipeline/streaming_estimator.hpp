@@ -110,9 +110,8 @@ class StreamingEstimator {
   std::array<std::array<Eigen::Vector3d, kSegmentCount>, 3> hist_p_{};
   std::array<double, 3> hist_t_{};
   std::size_t hist_n_ = 0;
+  GapTracker gaps_;  // which sensors are in a gap: for the filters' restarts, the bridge and the pipeline
   GapBridge bridge_;
-  std::array<double, kSegmentCount> last_measured_t_{};  // each sensor's last valid sample, s
-  std::array<bool, kSegmentCount> measured_once_{};
 };
 
 }  // namespace mmocap::pipeline
