@@ -129,10 +129,23 @@ void CkfFilter::update_gains(double h) {
   CkfState& st = state_;
   if (h == st.gains_h) return;
   st.gains_h = h;
-  st.k_rest = rotation::lowpass_gain(params_.rest_filter_tau, h);
-  st.k_acc = rotation::lowpass_gain(params_.tau_acc, h);
-  st.k_mag_cur = rotation::lowpass_gain(params_.mag_current_tau, h);
-  st.k_mag_ref = rotation::lowpass_gain(params_.mag_ref_tau, h);
+  const auto use = [&st](const CkfState::Gains& g) {
+    st.k_rest = g.k_rest;
+    st.k_acc = g.k_acc;
+    st.k_mag_cur = g.k_mag_cur;
+    st.k_mag_ref = g.k_mag_ref;
+  };
+  for (const CkfState::Gains& g : st.gains_seen) {
+    if (g.h == h) return use(g);
+  }
+  CkfState::Gains& g = st.gains_seen[st.gains_next];
+  st.gains_next = (st.gains_next + 1) % CkfState::kGainSteps;
+  g.h = h;
+  g.k_rest = rotation::lowpass_gain(params_.rest_filter_tau, h);
+  g.k_acc = rotation::lowpass_gain(params_.tau_acc, h);
+  g.k_mag_cur = rotation::lowpass_gain(params_.mag_current_tau, h);
+  g.k_mag_ref = rotation::lowpass_gain(params_.mag_ref_tau, h);
+  use(g);
 }
 
 void CkfFilter::update(const ImuSample& s, double dt) {

@@ -20,6 +20,9 @@
 // update() never allocates, accepts any positive time step, and skips a sample whose gyroscope is NaN (its time
 // is carried to the next sample); a NaN accelerometer or magnetometer only skips that correction.
 
+#include <array>
+#include <cstddef>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -91,9 +94,17 @@ struct CkfState {
   bool initialised = false;
   double pending_dt = 0.0;                          // time of skipped samples, s
 
-  // Low-pass gains 1 - exp(-h/tau) for the last step h (rest, acc, mag current, mag reference): recomputed only
-  // when the step changes, which at a steady rate is never.
-  double gains_h = -1.0;
+  // Low-pass gains 1 - exp(-h/tau) for the step h (rest, acc, mag current, mag reference), kept for the last
+  // kGainSteps distinct steps: steps differenced from time stamps take a few values (their rounding), so at a
+  // steady rate the four exponentials are computed a few times per recording, not per sample.
+  struct Gains {
+    double h = -1.0;  // s; -1: none yet
+    double k_rest = 0.0, k_acc = 0.0, k_mag_cur = 0.0, k_mag_ref = 0.0;
+  };
+  static constexpr std::size_t kGainSteps = 4;
+  std::array<Gains, kGainSteps> gains_seen{};
+  std::size_t gains_next = 0;  // the entry of gains_seen to replace next
+  double gains_h = -1.0;       // the step of the gains in use
   double k_rest = 0.0, k_acc = 0.0, k_mag_cur = 0.0, k_mag_ref = 0.0;
 
   Eigen::Vector3d f_lp_N = Eigen::Vector3d::Zero(); // low-passed specific force in N, m/s^2
