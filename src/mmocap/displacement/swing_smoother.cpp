@@ -2,6 +2,8 @@
 
 #include <Eigen/Cholesky>
 
+#include <stdexcept>
+
 namespace mmocap::displacement {
 
 namespace {
@@ -40,6 +42,7 @@ void SwingSmoother::begin() {
 
 void SwingSmoother::propagate(double dt, const Eigen::Quaterniond& q_WS_prev, const Eigen::Vector3d& f_S_prev,
                               const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S) {
+  if (P_.empty()) throw std::logic_error("SwingSmoother::propagate before begin");
   if (overflow_ || P_.size() > capacity_) {
     overflow_ = true;
     return;

@@ -57,7 +57,8 @@ class SwingSmoother {
   using State = Eigen::Matrix<double, 12, 1>;
   using Cov = Eigen::Matrix<double, 12, 12>;
 
-  // capacity: the most samples of a swing that are smoothed (a longer one is not: finish() returns false).
+  // capacity: the most steps (samples after the standing start) of a swing that are smoothed (a longer one is
+  // not: finish() returns false). Every swing is begin(), propagate() per step, finish().
   explicit SwingSmoother(const SwingSmootherParams& params = {}, std::size_t capacity = 0);
 
   // A new swing from a standing sample (the forward pass's state 0).

@@ -54,8 +54,10 @@ FootPass integrate(const Recording& rec, const SensorSeries& series, const std::
   std::vector<Eigen::Quaterniond> q_nom(n, Eigen::Quaterniond::Identity());  // FootIns::strapdown_orientation
   const auto& fp = options.foot_ins;
   const double rate_hz = n > 1 ? static_cast<double>(n - 1) / std::max(rec.time_s[n - 1] - rec.time_s[0], 1e-9) : 1.0;
-  displacement::SwingSmoother smoother(options.swing_smoother,
-                                       static_cast<std::size_t>(std::ceil(fp.max_swing_s * rate_hz * 1.5)) + 2);
+  // Its buffers only where it runs (a swing's steps at the recording's rate: ~1 MB at 100 Hz, 100 MB at 10 kHz).
+  displacement::SwingSmoother smoother(
+      options.swing_smoother,
+      options.swing_smoother.enabled ? static_cast<std::size_t>(std::ceil(fp.max_swing_s * rate_hz * 1.5)) + 2 : 0);
   displacement::FootIns ins(fp);
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // where the smoother put the landings, beyond the strapdown's
   std::size_t last_stand = 0;                        // the last standing sample
@@ -88,11 +90,13 @@ FootPass integrate(const Recording& rec, const SensorSeries& series, const std::
           bool smoothed = false;
           if (options.swing_smoother.enabled) {
             // The forward pass over the swing's samples (last_stand, last], then the backward one.
-            // A dropped sample holds the one before it, as the strapdown's integration steps over it.
+            // A dropped sample (no sample, or no orientation: the strapdown skipped it) holds the one before it,
+            // as the strapdown's integration steps over it.
             smoother.begin();
             Eigen::Vector3d f_prev = series.samples[last_stand].acc_S;
             for (std::size_t j = last_stand + 1; j <= last; ++j) {
-              const Eigen::Vector3d f = series.samples[j].has_inertial() ? series.samples[j].acc_S : f_prev;
+              const bool measured = series.samples[j].has_inertial() && q_ES[j].coeffs().allFinite();
+              const Eigen::Vector3d f = measured ? series.samples[j].acc_S : f_prev;
               smoother.propagate(rec.time_s[j] - rec.time_s[j - 1], q_nom[j - 1], f_prev, q_nom[j], f);
               f_prev = f;
             }
