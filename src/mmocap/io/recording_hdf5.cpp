@@ -127,6 +127,14 @@ struct RecordingHdf5Stream::Impl {
   double last_time_s = 0.0;
   std::vector<double> buffer;  // one dataset's rows of a chunk
 
+  Impl() = default;
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+  ~Impl() {  // also where the stream's constructor threw
+    hdf5::QuietHdf5 quiet;
+    while (!handles.empty()) handles.pop_back();  // datasets before their file
+  }
+
   // Opens a dataset and checks its shape against the file's size, its columns and (but for time) time's rows.
   hid_t open(const std::string& name, std::size_t cols) {
     hid_t dset = handles.emplace_back(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose).get();
@@ -206,11 +214,7 @@ RecordingHdf5Stream::RecordingHdf5Stream(const std::string& path) : impl_(std::m
   }
 }
 
-RecordingHdf5Stream::~RecordingHdf5Stream() {
-  if (!impl_) return;
-  hdf5::QuietHdf5 quiet;
-  while (!impl_->handles.empty()) impl_->handles.pop_back();  // datasets before their file
-}
+RecordingHdf5Stream::~RecordingHdf5Stream() = default;
 
 const Recording& RecordingHdf5Stream::header() const { return impl_->header; }
 
