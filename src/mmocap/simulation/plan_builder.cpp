@@ -617,11 +617,14 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
     for (std::size_t i = 0; i + 1 < kz.size(); ++i) {
       if (is_flight(kz[i]) && is_flight(kz[i + 1])) windows.push_back({i, kz[i].t_s, kz[i + 1].t_s});
     }
-    // The first window that ends after tt - margin, if it has begun by tt + margin (no later one has).
-    auto window_near = [&](double tt, double margin) -> const Window* {
-      const auto it = std::partition_point(windows.begin(), windows.end(),
-                                           [&](const Window& w) { return !(tt <= w.end_s + margin); });
-      return it != windows.end() && tt >= it->begin_s - margin ? &*it : nullptr;
+    // The window with begin - margin <= tt <= end + margin (strict: < and <), if any: the first that ends at or
+    // after tt - margin, where it has begun (no later one has).
+    auto window_near = [&](double tt, double margin, bool strict) -> const Window* {
+      const auto it = std::partition_point(windows.begin(), windows.end(), [&](const Window& w) {
+        return strict ? !(tt < w.end_s + margin) : !(tt <= w.end_s + margin);
+      });
+      if (it == windows.end()) return nullptr;
+      return (strict ? tt > it->begin_s - margin : tt >= it->begin_s - margin) ? &*it : nullptr;
     };
     // The room a dent at tt has before a flight or the ends.
     auto room = [&](double tt) {
@@ -635,7 +638,7 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
       return r;
     };
     auto flight_at = [&](double tt) -> std::optional<std::size_t> {
-      if (const Window* w = window_near(tt, 0.03)) return w->i;
+      if (const Window* w = window_near(tt, 0.03, false)) return w->i;
       return std::nullopt;
     };
     Track Z;
@@ -703,7 +706,7 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
     auto z_total = [&](double tt) { return Z.value(tt) - dents.sum(tt) + settle_offset; };
     std::vector<Knot> out;
     for (double tt = t_w + kKnotStep; tt < t_end - 0.5 * kKnotStep; tt += kKnotStep) {
-      if (!window_near(tt, 0.01)) out.push_back(sample_knot(z_total, tt));
+      if (!window_near(tt, 0.01, true)) out.push_back(sample_knot(z_total, tt));
     }
     for (const Knot& k : kz) {
       if (is_flight(k)) out.push_back({k.t_s, k.x + settle_offset, k.v, k.a});
