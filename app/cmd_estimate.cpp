@@ -107,11 +107,15 @@ void run_estimate(const EstimateConfig& c) {
   const bool streamable = can_stream_input(input);
   if (streamable) {
     RecordingInputStream stream(input);
+    c.flags.check_used_by(stream.header());
     read_body();
     if (body && pipeline::can_stream(stream.header(), &*body, opt)) return run_streamed(c, stream, *body, opt, progress);
   }
   const Recording rec = c.recording.load();
-  if (!streamable) read_body();
+  if (!streamable) {
+    c.flags.check_used_by(rec);
+    read_body();
+  }
   if (!body && find_sensor_set(rec).configuration == SensorConfiguration::full_suit) {
     throw InputError(rec.source + ": a full suit: --body BODY.json is needed (segment lengths for the chain)");
   }

@@ -1,5 +1,7 @@
 #include "estimate_flags.hpp"
 
+#include "mmocap/core/error.hpp"
+#include "mmocap/core/sensor_configuration.hpp"
 #include "mmocap/pipeline/parameters.hpp"
 #include "param_option.hpp"
 
@@ -14,6 +16,13 @@ pipeline::EstimateOptions EstimateFlags::options() const {
   for (const std::string& p : params) apply_param(opt, p, "--param");
   opt.params.heading = heading == "pelvis" ? kinematics::HeadingReference::pelvis : kinematics::HeadingReference::per_sensor;
   return opt;
+}
+
+void EstimateFlags::check_used_by(const Recording& header) const {
+  if (swing_smoother && find_sensor_set(header).configuration == SensorConfiguration::full_suit) {
+    throw InputError(header.source + ": --swing-smoother corrects the feet-alone strapdowns; this recording is a "
+                     "full suit, whose feet the leg chain anchors (leave the flag out, or estimate the feet alone)");
+  }
 }
 
 void apply_param(pipeline::EstimateOptions& options, const std::string& text, const std::string& option) {

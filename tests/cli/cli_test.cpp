@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "run_cli.hpp"
+#include "temp_dir.hpp"
 #include "test_paths.hpp"
 
 namespace mmocap {
@@ -93,6 +94,21 @@ TEST(Cli, EstimateParamNamesWhatIsWrong) {
     EXPECT_THAT(r.output, ::testing::HasSubstr("--param: ckf.acc_noise = "));
     EXPECT_THAT(r.output, ::testing::HasSubstr("expected a finite number in (0, inf)"));
   }
+}
+
+// A flag the recording's estimate would not use is refused, not ignored: --swing-smoother corrects the feet-alone
+// strapdowns, and a full suit's feet are anchored by the chain (streamed or not, the same refusal).
+TEST(Cli, EstimateRefusesTheSwingSmootherForAFullSuit) {
+  test::TempDir dir;
+  const std::string w = dir.file("w");
+  ASSERT_EQ(run_cli("simulate walk-line --duration 4 -o " + w).exit_code, 0);
+  const std::string args = "estimate " + w + ".csv --body " + w + ".body.json -o " + dir.file("t.csv");
+  for (const std::string& extra : {std::string(), std::string(" --smooth-orientation")}) {  // streamed, whole
+    const auto r = run_cli(args + extra + " --swing-smoother");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_THAT(r.output, HasSubstr(w + ".csv: --swing-smoother corrects the feet-alone strapdowns"));
+  }
+  EXPECT_EQ(run_cli(args).exit_code, 0);
 }
 
 }  // namespace
