@@ -190,6 +190,7 @@ FootRun run_foot(const Recording& rec, const SensorSeries& series, const FeetOpt
   FootPass pass = integrate(rec, series, q_ES, nullptr, options);
   const RestPlan plan = plan_rest(rec, series, pass.run.standing, pass.g_mps2, options);
   if (std::find(plan.zupt.begin(), plan.zupt.end(), 1) != plan.zupt.end()) {
+    pass = FootPass{};  // not held beside the second pass (~120 bytes a sample)
     pass = integrate(rec, series, q_ES, &plan.zupt, options);
   }
   if (!pass.started) throw InputError(rec.source + ": " + series.name + ": no sample with accelerometer and gyroscope");
