@@ -26,6 +26,54 @@ std::array<bool, kSegmentCount> all_measured() {
   return all;
 }
 
+// The one gap clock (pipeline/gap_tracker.hpp): a sensor is in a gap once its last valid sample is more than
+// hold_s old, and a gap longer than restart_s ends exactly once, at the first valid sample after it; a sensor
+// that never gave a sample is in a gap but never "back from" one.
+TEST(GapTracker, HoldsThenGapsAndEndsAGapOnce) {
+  pipeline::GapTracker gaps;  // hold 0.1 s, restart 0.2 s
+  std::size_t ended_short = 0, ended_long = 0, ended_late = 0;
+  for (int k = 0; k <= 300; ++k) {
+    const double t = 0.01 * k;
+    std::array<bool, kSegmentCount> m = all_measured();
+    m[0] = !(k >= 100 && k < 150);  // 1.00-1.49 s lost: a 0.51 s gap
+    m[1] = !(k >= 100 && k < 115);  // 1.00-1.14 s lost: beyond the hold, short of a restart
+    m[2] = k >= 200;                // no sample before 2.00 s
+    gaps.update(t, m);
+    EXPECT_EQ(gaps.time_s(), t);
+    if (k == 105) {
+      EXPECT_FALSE(gaps.in_gap()[0]) << "0.06 s after its last sample: held";
+    }
+    if (k == 120) {
+      EXPECT_TRUE(gaps.in_gap()[0]);
+    }
+    if (k == 150) {
+      EXPECT_FALSE(gaps.in_gap()[0]) << "its sample is back";
+    }
+    if (k == 112) {
+      EXPECT_TRUE(gaps.in_gap()[1]);
+    }
+    if (k == 20) {
+      EXPECT_TRUE(gaps.in_gap()[2]) << "never measured: a gap from the first frame's hold on";
+    }
+    if (k == 5) {
+      EXPECT_FALSE(gaps.in_gap()[2]);
+    }
+    if (gaps.gap_ended()[0]) {
+      ++ended_long;
+      EXPECT_EQ(k, 150);
+    }
+    ended_short += gaps.gap_ended()[1] ? 1 : 0;
+    ended_late += gaps.gap_ended()[2] ? 1 : 0;
+    for (std::size_t s = 3; s < kSegmentCount; ++s) {
+      EXPECT_FALSE(gaps.in_gap()[s]);
+      EXPECT_FALSE(gaps.gap_ended()[s]);
+    }
+  }
+  EXPECT_EQ(ended_long, 1u);
+  EXPECT_EQ(ended_short, 0u) << "0.15 s: the filter integrated through it";
+  EXPECT_EQ(ended_late, 0u) << "a late start is not the end of a gap";
+}
+
 // The bridge with its gap tracker, as the streaming estimator runs them.
 struct Bridged {
   pipeline::GapTracker gaps;
