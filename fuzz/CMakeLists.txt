@@ -43,7 +43,7 @@ set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-
 # The readers and what they need: core and the io sources below only (no pipeline, no reports, no writers of
 # other formats). A reader added to the harnesses adds its source here.
 set(io_sources body_json broad_hdf5 bvh bvh_trajectory csv_reader data_quality foot_datasets input_limits mapped_csv
-    output_file recording_csv recording_hdf5 trajectory_csv vicon_csv xsens_mt)
+    fixed_decimal output_file recording_csv recording_hdf5 trajectory_csv vicon_csv xsens_mt)
 list(TRANSFORM io_sources PREPEND ${MMOCAP_ROOT}/src/mmocap/io/)
 list(TRANSFORM io_sources APPEND .cpp)
 file(GLOB core_sources CONFIGURE_DEPENDS ${MMOCAP_ROOT}/src/mmocap/core/*.cpp)
