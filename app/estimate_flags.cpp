@@ -8,19 +8,26 @@
 namespace mmocap::cli {
 
 pipeline::EstimateOptions EstimateFlags::options() const {
+  if (zupt_filter != "off" && (level_ground || swing_smoother)) {
+    throw InputError("--zupt-filter replaces the feet's per-swing corrections: it takes neither --level-ground nor "
+                     "--swing-smoother (leave them out, or the filter)");
+  }
   pipeline::EstimateOptions opt;
   opt.smooth_orientation = smooth;
   opt.orientation.use_mag = !no_mag;
   opt.params.foot_ins.level_ground = level_ground;
   opt.params.swing_smoother.enabled = swing_smoother;
+  opt.params.zupt_smoother.enabled = zupt_filter != "off";
+  opt.params.zupt_smoother.smooth = zupt_filter == "smoothed";
   for (const std::string& p : params) apply_param(opt, p, "--param");
   opt.params.heading = heading == "pelvis" ? kinematics::HeadingReference::pelvis : kinematics::HeadingReference::per_sensor;
   return opt;
 }
 
 void EstimateFlags::check_used_by(const Recording& header) const {
-  if (swing_smoother && find_sensor_set(header).configuration == SensorConfiguration::full_suit) {
-    throw InputError(header.source + ": --swing-smoother corrects the feet-alone strapdowns; this recording is a "
+  const char* feet_flag = swing_smoother ? "--swing-smoother" : (zupt_filter != "off" ? "--zupt-filter" : nullptr);
+  if (feet_flag != nullptr && find_sensor_set(header).configuration == SensorConfiguration::full_suit) {
+    throw InputError(header.source + ": " + feet_flag + " corrects the feet-alone strapdowns; this recording is a "
                      "full suit, whose feet the leg chain anchors (leave the flag out, or estimate the feet alone)");
   }
 }
@@ -41,6 +48,7 @@ std::string EstimateFlags::command_line(std::string (*quote)(const std::string&)
   if (no_mag) cmd += " --no-mag";
   if (level_ground) cmd += " --level-ground";
   if (swing_smoother) cmd += " --swing-smoother";
+  if (zupt_filter != "off") cmd += " --zupt-filter " + quote(zupt_filter);
   if (heading != "per-sensor") cmd += " --heading " + quote(heading);
   for (const std::string& p : params) cmd += " --param " + quote(p);
   return cmd;
@@ -55,6 +63,11 @@ void add_estimate_flags(CLI::App* cmd, EstimateFlags& flags) {
   cmd->add_flag("--swing-smoother", flags.swing_smoother,
                 "Feet alone: correct each swing with an error-state smoother between its two stances (tilt, "
                 "velocity, position, gyroscope bias; docs/GAIT.md) instead of spreading its end velocity linearly");
+  cmd->add_option("--zupt-filter", flags.zupt_filter,
+                  "Feet alone: one zero-velocity filter through the whole recording, updated at every stance sample "
+                  "(docs/GAIT.md); smoothed: with its backward pass (offline), causal: the forward filter alone")
+      ->check(CLI::IsMember({"off", "smoothed", "causal"}))
+      ->capture_default_str();
   cmd->add_option("--heading", flags.heading,
                   "per-sensor: each sensor's heading from its segment facing forward at the start (the calibration "
                   "pose; for disturbed or absent magnetometers); pelvis: the pelvis' heading for all (one common field)")

@@ -15,6 +15,7 @@ struct EstimateFlags {
   bool no_mag = false;
   bool level_ground = false;  // foot_ins.level_ground: every stance at the height of the one before
   bool swing_smoother = false;  // swing_smoother.enabled: the feet-alone strapdowns' per-stride smoother
+  std::string zupt_filter = "off";  // zupt_smoother: off, smoothed (offline) or causal (the forward filter alone)
   std::string heading = "per-sensor";
   std::vector<std::string> params;  // NAME=VALUE
 

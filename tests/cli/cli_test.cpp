@@ -111,5 +111,20 @@ TEST(Cli, EstimateRefusesTheSwingSmootherForAFullSuit) {
   EXPECT_EQ(run_cli(args).exit_code, 0);
 }
 
+// The feet's stance-long zero-velocity filter: its strides from a simulated walk, and a refusal (not a silent
+// choice) where it is asked for beside the per-swing corrections it replaces.
+TEST(Cli, GaitTakesTheZuptFilterAloneNotWithLevelGround) {
+  test::TempDir dir;
+  const std::string w = dir.file("w");
+  ASSERT_EQ(run_cli("simulate walk-line --duration 6 -o " + w).exit_code, 0);
+  const std::string args = "gait " + w + ".csv -o " + dir.file("s.csv");
+  const auto ok = run_cli(args + " --zupt-filter smoothed");
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+  EXPECT_THAT(ok.output, HasSubstr("strides"));
+  const auto r = run_cli(args + " --force --zupt-filter causal --level-ground");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("--zupt-filter replaces the feet's per-swing corrections"));
+}
+
 }  // namespace
 }  // namespace mmocap

@@ -4,6 +4,7 @@
 #include "mmocap/core/physics.hpp"
 #include "mmocap/displacement/foot_ins.hpp"
 #include "mmocap/displacement/swing_smoother.hpp"
+#include "mmocap/displacement/zupt_smoother.hpp"
 
 #include <gtest/gtest.h>
 
@@ -33,7 +34,7 @@ struct Foot {
   // What the strapdown had at each sample (for the swing smoother), when `log` is set.
   struct Logged {
     double t;
-    Eigen::Vector3d f_S, v, p;
+    Eigen::Vector3d f_S, omega_S, v, p;  // omega_S as measured (with the gyroscope's bias)
     Eigen::Quaterniond q_nominal;
     bool standing;
   };
@@ -48,7 +49,10 @@ struct Foot {
   bool smooth_pitch = false;
   void update(const Eigen::Quaterniond& q, const Eigen::Vector3d& f_S, const Eigen::Vector3d& omega_S) {
     ins.update(t, q, f_S, omega_S + gyro_bias);
-    if (log) log->push_back({t, f_S, ins.velocity(), ins.position(), ins.strapdown_orientation(), ins.standing()});
+    if (log) {
+      log->push_back({t, f_S, omega_S + gyro_bias, ins.velocity(), ins.position(), ins.strapdown_orientation(),
+                      ins.standing()});
+    }
   }
   void stand(double seconds, const Eigen::Vector3d& bias) {
     for (double end = t + seconds; t < end - 1e-9; t += 0.01) {
@@ -254,6 +258,75 @@ TEST(SwingSmoother, AStartTiltErrorIsTakenOffAsWellAsTheLinearCorrectionDoes) {
                                      Eigen::Quaterniond(Eigen::AngleAxisd(0.0175, Eigen::Vector3d::UnitY())));
   EXPECT_NEAR(s.linear.x(), 0.7, 0.005);
   EXPECT_NEAR(s.landing.x(), 0.7, 0.005);
+}
+
+// The stance-long zero-velocity filter (zupt_smoother.hpp) on a logged walk of `steps` steps of 0.7 m: the
+// landings' x (the strapdown's own, linear in time, and the filter's) and the bias the filter ends with.
+struct Walked {
+  std::vector<double> linear_x, filtered_x;
+  Eigen::Vector3d gyro_bias;
+};
+Walked walk_through_filter(const Eigen::Vector3d& gyro_bias, int steps, const ZuptSmootherParams& params) {
+  Foot r;
+  r.gyro_bias = gyro_bias;
+  r.smooth_pitch = true;
+  std::vector<Foot::Logged> log;
+  r.log = &log;
+  r.stand(1.0, Eigen::Vector3d::Zero());
+  for (int k = 0; k < steps; ++k) {
+    r.swing(0.7, 0.6, Eigen::Vector3d::Zero());
+    r.stand(0.5, Eigen::Vector3d::Zero());
+  }
+  ZuptSmoother zs(params, log.size());
+  zs.begin(log[0].q_nominal, log[0].f_S, log[0].omega_S, kG);
+  FootInsParams still;
+  for (std::size_t i = 1; i < log.size(); ++i) {
+    zs.step(log[i].t - log[i - 1].t, log[i].f_S, log[i].omega_S, log[i].standing,
+            still_sample(still, kG, log[i].f_S, log[i].omega_S));
+  }
+  zs.smooth();
+  Walked out;
+  for (std::size_t i = 1; i < log.size(); ++i) {
+    if (log[i].standing && !log[i - 1].standing) {  // a landing
+      out.linear_x.push_back(log[i].p.x());
+      out.filtered_x.push_back(zs.position(i).x());
+    }
+  }
+  out.gyro_bias = zs.gyro_bias(log.size() - 1);
+  return out;
+}
+
+TEST(ZuptSmoother, AGyroscopeBiasIsFoundFromTheStancesAndEveryStrideLandsRight) {
+  // 0.1 rad/s about y (the pitch drifts 3.4 degrees a swing): the linear correction leaves g b T^3 / 12 = 1.8 cm a
+  // landing (foot_ins.hpp), growing from step to step; the filter learns the bias from the stances' velocity
+  // (gravity leaking in through the tilt) and the smoother puts each landing within a few mm.
+  ZuptSmootherParams p;
+  p.gyro_bias_prior_rad_s = 0.1;
+  const Walked w = walk_through_filter(Eigen::Vector3d(0.0, 0.1, 0.0), 4, p);
+  ASSERT_EQ(w.linear_x.size(), 4u);
+  ASSERT_EQ(w.filtered_x.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {  // each stride's length
+    const double before_linear = k > 0 ? w.linear_x[k - 1] : 0.0, before = k > 0 ? w.filtered_x[k - 1] : 0.0;
+    EXPECT_GT(std::abs(w.linear_x[k] - before_linear - 0.7), 0.012) << k;
+    EXPECT_NEAR(w.filtered_x[k] - before, 0.7, 0.002) << k;
+  }
+  EXPECT_NEAR(w.gyro_bias.y(), 0.1, 0.005);
+}
+
+TEST(ZuptSmoother, TheCausalFilterFindsTheBiasToo) {
+  ZuptSmootherParams p;
+  p.gyro_bias_prior_rad_s = 0.1;
+  p.smooth = false;
+  const Walked w = walk_through_filter(Eigen::Vector3d(0.05, 0.1, 0.0), 3, p);
+  EXPECT_NEAR(w.gyro_bias.x(), 0.05, 0.005);
+  EXPECT_NEAR(w.gyro_bias.y(), 0.1, 0.005);
+}
+
+TEST(ZuptSmoother, IdealSensorsLandWhereTheStepsEnd) {
+  const Walked w = walk_through_filter(Eigen::Vector3d::Zero(), 3, ZuptSmootherParams{});
+  ASSERT_EQ(w.filtered_x.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(w.filtered_x[k], 0.7 * static_cast<double>(k + 1), 0.004) << k;  // 100 Hz: ~1 mm a step
+  EXPECT_LT(w.gyro_bias.norm(), 0.002);
 }
 
 }  // namespace

@@ -14,6 +14,10 @@ namespace {
 constexpr double kMaxGap_s = 0.1;
 }  // namespace
 
+bool still_sample(const FootInsParams& params, double g_mps2, const Eigen::Vector3d& f_S, const Eigen::Vector3d& omega_S) {
+  return omega_S.norm() < params.max_gyro_rad_s && std::abs(f_S.norm() - g_mps2) < params.max_acc_deviation_m_s2;
+}
+
 void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,
                    const Eigen::Vector3d& omega_S, const Eigen::Vector3d& p_W_start, bool at_rest) {
   if (!f_S.allFinite() || !omega_S.allFinite() || !q_WS.coeffs().allFinite()) return;
@@ -39,14 +43,14 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
   if (!(dt > 0)) return;
   const double t_last = t_prev_;  // the previous sample: the last of a swing that ends now
   t_prev_ = time_s;
-  const bool still_sample = omega_S.norm() < params_.max_gyro_rad_s && std::abs(f_norm - g_) < params_.max_acc_deviation_m_s2;
-  if (!still_sample) {
+  const bool still_now = still_sample(f_S, omega_S);
+  if (!still_now) {
     still_since_ = -1.0;
   } else if (still_since_ < 0) {
     still_since_ = time_s;
   }
   const bool still =
-      at_rest || (still_sample && (standing_ || time_s - still_since_ >= params_.min_still_s - 1e-9));
+      at_rest || (still_now && (standing_ || time_s - still_since_ >= params_.min_still_s - 1e-9));
   // The orientation the specific force is turned with: the filter's while standing, and in the swing the
   // gyroscope alone from the last standing one (a filter's accelerometer correction is wrong there: the foot's
   // own acceleration pulls its "up").
@@ -80,7 +84,7 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
     swing_moment_ = 0.0;
     swing_weight_ = 0.0;
     swing_turn_ = 0.0;
-    if (still_sample) {
+    if (still_now) {
       const double k = std::min(1.0, dt / params_.gravity_time_constant_s);
       g_ += k * (f_norm - g_);
     }

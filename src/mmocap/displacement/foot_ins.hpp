@@ -59,6 +59,10 @@ struct FootInsParams {
   double error_growth_per_rad = 0.0;
 };
 
+// The still test of one sample: |omega_S| < max_gyro_rad_s and ||f_S| - g| < max_acc_deviation_m_s2, g the
+// foot's own |f| at rest (m/s^2). A foot stands once its samples have been still for min_still_s in a row.
+bool still_sample(const FootInsParams& params, double g_mps2, const Eigen::Vector3d& f_S, const Eigen::Vector3d& omega_S);
+
 class FootIns {
  public:
   explicit FootIns(const FootInsParams& params = {}) : params_(params) {}
@@ -93,6 +97,10 @@ class FootIns {
   // gyroscope's integration from there in a swing (an offline smoother's nominal, swing_smoother.hpp).
   const Eigen::Quaterniond& strapdown_orientation() const { return q_swing_; }
   double gravity_mps2() const { return g_; }  // the foot's own |f| while it stands, m/s^2
+  // still_sample() with the foot's own g so far.
+  bool still_sample(const Eigen::Vector3d& f_S, const Eigen::Vector3d& omega_S) const {
+    return displacement::still_sample(params_, g_, f_S, omega_S);
+  }
 
  private:
   void step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,

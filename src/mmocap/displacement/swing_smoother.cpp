@@ -4,15 +4,9 @@
 
 #include <stdexcept>
 
-namespace mmocap::displacement {
+#include "mmocap/core/rotation_math.hpp"
 
-namespace {
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
-}  // namespace
+namespace mmocap::displacement {
 
 std::optional<Eigen::Vector2d> tilt_of(const Eigen::Vector3d& f_W) {
   const double n = f_W.norm();
@@ -51,7 +45,7 @@ void SwingSmoother::propagate(double dt, const Eigen::Quaterniond& q_WS_prev, co
   const Eigen::Vector3d f_W = 0.5 * (q_WS_prev * f_S_prev + q_WS * f_S);
   Cov Phi = Cov::Identity();
   Phi.block<3, 3>(0, 9) = R * dt;
-  Phi.block<3, 3>(3, 0) = -skew(f_W) * dt;
+  Phi.block<3, 3>(3, 0) = -rotation::skew(f_W) * dt;
   // dp' = dp + dv' dt: the strapdown moves the position with the step's new velocity.
   Phi.block<3, 3>(6, 0) = Phi.block<3, 3>(3, 0) * dt;
   Phi.block<3, 3>(6, 3) = Eigen::Matrix3d::Identity() * dt;

@@ -10,6 +10,7 @@
 #include "mmocap/core/physics.hpp"
 #include "mmocap/displacement/rolling_rest.hpp"
 #include "mmocap/displacement/swing_smoother.hpp"
+#include "mmocap/displacement/zupt_smoother.hpp"
 
 namespace mmocap::pipeline {
 
@@ -104,10 +105,7 @@ FootPass integrate(const Recording& rec, const SensorSeries& series, const std::
             Eigen::Vector3d f_W = Eigen::Vector3d::Zero();
             for (std::size_t j = last; j > last_stand && rec.time_s[last] - rec.time_s[j] <= fp.min_still_s; --j) {
               const ImuSample& sj = series.samples[j];
-              if (!(sj.gyr_S.norm() < fp.max_gyro_rad_s &&
-                    std::abs(sj.acc_S.norm() - ins.gravity_mps2()) < fp.max_acc_deviation_m_s2)) {
-                break;
-              }
+              if (!ins.still_sample(sj.acc_S, sj.gyr_S)) break;
               f_W += q_nom[j] * sj.acc_S;
             }
             if (smoother.finish(v[last], displacement::tilt_of(f_W))) {
@@ -180,6 +178,37 @@ RestPlan plan_rest(const Recording& rec, const SensorSeries& series, const std::
   return plan;
 }
 
+// The stance-long zero-velocity filter (displacement/zupt_smoother.hpp) over the whole series, in the
+// orientation filter's frame E (it starts from its orientation): its positions and velocities replace the pass'.
+// Zero velocity where the pass stands (the still test's stances and the rolling instants that took an update).
+void filter_foot(const Recording& rec, const SensorSeries& series, const std::vector<Eigen::Quaterniond>& q_ES,
+                 FootPass& pass, const FeetOptions& options) {
+  const std::size_t n = rec.size();
+  const auto valid = [&](std::size_t i) { return series.samples[i].has_inertial() && q_ES[i].coeffs().allFinite(); };
+  std::size_t first = 0;
+  while (first < n && !valid(first)) ++first;
+  if (first == n) return;
+  displacement::ZuptSmoother zs(options.zupt_smoother, n - first);
+  const ImuSample& s0 = series.samples[first];
+  zs.begin(q_ES[first], s0.acc_S, s0.gyr_S, pass.g_mps2);
+  std::vector<std::size_t> at(n, 0);  // the filter's sample for each of the series' (a dropped one: the one before)
+  std::size_t prev = first;
+  for (std::size_t i = first + 1; i < n; ++i) {
+    if (valid(i)) {
+      const ImuSample& s = series.samples[i];
+      zs.step(rec.time_s[i] - rec.time_s[prev], s.acc_S, s.gyr_S, pass.run.standing[i] != 0,
+              displacement::still_sample(options.foot_ins, pass.g_mps2, s.acc_S, s.gyr_S));
+      prev = i;
+    }
+    at[i] = zs.size() - 1;
+  }
+  zs.smooth();
+  for (std::size_t i = 0; i < n; ++i) {
+    pass.run.p_E[i] = zs.position(at[i]);
+    pass.v[i] = zs.velocity(at[i]);
+  }
+}
+
 // The strapdown of one foot: a pass with the still test alone, whose stances find the rolling instants
 // (rolling_rest.hpp); a second pass only where some of them take a zero-velocity update.
 FootRun run_foot(const Recording& rec, const SensorSeries& series, const FeetOptions& options) {
@@ -194,6 +223,7 @@ FootRun run_foot(const Recording& rec, const SensorSeries& series, const FeetOpt
     pass = integrate(rec, series, q_ES, &plan.zupt, options);
   }
   if (!pass.started) throw InputError(rec.source + ": " + series.name + ": no sample with accelerometer and gyroscope");
+  if (options.zupt_smoother.enabled) filter_foot(rec, series, q_ES, pass, options);
   FootRun out = std::move(pass.run);
   const auto& v = pass.v;
   // An instant that only ends a stride moves to the least speed of the corrected strapdown near it (the foot's
@@ -280,6 +310,7 @@ FeetOptions feet_options(const EstimateOptions& suit) {
   FeetOptions f;
   f.foot_ins = suit.params.foot_ins;
   f.swing_smoother = suit.params.swing_smoother;
+  f.zupt_smoother = suit.params.zupt_smoother;
   f.orientation = suit.orientation;
   f.orientation.use_mag = false;
   f.orientation.offline = suit.smooth_orientation;

@@ -14,7 +14,9 @@
 //
 // Offline: each swing's velocity error at landing is spread over the swing's samples, growing linearly (the
 // same correction foot_ins.hpp applies at landing), or, with swing_smoother.enabled, by the per-stride
-// error-state smoother (displacement/swing_smoother.hpp), so the written path has no jump at the landings.
+// error-state smoother (displacement/swing_smoother.hpp), so the written path has no jump at the landings; or,
+// with zupt_smoother.enabled, every sample's position and velocity come from the stance-long zero-velocity filter
+// and its smoother (displacement/zupt_smoother.hpp).
 
 #include <optional>
 
@@ -24,6 +26,7 @@
 #include "mmocap/displacement/foot_ins.hpp"
 #include "mmocap/displacement/rolling_rest.hpp"
 #include "mmocap/displacement/swing_smoother.hpp"
+#include "mmocap/displacement/zupt_smoother.hpp"
 #include "mmocap/gait/strides.hpp"
 #include "mmocap/orientation/estimate.hpp"
 #include "mmocap/pipeline/estimate.hpp"
@@ -41,6 +44,9 @@ struct FeetOptions {
   displacement::FootInsParams foot_ins;
   // Each swing corrected by an error-state smoother between its two stances (swing_smoother.hpp).
   displacement::SwingSmootherParams swing_smoother;
+  // Instead: one zero-velocity filter through the whole series with every stance sample's zero velocity, smoothed
+  // (zupt_smoother.hpp; its forward filter alone with smooth = false).
+  displacement::ZuptSmootherParams zupt_smoother;
   // The stances the still test misses (rolling and running feet; displacement/rolling_rest.hpp); none: off.
   std::optional<displacement::RollingRestParams> rolling_rest = displacement::RollingRestParams{};
   double stand_margin_s = 0.5;        // phase `stand`: no foot in a swing within this time before or after, s

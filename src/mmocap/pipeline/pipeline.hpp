@@ -14,6 +14,7 @@
 #include "mmocap/displacement/foot_anchoring.hpp"
 #include "mmocap/displacement/foot_ins.hpp"
 #include "mmocap/displacement/swing_smoother.hpp"
+#include "mmocap/displacement/zupt_smoother.hpp"
 #include "mmocap/gait/gait_pattern.hpp"
 #include "mmocap/gait/support_leg.hpp"
 #include "mmocap/kinematics/body_kinematics.hpp"
@@ -35,6 +36,7 @@ struct PipelineParams {
   displacement::DisplacementParams displacement;
   displacement::FootInsParams foot_ins;
   displacement::SwingSmootherParams swing_smoother;  // the feet-alone strapdowns' per-stride smoother
+  displacement::ZuptSmootherParams zupt_smoother;    // ... or their stance-long zero-velocity filter
   displacement::FootAnchoringParams foot_anchoring;
   // Move the pelvis sensor's acceleration to the root (rigid-body lever arm from its gyroscope); the INT
   // baseline never does, as in the paper.
