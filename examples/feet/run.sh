@@ -48,6 +48,18 @@ for f in short long; do
   echo "${f}_walk.csv --swing-smoother: mmocap ${line#*: }"
 done
 
+echo "== opt-in: the stance-long zero-velocity filter (--zupt-filter smoothed, and its forward filter alone: causal;"
+echo "   set looking at gaitmap and x-io, the simulations held out): gaitmap's stride lengths and x-io's loops"
+for mode in smoothed causal; do
+  "$mmocap" gait --zupt-filter $mode "$data/gaitmap/imu_sample.csv" -o "$out/gaitmap-zf-$mode.csv" > /dev/null
+  echo -n "gaitmap --zupt-filter $mode:"
+  python3 "$here/compare.py" gaitmap "$out/gaitmap-zf-$mode.csv" "$data/gaitmap" | sed -n 2p
+  for f in short long; do
+    line=$("$mmocap" gait --zupt-filter $mode "$data/xio-gait-tracking/${f}_walk.csv" -o "$out/$f-zf-$mode.csv" | grep "ends")
+    echo "${f}_walk.csv --zupt-filter $mode: mmocap ${line#*: }"
+  done
+done
+
 echo "== simulated (mems noise, 200 Hz; the feet only), stride length against the simulator's foot truth"
 for scenario in walk-line walk-circle run; do
   for seed in 1 2 3; do
@@ -59,6 +71,11 @@ for scenario in walk-line walk-circle run; do
   "$mmocap" gait --swing-smoother "$out/$scenario-1.csv" -o "$out/$scenario-1.sm.csv" > /dev/null
   echo -n "$scenario seed 1 --swing-smoother: "
   python3 "$here/compare.py" truth "$out/$scenario-1.sm.csv" "$out/$scenario-1.truth.csv" | cut -d: -f2-
+  for seed in 1 2 3; do
+    "$mmocap" gait --zupt-filter smoothed "$out/$scenario-$seed.csv" -o "$out/$scenario-$seed.zf.csv" > /dev/null
+    echo -n "$scenario seed $seed --zupt-filter smoothed: "
+    python3 "$here/compare.py" truth "$out/$scenario-$seed.zf.csv" "$out/$scenario-$seed.truth.csv" | cut -d: -f2-
+  done
 done
 
 echo "== BVH-driven (CMU clips driving the simulator, docs/SIMULATOR.md; mems noise, 200 Hz; the feet only)"
@@ -70,6 +87,9 @@ for clip in cmu_16_15_walk cmu_131_01_start_walk_stop_meters cmu_09_03_run cmu_1
     "$mmocap" gait --swing-smoother "$out/$clip.csv" -o "$out/$clip.sm.csv" > /dev/null
     echo -n "$clip --swing-smoother: "
     python3 "$here/compare.py" truth "$out/$clip.sm.csv" "$out/$clip.truth.csv" | cut -d: -f2-
+    "$mmocap" gait --zupt-filter smoothed "$out/$clip.csv" -o "$out/$clip.zf.csv" > /dev/null
+    echo -n "$clip --zupt-filter smoothed: "
+    python3 "$here/compare.py" truth "$out/$clip.zf.csv" "$out/$clip.truth.csv" | cut -d: -f2-
   else
     echo "refused: ${msg#*: error: }" | cut -c1-200
   fi
