@@ -521,7 +521,6 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
   }
   // Flight knots (acceleration exactly -g) keep their derivatives; the others get theirs from their neighbours.
   auto is_flight = [](const Knot& k) { return k.a == -kGravity_mps2; };
-  std::vector<std::pair<double, double>> flights;
   std::vector<std::size_t> flight_steps;  // the step whose heel strike ends each flight
   auto fill_z = [&](const std::vector<Knot>& kk) {
     std::vector<Knot> filled = fill_derivatives(kk);
@@ -543,7 +542,6 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
         const double v_up = 0.5 * kGravity_mps2 * t_flight;
         kr.push_back({to_prev, z_hs, v_up, -kGravity_mps2});
         kr.push_back({st.t_hs, z_hs, -v_up, -kGravity_mps2});
-        flights.emplace_back(to_prev, st.t_hs);
         flight_steps.push_back(k);
       } else {
         kr.push_back({st.t_hs, z_hs, 0.0, 0.0});
@@ -554,23 +552,29 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
     kr.push_back(kz.back());
     kz = kr;
   }
+  // The flight windows (kz[i], kz[i + 1]): in time order, and fixed from here on (only their heights change).
+  struct FlightWindow {
+    std::size_t i;
+    double begin_s, end_s;
+  };
+  std::vector<FlightWindow> windows;
+  for (std::size_t i = 0; i + 1 < kz.size(); ++i) {
+    if (is_flight(kz[i]) && is_flight(kz[i + 1])) windows.push_back({i, kz[i].t_s, kz[i + 1].t_s});
+  }
   // Running: the body is lowest at mid-stance (the legs absorb, then push): each stance knot between two flights
   // stays 4 cm below them (again whenever a flight is lowered). Lowering never over-stretches a leg.
   // Consecutive flights also differ by at most 3 cm in height (a runner does not bob by more from step to step).
   auto lowest_at_mid_stance = [&] {
     if (!running) return;
-    std::vector<std::size_t> fl;  // first knot of each flight
-    for (std::size_t i = 0; i + 1 < kz.size(); ++i) {
-      if (is_flight(kz[i]) && is_flight(kz[i + 1])) fl.push_back(i);
-    }
     for (int pass = 0; pass < 2; ++pass) {
-      for (std::size_t j = 0; j < fl.size(); ++j) {
+      for (std::size_t j = 0; j < windows.size(); ++j) {
         double cap = 1e9;
-        if (j > 0) cap = std::min(cap, kz[fl[j - 1]].x + 0.03);
-        if (j + 1 < fl.size()) cap = std::min(cap, kz[fl[j + 1]].x + 0.03);
-        if (kz[fl[j]].x > cap) {
-          kz[fl[j]].x = cap;
-          kz[fl[j] + 1].x = cap;
+        if (j > 0) cap = std::min(cap, kz[windows[j - 1].i].x + 0.03);
+        if (j + 1 < windows.size()) cap = std::min(cap, kz[windows[j + 1].i].x + 0.03);
+        const std::size_t f = windows[j].i;
+        if (kz[f].x > cap) {
+          kz[f].x = cap;
+          kz[f + 1].x = cap;
         }
       }
     }
@@ -578,10 +582,11 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
       if (is_flight(kz[i])) continue;
       if (is_flight(kz[i - 1]) && is_flight(kz[i + 1])) {
         kz[i].x = std::min(kz[i].x, std::min(kz[i - 1].x, kz[i + 1].x) - 0.04);
-      } else if (!fl.empty()) {
+      } else if (!windows.empty()) {
         // Starting and stopping steps: no higher than the nearest flight allows.
         double nearest = 1e9, z_near = 0.0;
-        for (std::size_t f : fl) {
+        for (const FlightWindow& w : windows) {
+          const std::size_t f = w.i;
           const double d = std::min(std::abs(kz[f].t_s - kz[i].t_s), std::abs(kz[f + 1].t_s - kz[i].t_s));
           if (d < nearest) {
             nearest = d;
@@ -608,19 +613,10 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
       return z;
     };
     Dents dents(t_w);
-    // The flight windows (kz[i], kz[i + 1]): in time order, and fixed from here on (only their heights change).
-    struct Window {
-      std::size_t i;
-      double begin_s, end_s;
-    };
-    std::vector<Window> windows;
-    for (std::size_t i = 0; i + 1 < kz.size(); ++i) {
-      if (is_flight(kz[i]) && is_flight(kz[i + 1])) windows.push_back({i, kz[i].t_s, kz[i + 1].t_s});
-    }
     // The window with begin - margin <= tt <= end + margin (strict: < and <), if any: the first that ends at or
     // after tt - margin, where it has begun (no later one has).
-    auto window_near = [&](double tt, double margin, bool strict) -> const Window* {
-      const auto it = std::partition_point(windows.begin(), windows.end(), [&](const Window& w) {
+    auto window_near = [&](double tt, double margin, bool strict) -> const FlightWindow* {
+      const auto it = std::partition_point(windows.begin(), windows.end(), [&](const FlightWindow& w) {
         return strict ? !(tt < w.end_s + margin) : !(tt <= w.end_s + margin);
       });
       if (it == windows.end()) return nullptr;
@@ -630,15 +626,15 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
     auto room = [&](double tt) {
       double r = std::min(tt - t_w, t_end - tt);
       const auto after = std::partition_point(windows.begin(), windows.end(),
-                                              [&](const Window& w) { return !(tt < w.begin_s); });
+                                              [&](const FlightWindow& w) { return !(tt < w.begin_s); });
       if (after != windows.end()) r = std::min(r, after->begin_s - tt);
       const auto before = std::partition_point(windows.begin(), windows.end(),
-                                               [&](const Window& w) { return tt > w.end_s; });
+                                               [&](const FlightWindow& w) { return tt > w.end_s; });
       if (before != windows.begin()) r = std::min(r, tt - std::prev(before)->end_s);
       return r;
     };
     auto flight_at = [&](double tt) -> std::optional<std::size_t> {
-      if (const Window* w = window_near(tt, 0.03, false)) return w->i;
+      if (const FlightWindow* w = window_near(tt, 0.03, false)) return w->i;
       return std::nullopt;
     };
     Track Z;
@@ -677,7 +673,7 @@ void PlanBuilder::walk_impl(const Path& path, const WalkParams& P, bool running,
           std::size_t i = fl ? *fl : 0;
           if (!fl) {
             double best = 1e9;
-            for (const Window& w : windows) {
+            for (const FlightWindow& w : windows) {
               const double d = std::min(std::abs(tf - w.begin_s), std::abs(tf - w.end_s));
               if (d < best) {
                 best = d;
