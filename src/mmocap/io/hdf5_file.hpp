@@ -74,18 +74,26 @@ inline Shape dataset_shape(const std::string& path, const std::string& name, hid
   return {static_cast<std::size_t>(dims[0]), rank == 2 ? static_cast<std::size_t>(dims[1]) : 1};
 }
 
-inline std::vector<double> read_doubles(const std::string& path, hid_t file, std::uint64_t file_bytes, const std::string& name,
-                                 std::size_t cols, std::size_t& rows, const char* expected) {
-  Handle dset(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose);
-  if (!dset.ok()) fail_input(path, 0, "no dataset '" + name + "' (" + expected + ")");
-  const Shape shape = dataset_shape(path, name, dset.get(), file_bytes);
+// Checks an opened dataset (dset < 0: the file has none of that name) of numbers in `cols` columns: its shape
+// against the file's size (dataset_shape), its columns and its type; `expected` says what the file should hold.
+inline Shape numeric_shape(const std::string& path, hid_t dset, const std::string& name, std::uint64_t file_bytes,
+                           std::size_t cols, const char* expected) {
+  if (dset < 0) fail_input(path, 0, "no dataset '" + name + "' (" + expected + ")");
+  const Shape shape = dataset_shape(path, name, dset, file_bytes);
   if (shape.cols != cols) {
     fail_input(path, 0, "dataset '" + name + "': expected " + std::to_string(cols) + " columns, found " +
                             std::to_string(shape.cols));
   }
-  Handle type(H5Dget_type(dset.get()), H5Tclose);
+  Handle type(H5Dget_type(dset), H5Tclose);
   const H5T_class_t cls = H5Tget_class(type.get());
   if (cls != H5T_FLOAT && cls != H5T_INTEGER) fail_input(path, 0, "dataset '" + name + "': expected numbers");
+  return shape;
+}
+
+inline std::vector<double> read_doubles(const std::string& path, hid_t file, std::uint64_t file_bytes, const std::string& name,
+                                 std::size_t cols, std::size_t& rows, const char* expected) {
+  Handle dset(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose);
+  const Shape shape = numeric_shape(path, dset.get(), name, file_bytes, cols, expected);
   std::vector<double> values(shape.rows * shape.cols);
   if (!values.empty() &&
       H5Dread(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0) {

@@ -135,18 +135,10 @@ struct RecordingHdf5Stream::Impl {
     while (!handles.empty()) handles.pop_back();  // datasets before their file
   }
 
-  // Opens a dataset and checks its shape against the file's size, its columns and (but for time) time's rows.
+  // Opens a dataset and checks it (hdf5::numeric_shape) and (but for time) its rows against time's.
   hid_t open(const std::string& name, std::size_t cols) {
     hid_t dset = handles.emplace_back(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose).get();
-    if (dset < 0) fail_input(path, 0, "no dataset '" + name + "' (" + kExpected + ")");
-    const hdf5::Shape shape = hdf5::dataset_shape(path, name, dset, file_bytes);
-    if (shape.cols != cols) {
-      fail_input(path, 0, "dataset '" + name + "': expected " + std::to_string(cols) + " columns, found " +
-                              std::to_string(shape.cols));
-    }
-    Handle type(H5Dget_type(dset), H5Tclose);
-    const H5T_class_t cls = H5Tget_class(type.get());
-    if (cls != H5T_FLOAT && cls != H5T_INTEGER) fail_input(path, 0, "dataset '" + name + "': expected numbers");
+    const hdf5::Shape shape = hdf5::numeric_shape(path, dset, name, file_bytes, cols, kExpected);
     if (time >= 0 && shape.rows != rows) {
       fail_input(path, 0, "dataset '" + name + "': expected " + std::to_string(rows) + " rows (as time), found " +
                               std::to_string(shape.rows));
