@@ -6,8 +6,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include "mmocap/core/error.hpp"
+#include "mmocap/io/csv_reader.hpp"
 #include "input_error.hpp"
 #include "temp_dir.hpp"
 #include "test_paths.hpp"
@@ -163,6 +165,50 @@ TEST(RecordingCsv, LongFileIsReadAcrossBufferBlocks) {
   const Recording rec = read_recording_csv(path);
   ASSERT_EQ(rec.size(), 60000u);
   for (int i = 0; i < 60000; i += 997) EXPECT_DOUBLE_EQ(rec.sensors[0].samples[i].acc_S.x(), i);
+}
+
+// The recordings' one-pass row parser against the general path (next_row, then number per column), on rows of
+// every kind of field: plain numbers, empty, spaces, '+', nan, inf, out of range, text, too few or many fields.
+TEST(CsvReader, OnePassNumbersAreTheGeneralPathsValuesAndErrors) {
+  const std::vector<std::string> kinds = {"1.5", "-0.25e-3", "7", "", " 2", "3 ", "+4", "nan", "NaN", "inf", "-inf",
+                                          "1e400", ".5", "5.", "-", "abc", "1.5x", "0x10", "1,2", "\t9"};
+  test::TempDir dir;
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<std::size_t> kind(0, kinds.size() - 1);
+  for (int file = 0; file < 400; ++file) {
+    const std::string path = dir.file("row" + std::to_string(file) + ".csv");
+    {
+      std::ofstream out(path);
+      out << "time,a,b,c\n";
+      for (int row = 0; row < 3; ++row) {
+        for (int c = 0; c < 4; ++c) out << (c ? "," : "") << (rng() % 3 ? kinds[kind(rng) % 3] : kinds[kind(rng)]);
+        out << "\n";
+      }
+    }
+    // Each path's values or its error, row by row.
+    auto general = [&] {
+      std::vector<double> all;
+      CsvReader csv(path);
+      while (csv.next_row()) {
+        for (std::size_t c = 0; c < 4; ++c) all.push_back(csv.number(c));
+      }
+      return all;
+    };
+    auto one_pass = [&] {
+      std::vector<double> all, row(4);
+      CsvReader csv(path);
+      while (csv.next_numbers(row)) all.insert(all.end(), row.begin(), row.end());
+      return all;
+    };
+    std::vector<double> a, b;
+    const std::string error_a = test::input_error_of([&] { a = general(); });
+    const std::string error_b = test::input_error_of([&] { b = one_pass(); });
+    EXPECT_EQ(error_a, error_b) << path;
+    ASSERT_EQ(a.size(), b.size()) << path;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_TRUE(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i]))) << path << " value " << i;
+    }
+  }
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <system_error>
 
 #include "mmocap/core/error.hpp"
 #include "mmocap/io/input_limits.hpp"
@@ -30,6 +31,26 @@ std::string quoted(std::string_view s) {
   std::string out(s.substr(0, kMax));
   if (s.size() > kMax) out += "...";
   return "'" + out + "'";
+}
+
+// The row's fields as numbers in one pass, where each is a plain number or empty (NaN); false for anything else
+// (spaces, a '+', text, another field count), which the general path then parses or refuses.
+bool parse_plain_numbers(std::string_view line, std::span<double> values) {
+  const char* p = line.data();
+  const char* const end = p + line.size();
+  for (std::size_t c = 0; c < values.size(); ++c) {
+    if (p == end || *p == ',') {
+      values[c] = std::numeric_limits<double>::quiet_NaN();
+    } else {
+      const auto result = fast_float::from_chars(p, end, values[c]);
+      if (result.ec != std::errc()) return false;
+      p = result.ptr;
+    }
+    if (c + 1 == values.size()) return p == end;
+    if (p == end || *p != ',') return false;
+    ++p;
+  }
+  return false;
 }
 
 }  // namespace
@@ -145,7 +166,8 @@ bool CsvReader::read_line(std::string_view& line) {
   }
 }
 
-void CsvReader::split(std::string_view line) {
+void CsvReader::split(std::string_view line) const {
+  fields_split_ = true;
   fields_.clear();
   std::size_t pos = 0;
   for (;;) {
@@ -163,16 +185,36 @@ bool CsvReader::next_row() {
   std::string_view line;
   while (read_line(line)) {
     if (line.empty() || line.starts_with(comment_prefix_) || trim(line).empty()) continue;
+    row_ = line;
     split(line);
-    if (fields_.size() != header_.size()) {
-      std::string what = "expected " + std::to_string(header_.size()) + " fields as in the header, found " +
-                         std::to_string(fields_.size());
-      if (last_line_unterminated_ && fields_.size() < header_.size()) what += " (truncated last line)";
-      fail(what);
-    }
+    check_field_count();
     return true;
   }
   return false;
+}
+
+bool CsvReader::next_numbers(std::span<double> values) {
+  std::string_view line;
+  while (read_line(line)) {
+    if (line.empty() || line.starts_with(comment_prefix_)) continue;
+    row_ = line;
+    fields_split_ = false;
+    if (parse_plain_numbers(line, values)) return true;
+    if (trim(line).empty()) continue;
+    split(line);
+    check_field_count();
+    for (std::size_t c = 0; c < values.size(); ++c) values[c] = number(c);
+    return true;
+  }
+  return false;
+}
+
+void CsvReader::check_field_count() const {
+  if (fields_.size() == header_.size()) return;
+  std::string what = "expected " + std::to_string(header_.size()) + " fields as in the header, found " +
+                     std::to_string(fields_.size());
+  if (last_line_unterminated_ && fields_.size() < header_.size()) what += " (truncated last line)";
+  fail(what);
 }
 
 std::size_t CsvReader::estimate_remaining_rows() const {
@@ -180,10 +222,13 @@ std::size_t CsvReader::estimate_remaining_rows() const {
   return (file_bytes_ - consumed_bytes_) / row_bytes_ + 1;
 }
 
-std::string_view CsvReader::field(std::size_t column) const { return fields_[column]; }
+std::string_view CsvReader::field(std::size_t column) const {
+  if (!fields_split_) split(row_);
+  return fields_[column];
+}
 
 double CsvReader::number(std::size_t column) const {
-  std::string_view text = fields_[column];
+  std::string_view text = field(column);
   if (!text.empty() && (text.front() == ' ' || text.back() == ' ')) text = trim(text);
   if (text.empty()) return std::numeric_limits<double>::quiet_NaN();
   double value = 0.0;

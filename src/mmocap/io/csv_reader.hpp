@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -43,6 +44,10 @@ class CsvReader {
   // Advances to the next data row; false at the end of the file. Comment and blank lines are skipped. Throws
   // InputError when the row's field count differs from the header's (naming a truncated last line as such).
   bool next_row();
+  // next_row() and number() of every column at once (values holds header().size()), in one pass over the row
+  // where every field is a plain number or empty (the recordings' rows): the same values and the same errors.
+  // field() still gives the row's text.
+  bool next_numbers(std::span<double> values);
 
   std::size_t line() const { return line_; }  // 1-based line number of the current row
   // Rows still to come, guessed from the file's size and the current row's length (for reserving memory).
@@ -63,7 +68,8 @@ class CsvReader {
  private:
   void open();                             // the file, and its size
   bool read_line(std::string_view& line);  // false at end of file
-  void split(std::string_view line);
+  void split(std::string_view line) const;
+  void check_field_count() const;
 
   std::string path_;
   std::string comment_prefix_;
@@ -81,7 +87,10 @@ class CsvReader {
   std::size_t line_ = 0;
   std::vector<std::string> header_;
   std::vector<std::string> comments_;
-  std::vector<std::string_view> fields_;
+  // The current row's fields, split when asked for (next_numbers() does not need them).
+  std::string_view row_;
+  mutable std::vector<std::string_view> fields_;
+  mutable bool fields_split_ = false;
   std::size_t row_bytes_ = 0;
   std::size_t file_bytes_ = 0;
   std::size_t consumed_bytes_ = 0;

@@ -35,9 +35,6 @@ std::string column_name(std::string_view sensor, std::size_t channel, std::size_
   return std::string(sensor) + "_" + std::string(kChannels[channel]) + "_" + std::string(kAxes[axis]);
 }
 
-Eigen::Vector3d& channel_of(ImuSample& s, std::size_t channel) {
-  return channel == 0 ? s.acc_S : (channel == 1 ? s.gyr_S : s.mag_S);
-}
 const Eigen::Vector3d& channel_of(const ImuSample& s, std::size_t channel) {
   return channel == 0 ? s.acc_S : (channel == 1 ? s.gyr_S : s.mag_S);
 }
@@ -69,7 +66,8 @@ RecordingCsvStream::RecordingCsvStream(const std::string& path) : csv_(std::make
     }
     const auto si = static_cast<std::size_t>(s - rec.sensors.data());
     present[si][channel][axis] = true;
-    channels_.push_back({c, si, channel, axis});
+    if (si == columns_.size()) columns_.emplace_back().fill(CsvReader::npos);
+    columns_[si][3 * channel + axis] = c;
   }
   for (std::size_t si = 0; si < rec.sensors.size(); ++si) {
     const std::string& sensor = rec.sensors[si].name;
@@ -98,8 +96,10 @@ bool RecordingCsvStream::next(Recording& chunk, std::size_t max_rows) {
   chunk.time_s.clear();
   for (auto& s : chunk.sensors) s.samples.clear();
   for (auto& e : chunk.extra) e.values.clear();
-  while (chunk.size() < max_rows && csv.next_row()) {
-    const double t = csv.required_number(time_col_);
+  row_.resize(csv.header().size());
+  while (chunk.size() < max_rows && csv.next_numbers(row_)) {
+    const double t = row_[time_col_];
+    if (std::isnan(t)) csv.fail("column 'time': expected a number, found an empty or NaN value");
     if (!std::isfinite(t)) csv.fail("column 'time': expected a finite time in seconds");
     if (steps_.samples() > 0 && !(t > last_time_s_)) {
       csv.fail("time " + std::string(csv.field(time_col_)) +
@@ -113,12 +113,16 @@ bool RecordingCsvStream::next(Recording& chunk, std::size_t max_rows) {
     last_time_s_ = t;
     steps_.add(t);
     chunk.time_s.push_back(t);
-    for (auto& s : chunk.sensors) s.samples.emplace_back();
-    for (const ChannelColumn& cc : channels_) {
-      channel_of(chunk.sensors[cc.sensor].samples.back(), cc.channel)[static_cast<Eigen::Index>(cc.axis)] =
-          csv.number(cc.column);
+    for (std::size_t si = 0; si < columns_.size(); ++si) {
+      const std::array<std::size_t, 9>& c = columns_[si];
+      ImuSample& sample = chunk.sensors[si].samples.emplace_back();
+      sample.acc_S = {row_[c[0]], row_[c[1]], row_[c[2]]};
+      sample.gyr_S = {row_[c[3]], row_[c[4]], row_[c[5]]};
+      if (c[6] != CsvReader::npos) sample.mag_S = {row_[c[6]], row_[c[7]], row_[c[8]]};
+      // A sample with any NaN in acc or gyr is a dropped sample as a whole: no filter sees half a sample.
+      if (!sample.has_inertial()) sample = ImuSample{};
     }
-    for (std::size_t e = 0; e < extra_cols_.size(); ++e) chunk.extra[e].values.push_back(csv.number(extra_cols_[e]));
+    for (std::size_t e = 0; e < extra_cols_.size(); ++e) chunk.extra[e].values.push_back(row_[extra_cols_[e]]);
   }
   if (chunk.time_s.empty()) {
     if (steps_.samples() == 0) fail_input(header_.source, csv.line(), "no samples after the header");
@@ -126,12 +130,6 @@ bool RecordingCsvStream::next(Recording& chunk, std::size_t max_rows) {
       check_rate_hz(1.0 / steps_.median(), header_.source, 0, "column 'time' (median step)");
     }
     return false;
-  }
-  // A sample with any NaN in acc or gyr is a dropped sample as a whole: no filter sees half a sample.
-  for (auto& s : chunk.sensors) {
-    for (auto& sample : s.samples) {
-      if (!sample.has_inertial()) sample = ImuSample{};
-    }
   }
   return true;
 }

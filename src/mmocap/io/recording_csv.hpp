@@ -3,6 +3,7 @@
 // <sensor>_{acc,gyr,mag}_{x,y,z} columns in any order. Any sensor name is accepted; unknown columns are kept.
 // The file is streamed: its text is never held in memory whole.
 
+#include <array>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -36,17 +37,13 @@ class RecordingCsvStream {
   bool next(Recording& chunk, std::size_t max_rows);
 
  private:
-  struct ChannelColumn {
-    std::size_t column = 0;
-    std::size_t sensor = 0;
-    std::size_t channel = 0;  // acc, gyr, mag
-    std::size_t axis = 0;     // x, y, z
-  };
   std::unique_ptr<CsvReader> csv_;
   Recording header_;
   std::size_t time_col_ = 0;
-  std::vector<ChannelColumn> channels_;
+  // Per sensor of header(), the columns of acc x, y, z, gyr x, y, z, mag x, y, z (CsvReader::npos: no magnetometer).
+  std::vector<std::array<std::size_t, 9>> columns_;
   std::vector<std::size_t> extra_cols_;
+  std::vector<double> row_;  // the current row's fields as numbers
   TimeStepCounter steps_;
   double last_time_s_ = kNaN;
 };
