@@ -10,6 +10,7 @@
 
 #include "mmocap/core/error.hpp"
 #include "mmocap/core/recording.hpp"
+#include "mmocap/io/fixed_decimal.hpp"
 #include "mmocap/io/output_file.hpp"
 
 namespace mmocap {
@@ -152,9 +153,18 @@ std::string make_bvh(const Trajectory& traj, const Body& body, const std::string
 
   fmt::memory_buffer out;
   auto it = std::back_inserter(out);
-  auto vec = [&](const Eigen::Vector3d& v_W) {
+  // A vector of W in the file's frame and unit, "x y z".
+  auto append_vec = [&](fmt::memory_buffer& b, const Eigen::Vector3d& v_W) {
     const Eigen::Vector3d v = scale * (R_FW * v_W);
-    return fmt::format("{:.{}f} {:.{}f} {:.{}f}", v.x(), decimals, v.y(), decimals, v.z(), decimals);
+    for (int a = 0; a < 3; ++a) {
+      if (a > 0) b.push_back(' ');
+      append_fixed(b, v[a], decimals);
+    }
+  };
+  auto vec = [&](const Eigen::Vector3d& v_W) {
+    fmt::memory_buffer b;
+    append_vec(b, v_W);
+    return fmt::to_string(b);
   };
 
   // Hierarchy: pelvis { thigh_l { shank_l { foot_l { End Site } } } thigh_r { ... } }.
@@ -197,7 +207,7 @@ std::string make_bvh(const Trajectory& traj, const Body& body, const std::string
       const Eigen::Quaterniond q_WB = c.q[index(seg)][k].slerp(w, c.q[index(seg)][k1]);
       q_FJ[index(seg)] = q_FW * q_WB * q_WF;  // the joint frame: B with F's axis names
     }
-    fmt::format_to(it, "{}", vec(p_W));
+    append_vec(out, p_W);
     for (Segment seg : kOrder) {
       const JointDef& j = kJoints[index(seg)];
       const Eigen::Quaterniond q_PJ =
@@ -206,7 +216,10 @@ std::string make_bvh(const Trajectory& traj, const Body& body, const std::string
       Eigen::Vector3d deg = zxy_angles(q_PJ) * (180.0 / std::numbers::pi);
       for (int a = 0; a < 3; ++a) deg[a] = unwrap_deg(deg[a], prev_deg[index(seg)][a]);
       prev_deg[index(seg)] = deg;
-      fmt::format_to(it, " {:.6f} {:.6f} {:.6f}", deg[0], deg[1], deg[2]);
+      for (int a = 0; a < 3; ++a) {
+        out.push_back(' ');
+        append_fixed(out, deg[a], 6);
+      }
     }
     out.push_back('\n');
     if (progress != nullptr) progress->advance();

@@ -11,6 +11,7 @@
 #include "mmocap/core/recording.hpp"
 #include "mmocap/io/bvh_export.hpp"
 #include "mmocap/io/csv_reader.hpp"
+#include "mmocap/io/fixed_decimal.hpp"
 
 namespace mmocap {
 
@@ -173,10 +174,13 @@ std::string make_opensense_orientations(const Trajectory& traj, const Body& body
   for (Segment s : kColumnOrder) fmt::format_to(it, "\t{}", opensense_imu_name(s));
   b.push_back('\n');
   for (std::size_t i = 0; i < traj.size(); ++i) {
-    fmt::format_to(it, "{:.6f}", traj.time_s[i]);
+    append_fixed(b, traj.time_s[i], 6);
     for (Segment s : kColumnOrder) {
       const Eigen::Quaterniond& q = q_GS[index(s)][i];
-      fmt::format_to(it, "\t{:.9f},{:.9f},{:.9f},{:.9f}", q.w(), q.x(), q.y(), q.z());
+      for (int c = 0; c < 4; ++c) {
+        b.push_back(c == 0 ? '\t' : ',');
+        append_fixed(b, q.coeffs()[(c + 3) % 4], 9);  // w, x, y, z (Eigen keeps x, y, z, w)
+      }
     }
     b.push_back('\n');
   }
@@ -194,7 +198,12 @@ std::string make_opensim_root_motion(const Trajectory& traj, const Body& body, c
                  name, traj.size());
   for (std::size_t i = 0; i < traj.size(); ++i) {
     const Eigen::Vector3d p = q_GW * (p_W[i] + lift_W);
-    fmt::format_to(it, "{:.6f}\t{:.6f}\t{:.6f}\t{:.6f}\n", traj.time_s[i], p.x(), p.y(), p.z());
+    append_fixed(b, traj.time_s[i], 6);
+    for (int a = 0; a < 3; ++a) {
+      b.push_back('\t');
+      append_fixed(b, p[a], 6);
+    }
+    b.push_back('\n');
   }
   return fmt::to_string(b);
 }
