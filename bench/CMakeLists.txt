@@ -10,3 +10,8 @@ foreach(src ${MMOCAP_BENCH_SOURCES})
   target_compile_definitions(mmocap_bench_${name} PRIVATE MMOCAP_SHARED_DATA="${shared_data}")
   mmocap_target_options(mmocap_bench_${name})
 endforeach()
+
+# Not a benchmark: draws the measurements of `scripts/speed.sh BUILD --scaling` (docs/PERFORMANCE.md).
+add_executable(mmocap_scaling_figure figures/scaling_figure.cpp)
+target_link_libraries(mmocap_scaling_figure PRIVATE mmocap::mmocap CLI11::CLI11 fmt::fmt)
+mmocap_target_options(mmocap_scaling_figure)
