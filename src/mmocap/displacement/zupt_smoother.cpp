@@ -19,6 +19,7 @@ ZuptSmoother::ZuptSmoother(const ZuptSmootherParams& params, std::size_t capacit
   v_.reserve(capacity);
   p_.reserve(capacity);
   b_.reserve(capacity);
+  a_.reserve(capacity);
   if (params_.smooth) {
     P_post_.reserve(capacity);
     Phi_.reserve(capacity);
@@ -34,6 +35,7 @@ void ZuptSmoother::begin(const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& 
   v_.clear();
   p_.clear();
   b_.clear();
+  a_.clear();
   P_post_.clear();
   Phi_.clear();
   dt_.clear();
@@ -46,14 +48,16 @@ void ZuptSmoother::begin(const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& 
   const double tilt2 = params_.tilt_prior_rad * params_.tilt_prior_rad;
   const double v2 = params_.zero_velocity_mps * params_.zero_velocity_mps;
   const double b2 = params_.gyro_bias_prior_rad_s * params_.gyro_bias_prior_rad_s;
+  const double a2 = params_.acc_bias_prior_mps2 * params_.acc_bias_prior_mps2;
   // The heading is W's (the start's, whatever it is); the position starts at the origin (a small variance keeps
   // the backward pass' predicted covariance invertible).
-  d << tilt2, tilt2, 1e-6, v2, v2, v2, 1e-6, 1e-6, 1e-6, b2, b2, b2;
+  d << tilt2, tilt2, 1e-6, v2, v2, v2, 1e-6, 1e-6, 1e-6, b2, b2, b2, a2, a2, a2;
   P_ = d.asDiagonal();
   q_.push_back(q_WS.normalized());
   v_.push_back(Eigen::Vector3d::Zero());
   p_.push_back(Eigen::Vector3d::Zero());
   b_.push_back(Eigen::Vector3d::Zero());
+  a_.push_back(Eigen::Vector3d::Zero());
   if (params_.smooth) {
     P_post_.push_back(P_);
     Phi_.push_back(Cov::Identity());
@@ -66,7 +70,8 @@ void ZuptSmoother::add_process_noise(Cov& P, double dt) const {
   const auto& p = params_;
   P.diagonal().head<3>().array() += p.gyro_noise_rad_sqrt_s * p.gyro_noise_rad_sqrt_s * dt;
   P.diagonal().segment<3>(3).array() += p.acc_noise_mps_sqrt_s * p.acc_noise_mps_sqrt_s * dt;
-  P.diagonal().tail<3>().array() += p.gyro_bias_walk_rad_s_sqrt_s * p.gyro_bias_walk_rad_s_sqrt_s * dt;
+  P.diagonal().segment<3>(9).array() += p.gyro_bias_walk_rad_s_sqrt_s * p.gyro_bias_walk_rad_s_sqrt_s * dt;
+  P.diagonal().tail<3>().array() += p.acc_bias_walk_mps2_sqrt_s * p.acc_bias_walk_mps2_sqrt_s * dt;
 }
 
 void ZuptSmoother::scalar_update(const State& h, double z, double r) {
@@ -85,9 +90,9 @@ void ZuptSmoother::step(double dt, const Eigen::Vector3d& f_S, const Eigen::Vect
   if (q_.size() >= capacity_) throw std::logic_error("ZuptSmoother: more samples than its capacity");
   const Eigen::Vector3d e_z = Eigen::Vector3d::UnitZ();
   const Eigen::Quaterniond q0 = q_.back();
-  const Eigen::Vector3d b = b_.back();
+  const Eigen::Vector3d b = b_.back(), a = a_.back();
   Eigen::Quaterniond q1 = (q0 * rotation::exp_map((0.5 * (omega_prev_ + omega_S) - b) * dt)).normalized();
-  const Eigen::Vector3d f0_W = q0 * f_prev_, f1_W = q1 * f_S;
+  const Eigen::Vector3d f0_W = q0 * (f_prev_ - a), f1_W = q1 * (f_S - a);
   Eigen::Vector3d v1 = v_.back() + (0.5 * (f0_W + f1_W) - g_ * e_z) * dt;
   Eigen::Vector3d p1 = p_.back() + v1 * dt;
   f_prev_ = f_S;
@@ -97,6 +102,8 @@ void ZuptSmoother::step(double dt, const Eigen::Vector3d& f_S, const Eigen::Vect
   Cov Phi = Cov::Identity();
   Phi.block<3, 3>(0, 9) = R * dt;
   Phi.block<3, 3>(3, 0) = -rotation::skew(0.5 * (f0_W + f1_W)) * dt;
+  Phi.block<3, 3>(3, 12) = R * dt;
+  Phi.block<3, 3>(6, 12) = Phi.block<3, 3>(3, 12) * dt;
   Phi.block<3, 3>(6, 0) = Phi.block<3, 3>(3, 0) * dt;  // dp' = dp + dv' dt
   Phi.block<3, 3>(6, 3) = Eigen::Matrix3d::Identity() * dt;
   P_ = Phi * P_ * Phi.transpose();
@@ -130,7 +137,8 @@ void ZuptSmoother::step(double dt, const Eigen::Vector3d& f_S, const Eigen::Vect
   q_.push_back(q1);
   v_.push_back(v1);
   p_.push_back(p1);
-  b_.push_back(updated ? Eigen::Vector3d(b + x_.tail<3>()) : b);
+  b_.push_back(updated ? Eigen::Vector3d(b + x_.segment<3>(9)) : b);
+  a_.push_back(updated ? Eigen::Vector3d(a + x_.tail<3>()) : a);
   if (params_.smooth) {
     P_post_.push_back(P_);
     Phi_.push_back(Phi);
@@ -151,7 +159,8 @@ void ZuptSmoother::smooth() {
     q_[k] = (rotation::exp_map(-e.head<3>()) * q_[k]).normalized();
     v_[k] -= e.segment<3>(3);
     p_[k] -= e.segment<3>(6);
-    b_[k] += e.tail<3>();
+    b_[k] += e.segment<3>(9);
+    a_[k] += e.tail<3>();
   }
 }
 

@@ -9,11 +9,13 @@
 //
 // Frames and units: W (docs/CONVENTIONS.md), Z up; S the sensor. The nominal state is q_WS (from the start's
 // orientation, then the gyroscope alone minus the estimated bias), v_W (m/s), p_W (m), the gyroscope's bias
-// b_S (rad/s). The error state, 12 values, is x = [dtheta_W, dv_W, dp_W, beta_S]: q_nom = Exp(dtheta) q_true
-// (rad), v_nom - v_true, p_nom - p_true, and beta the bias left in the nominal's rate (b_true - b_nom, rad/s).
-// Between two samples, R the step's mean nominal rotation and f_W = R f_S:
-//   dtheta' = dtheta + R beta dt,   dv' = dv - [f_W]x dtheta dt,   dp' = dp + dv' dt,   beta' = beta,
-// plus white noise on dtheta (gyro_noise), dv (acc_noise) and beta (gyro_bias_walk). Measurements at a stance
+// b_S (rad/s) and the accelerometer's a_S (m/s^2). The error state, 15 values, is
+// x = [dtheta_W, dv_W, dp_W, beta_S, alpha_S]: q_nom = Exp(dtheta) q_true (rad), v_nom - v_true, p_nom - p_true,
+// beta the bias left in the nominal's rate (b_true - b_nom, rad/s) and alpha the one left in its specific force
+// (a_true - a_nom, m/s^2). Between two samples, R the step's mean nominal rotation and f_W = R (f_S - a_nom):
+//   dtheta' = dtheta + R beta dt,   dv' = dv - [f_W]x dtheta dt + R alpha dt,   dp' = dp + dv' dt,
+//   beta' = beta,   alpha' = alpha,
+// plus white noise on dtheta (gyro_noise), dv (acc_noise), beta (gyro_bias_walk) and alpha (acc_bias_walk). Measurements at a stance
 // sample: z = v_nom (H = [0 I 0 0], zero_velocity_mps); at a still sample also z = omega_S - b_nom
 // (H = [0 0 0 I], zero_rate_rad_s) and the tilt of the nominal's f_W (tilt_of, swing_smoother.hpp; H = the first
 // two rows of [I 0 0 0], stance_tilt_rad). The filter is closed-loop: each update's estimate is taken off the
@@ -46,6 +48,10 @@ struct ZuptSmootherParams {
   double gyro_noise_rad_sqrt_s = 0.001;   // angle random walk (with the gyroscope's scale errors), rad/sqrt(s)
   double acc_noise_mps_sqrt_s = 0.05;     // velocity random walk (accelerometer noise and scale), m/s/sqrt(s)
   double gyro_bias_walk_rad_s_sqrt_s = 1e-4;  // the bias' random walk, rad/s/sqrt(s)
+  // std of the accelerometer's bias at the start, m/s^2: as good as off by default (at 0.05 gaitmap 3.57 ->
+  // 3.46 cm, but x-io's long loop 0.124 -> 0.182 m horizontally and the simulations' seed 2 worse; docs/GAIT.md).
+  double acc_bias_prior_mps2 = 1e-4;
+  double acc_bias_walk_mps2_sqrt_s = 1e-4;    // its random walk, m/s^2/sqrt(s)
   // std of a stance sample's zero velocity, m/s: a "standing" foot still rolls a little.
   double zero_velocity_mps = 0.05;
   double zero_rate_rad_s = 0.0;           // std of a still sample's zero angular rate, rad/s; <= 0: not used
@@ -54,8 +60,8 @@ struct ZuptSmootherParams {
 
 class ZuptSmoother {
  public:
-  using State = Eigen::Matrix<double, 12, 1>;
-  using Cov = Eigen::Matrix<double, 12, 12>;
+  using State = Eigen::Matrix<double, 15, 1>;
+  using Cov = Eigen::Matrix<double, 15, 15>;
 
   // capacity: the most samples of one series (the buffers are reserved once; a longer series throws).
   ZuptSmoother(const ZuptSmootherParams& params, std::size_t capacity);
@@ -74,6 +80,7 @@ class ZuptSmoother {
   const Eigen::Vector3d& velocity(std::size_t k) const { return v_[k]; }
   const Eigen::Vector3d& position(std::size_t k) const { return p_[k]; }
   const Eigen::Vector3d& gyro_bias(std::size_t k) const { return b_[k]; }
+  const Eigen::Vector3d& acc_bias(std::size_t k) const { return a_[k]; }
 
  private:
   void scalar_update(const State& h, double z, double r);
@@ -88,7 +95,7 @@ class ZuptSmoother {
   // Per sample: the corrected nominal, and for the backward pass P_k (after the update), Phi_k (to k + 1, stored
   // with sample k + 1), the step's dt and the correction u_k.
   std::vector<Eigen::Quaterniond> q_;
-  std::vector<Eigen::Vector3d> v_, p_, b_;
+  std::vector<Eigen::Vector3d> v_, p_, b_, a_;
   std::vector<Cov> P_post_, Phi_;
   std::vector<double> dt_;
   std::vector<State> u_;
