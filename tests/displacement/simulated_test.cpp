@@ -213,5 +213,21 @@ TEST(Simulated, LegFramesFacingBackwardAtTheStartAreTurnedRoundByTheJoints) {
   EXPECT_LT(plain, 0.05);
 }
 
+// A walk's own dip of the root's force below the flight threshold (several samples, a foot planted: the
+// figure-eight's 1.5 m turns) is no misreading, so the swing through it keeps its stride; a single sample or a
+// dip with every foot turning re-bases (docs/METHOD.md, "A false flight re-bases"). Held-out seeds: when every
+// false flight re-based, seed 15 was 0.072 m and seed 13 0.036 m (now 0.022 / 0.029).
+TEST(Simulated, FigureEightKeepsTheStridesThroughItsOwnDips) {
+  for (std::uint64_t seed : {11u, 12u, 13u, 14u, 15u}) {
+    sim::SimulationConfig cfg;
+    cfg.scenario = sim::Scenario::figure_eight;
+    cfg.seed = seed;
+    cfg.noise = sim::NoisePreset::mems;
+    const sim::Simulation s = sim::simulate(cfg);
+    const evaluation::Metrics m = evaluation::evaluate(estimate_both(s.recording, s.measured_body).zupt, s.truth);
+    EXPECT_LT(m.rmse_horizontal_m, 0.032) << "seed " << seed;
+  }
+}
+
 }  // namespace
 }  // namespace mmocap::pipeline

@@ -1,6 +1,7 @@
 #include "mmocap/pipeline/pipeline.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "mmocap/pipeline/parameters.hpp"
 
@@ -92,6 +93,19 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
   }
 
   out_.phase = gait_.update(gin);
+  if (gait_.airborne() && !was_airborne_) airborne_ = {0, std::numeric_limits<double>::infinity()};
+  if (gait_.airborne()) ++airborne_.frames;
+  if (gait_.airborne() || gait_.events().false_flight) {
+    airborne_.min_rate_radps = std::fmin(airborne_.min_rate_radps,
+                                         std::fmin(gin.foot_gyr_norm_radps[0], gin.foot_gyr_norm_radps[1]));
+  }
+  was_airborne_ = gait_.airborne();
+  // A false flight the sensors misread (docs/METHOD.md, "A false flight re-bases"): a single sample (no motion
+  // of the body is that short: a clip's content above the sampling rate, an impact), or one through which no foot
+  // stood still (both turning at foot_ins.max_gyro_rad_s or more: a foot spinning on the floor, CMU 131_01's
+  // turns). A walk's own dip, several samples with a foot planted (the figure-eight's turns), is no misreading.
+  const bool misread = gait_.events().false_flight &&
+                       (airborne_.frames <= 1 || airborne_.min_rate_radps >= params_.foot_ins.max_gyro_rad_s);
   sin.airborne = gait_.in_flight();
   const gait::SupportOutput& sup = support_.update(sin);
   out_.anchor = sup.anchor;
@@ -120,10 +134,10 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
     foot_ins_[i].update(time_s, q_WB_foot * q_BS_[index(foot(s))], f.acc_S, f.gyr_S, feet[i].p_W_chain);
     // A foot without data is not standing where its strapdown last stood (the anchoring would hold the root to it).
     feet[i].standing = foot_ins_[i].standing() && !in_gap[index(foot(s))];
-    // A false flight in this foot's swing (the root in free fall, the feet down), and no flight: its strapdown
-    // re-bases at the next stance. A swing through a flight lands as an ordinary stance.
+    // A misread false flight in this foot's swing (the root in free fall, the feet down), and no flight: its
+    // strapdown re-bases at the next stance. A swing through a flight lands as an ordinary stance.
     SwingFlags& w = swing_[i];
-    if (gait_.events().false_flight && w.airborne) w.false_flight = true;
+    if (misread && w.airborne) w.false_flight = true;
     w.flew = w.flew || gait_.in_flight();
     // So does a swing whose accelerometer clipped and whose end velocity error is large (FootIns).
     feet[i].rebase = feet[i].standing && ((w.false_flight && !w.flew) || foot_ins_[i].swing_untrusted());

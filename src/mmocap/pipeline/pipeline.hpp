@@ -95,10 +95,16 @@ class Pipeline {
   std::array<Eigen::Vector3d, 2> p_B_foot_sensor_;      // each foot sensor in its foot frame, m
   struct SwingFlags {        // since each foot last stood:
     bool airborne = false;      // the root was airborne (a flight or a candidate the feet had not confirmed)
-    bool false_flight = false;  // ... and such a stretch ended as no flight
+    bool false_flight = false;  // ... and such a stretch ended as no flight that the sensors misread
     bool flew = false;          // a confirmed flight
   };
   std::array<SwingFlags, 2> swing_{};
+  struct AirborneStretch {      // the root's current (or last) airborne stretch, a flight or a candidate:
+    int frames = 0;             // how many frames it has lasted
+    double min_rate_radps = 0;  // the slower foot's least angular rate over it and its end frame, rad/s
+  };
+  AirborneStretch airborne_;
+  bool was_airborne_ = false;
   displacement::FootAnchoring anchoring_;
   FrameOutput out_;
   bool started_ = false;
