@@ -150,6 +150,43 @@ TEST(FootIns, AClippedSwingWithALargeEndErrorIsUntrusted) {
   }
 }
 
+// A swing clipped in its acceleration and again in its deceleration (as a rope jump's foot in its push-off and
+// landing): the two lost impulses cancel in the end velocity, so the linear drift correction cannot see them, and
+// the plain strapdown lands short by the first one times the time between them. Given the chain's position of the
+// sensor (here the true one), update_with_chain restores each clipped run's impulse and lands on the step.
+TEST(FootIns, AClippedRunsLostImpulseIsRestoredFromTheChain) {
+  const double L = 1.5, T = 0.6;
+  FootInsParams p;
+  p.saturation_mps2 = 20.0;  // the step's |a_x| peaks at 24 m/s^2: clipped early and late; |f_z| stays below
+  double landed[2] = {0.0, 0.0};
+  for (const bool with_chain : {false, true}) {
+    FootIns ins(p);
+    const auto feed = [&](double t, const Eigen::Vector3d& a, const Eigen::Vector3d& p_W) {
+      const Eigen::Vector3d f_S =
+          (a + Eigen::Vector3d(0, 0, kG)).cwiseMax(-p.saturation_mps2).cwiseMin(p.saturation_mps2);
+      if (with_chain) {
+        ins.update_with_chain(t, Eigen::Quaterniond::Identity(), f_S, Eigen::Vector3d::Zero(), p_W);
+      } else {
+        ins.update(t, Eigen::Quaterniond::Identity(), f_S, Eigen::Vector3d::Zero());
+      }
+    };
+    double t = 0.0;
+    for (; t < 1.0 - 1e-9; t += 0.01) feed(t, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    const double t0 = t;
+    for (; t < t0 + T - 1e-9; t += 0.01) {
+      const double u = (t - t0) / T;
+      const double x = L * (10 * u * u * u - 15 * u * u * u * u + 6 * u * u * u * u * u);
+      const double z = 0.08 * 64 * u * u * u * (1 - u) * (1 - u) * (1 - u);
+      feed(t, step_acc(t - t0, L, T), Eigen::Vector3d(x, 0.0, z));
+    }
+    for (const double end = t + 0.5; t < end - 1e-9; t += 0.01) feed(t, Eigen::Vector3d::Zero(), Eigen::Vector3d(L, 0, 0));
+    ASSERT_TRUE(ins.standing());
+    landed[with_chain ? 1 : 0] = ins.position().x();
+  }
+  EXPECT_LT(landed[0], L - 0.03);  // the plain strapdown: centimetres short
+  EXPECT_NEAR(landed[1], L, 0.01);  // restored from the chain
+}
+
 TEST(FootIns, AFootHeldUpThroughAHopIsStillIntegrated) {
   // A skip's held-up foot swings 2.2 s (lifted, held through the hop, stepped down): within max_swing_s, so its
   // stride counts (a 2 s limit restarted it, and the anchoring lost every skip's strides).

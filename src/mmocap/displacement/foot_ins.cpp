@@ -15,7 +15,7 @@ constexpr double kMaxGap_s = 0.1;
 }  // namespace
 
 void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,
-                   const Eigen::Vector3d& omega_S, const Eigen::Vector3d& p_W_start, bool at_rest) {
+                   const Eigen::Vector3d& omega_S, const Eigen::Vector3d& p_W_start, bool at_rest, bool with_chain) {
   if (!f_S.allFinite() || !omega_S.allFinite() || !q_WS.coeffs().allFinite()) return;
   const double f_norm = f_S.norm();
   const bool after_gap = started_ && time_s - t_prev_ > kMaxGap_s;
@@ -33,6 +33,10 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
     still_since_ = -1.0;
     v_.setZero();
     a_prev_.setZero();
+    chain_valid_ = with_chain;
+    p_chain_prev_ = p_W_start;
+    dv_chain_.setZero();
+    clip_samples_ = 0;
     return;
   }
   const double dt = time_s - t_prev_;
@@ -57,10 +61,13 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
   }
   omega_prev_ = omega_S;
   const Eigen::Vector3d a_W = q_swing_ * f_S - g_ * Eigen::Vector3d::UnitZ();
-  if (!still && f_S.cwiseAbs().maxCoeff() >= params_.saturation_mps2) clipped_ = true;
+  const bool clipped_sample = !still && f_S.cwiseAbs().maxCoeff() >= params_.saturation_mps2;
+  if (clipped_sample) clipped_ = true;
   if (still) {
     if (!standing_) {
-      swing_untrusted_ = clipped_ && v_.head<2>().norm() > params_.clipped_max_end_error_mps;
+      // Judged on the end error before the restored impulses: how much the clipping lost, not how well the
+      // chain's estimate of it closed the gap.
+      swing_untrusted_ = clipped_ && (v_ - restored_).head<2>().norm() > params_.clipped_max_end_error_mps;
       // Landing: the swing's velocity error, taken as growing linearly in time from t0 to its last sample,
       // comes off its path (and the velocity from there to now is zero).
       const double T = t_last - swing_t0_;
@@ -74,6 +81,7 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
     }
     standing_ = true;
     clipped_ = false;
+    restored_.setZero();
     v_.setZero();
     p_stand_ = p_W_;
     swing_t0_ = time_s;
@@ -93,7 +101,46 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
     swing_weight_ += (1.0 + params_.error_growth_per_rad * swing_turn_) * dt;
     swing_moment_ += swing_weight_ * dt;
   }
+  if (with_chain && chain_valid_) {
+    if (clipped_sample) {
+      if (clip_samples_ == 0) {
+        clip_dv_before_ = dv_chain_;
+        clip_sign_S_.setZero();
+        clip_q_ = q_swing_;
+        clip_time_sum_ = 0.0;
+      }
+      for (Eigen::Index j = 0; j < 3; ++j) {
+        if (std::abs(f_S(j)) >= params_.saturation_mps2) clip_sign_S_(j) = f_S(j) > 0 ? 1.0 : -1.0;
+      }
+      clip_time_sum_ += time_s;
+      ++clip_samples_;
+    } else if (clip_samples_ > 0) {
+      if (!still) restore_clipped_impulse(time_s, dt, p_W_start);
+      clip_samples_ = 0;
+    }
+  }
+  if (with_chain) {
+    dv_chain_ = (p_W_start - p_chain_prev_) / dt - v_;
+    p_chain_prev_ = p_W_start;
+    chain_valid_ = true;
+  }
   a_prev_ = a_W;
+}
+
+void FootIns::restore_clipped_impulse(double time_s, double dt, const Eigen::Vector3d& p_W_chain) {
+  // The strapdown's velocity lost across the run: how much more the chain's velocity changed than the
+  // strapdown's, kept only along the clipped axes and only with the clip's sign (a clipped reading is the
+  // range, the true one was beyond it).
+  const Eigen::Vector3d dv_after = (p_W_chain - p_chain_prev_) / dt - v_;
+  Eigen::Vector3d lost_S = clip_q_.conjugate() * (dv_after - clip_dv_before_);
+  for (Eigen::Index j = 0; j < 3; ++j) lost_S(j) = std::max(0.0, lost_S(j) * clip_sign_S_(j)) * clip_sign_S_(j);
+  const Eigen::Vector3d lost_W = clip_q_ * lost_S;
+  // The impulse entered the trapezoidal velocity half at the clipped sample and half at the next, so the
+  // position lacks it from half a step after the run's mean time.
+  const double t_clip = clip_time_sum_ / clip_samples_;
+  v_ += lost_W;
+  restored_ += lost_W;
+  p_W_ += lost_W * (time_s - t_clip + 0.5 * dt);
 }
 
 }  // namespace mmocap::displacement

@@ -30,6 +30,9 @@
 // With level_ground (an explicit assumption, off by default) each stance is put at the height of the one before
 // it: the swing's height error at landing comes off like its velocity's. With error_growth_per_rad > 0 the end
 // error is taken as growing with the foot's rotation as well as with time (W(t) below instead of t - t0).
+// A clipped run (an axis at saturation_mps2) loses part of an impulse; where the caller gives the chain's position
+// of the sensor (update_with_chain), the lost part is restored when the run ends: the chain's velocity change
+// across the run less the strapdown's, along the clipped axes, with their sign (docs/METHOD.md, "A clipped swing").
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -66,14 +69,22 @@ class FootIns {
   // One frame. A sample with a non-finite f_S or omega_S is skipped (a dropped sample). Starts at p_W_start.
   void update(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,
               const Eigen::Vector3d& omega_S, const Eigen::Vector3d& p_W_start = Eigen::Vector3d::Zero()) {
-    step(time_s, q_WS, f_S, omega_S, p_W_start, false);
+    step(time_s, q_WS, f_S, omega_S, p_W_start, false, false);
+  }
+  // The same with the chain's position of the sensor at this frame (the root's displacement plus the chain's
+  // root -> sensor vector; it is also where the strapdown starts). A clipped run's lost impulse is then taken
+  // from it: the chain's change of velocity across the run less the strapdown's, along the clipped axes
+  // (docs/METHOD.md, "A clipped swing").
+  void update_with_chain(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,
+                         const Eigen::Vector3d& omega_S, const Eigen::Vector3d& p_W_chain) {
+    step(time_s, q_WS, f_S, omega_S, p_W_chain, false, true);
   }
   // The same for a sample an offline detector knows to be at zero velocity although the still test does not pass
   // it (a rolling or running foot's least-motion instant, rolling_rest.hpp): the foot stands at this sample (a
   // landing if it was swinging). Its own |f| only updates g if the sample passes the still test.
   void update_at_rest(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,
                       const Eigen::Vector3d& omega_S) {
-    step(time_s, q_WS, f_S, omega_S, Eigen::Vector3d::Zero(), true);
+    step(time_s, q_WS, f_S, omega_S, Eigen::Vector3d::Zero(), true, false);
   }
 
   bool standing() const { return standing_; }
@@ -96,7 +107,9 @@ class FootIns {
 
  private:
   void step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,
-            const Eigen::Vector3d& omega_S, const Eigen::Vector3d& p_W_start, bool at_rest);
+            const Eigen::Vector3d& omega_S, const Eigen::Vector3d& p_W_start, bool at_rest, bool with_chain);
+  // At the end of a clipped run: what the clipped samples lost, from the chain's velocity (update_with_chain).
+  void restore_clipped_impulse(double time_s, double dt, const Eigen::Vector3d& p_W_chain);
 
   FootInsParams params_;
   bool started_ = false;
@@ -117,6 +130,18 @@ class FootIns {
   Eigen::Vector3d v_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_stand_ = Eigen::Vector3d::Zero();  // where it last stood
+  // A clipped run and the chain (update_with_chain): the chain's sensor position at the last sample, the chain's
+  // velocity less the strapdown's there, and while a run is open that difference before it, the clipped axes'
+  // signs in S (0: not clipped), the orientation and the summed time of its clipped samples.
+  bool chain_valid_ = false;
+  Eigen::Vector3d p_chain_prev_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d dv_chain_ = Eigen::Vector3d::Zero();
+  int clip_samples_ = 0;  // clipped samples in the open run; 0: none open
+  Eigen::Vector3d clip_dv_before_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d clip_sign_S_ = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond clip_q_ = Eigen::Quaterniond::Identity();
+  double clip_time_sum_ = 0.0;
+  Eigen::Vector3d restored_ = Eigen::Vector3d::Zero();  // the impulses restored in this swing, m/s
 };
 
 }  // namespace mmocap::displacement

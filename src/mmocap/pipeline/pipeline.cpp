@@ -117,7 +117,7 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
     const Eigen::Quaterniond& q_WB_foot = q_WB[index(foot(s))];
     const ImuSample& f = *imu[index(foot(s))];
     feet[i].p_W_chain = out_.p_W_root + kinematics::calc_segment_point(out_.pose, q_WB, foot(s), p_B_foot_sensor_[i]);
-    foot_ins_[i].update(time_s, q_WB_foot * q_BS_[index(foot(s))], f.acc_S, f.gyr_S, feet[i].p_W_chain);
+    foot_ins_[i].update_with_chain(time_s, q_WB_foot * q_BS_[index(foot(s))], f.acc_S, f.gyr_S, feet[i].p_W_chain);
     // A foot without data is not standing where its strapdown last stood (the anchoring would hold the root to it).
     feet[i].standing = foot_ins_[i].standing() && !in_gap[index(foot(s))];
     // A false flight in this foot's swing (the root in free fall, the feet down), and no flight: its strapdown
