@@ -362,7 +362,8 @@ TEST(ZuptSmoother, TheCausalFilterFindsTheBiasToo) {
 TEST(ZuptSmoother, IdealSensorsLandWhereTheStepsEnd) {
   const Walked w = walk_through_filter(Eigen::Vector3d::Zero(), 3, ZuptSmootherParams{});
   ASSERT_EQ(w.filtered_x.size(), 3u);
-  for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(w.filtered_x[k], 0.7 * static_cast<double>(k + 1), 0.004) << k;  // 100 Hz: ~1 mm a step
+  // Within the 100 Hz integration's own error (~1 mm a step).
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(w.filtered_x[k], 0.7 * static_cast<double>(k + 1), 0.004) << k;
   EXPECT_LT(w.gyro_bias.norm(), 0.002);
 }
 

@@ -15,12 +15,13 @@
 // (a_true - a_nom, m/s^2). Between two samples, R the step's mean nominal rotation and f_W = R (f_S - a_nom):
 //   dtheta' = dtheta + R beta dt,   dv' = dv - [f_W]x dtheta dt + R alpha dt,   dp' = dp + dv' dt,
 //   beta' = beta,   alpha' = alpha,
-// plus white noise on dtheta (gyro_noise), dv (acc_noise), beta (gyro_bias_walk) and alpha (acc_bias_walk). Measurements at a stance
-// sample: z = v_nom (H = [0 I 0 0], zero_velocity_mps); at a still sample also z = omega_S - b_nom
-// (H = [0 0 0 I], zero_rate_rad_s) and the tilt of the nominal's f_W (tilt_of, swing_smoother.hpp; H = the first
-// two rows of [I 0 0 0], stance_tilt_rad). The filter is closed-loop: each update's estimate is taken off the
-// nominal and the error state starts again from zero. The backward pass works on those resets: with u_k the
-// correction applied at sample k (zero where none), the smoothed error of the corrected nominal at k is
+// plus white noise on dtheta (gyro_noise), dv (acc_noise), beta (gyro_bias_walk) and alpha (acc_bias_walk).
+// Measurements at a stance sample: z = v_nom (H = [0 I 0 0 0], zero_velocity_mps); at a still sample also
+// z = omega_S - b_nom (H = [0 0 0 I 0], zero_rate_rad_s) and the tilt of the nominal's f_W (tilt_of,
+// swing_smoother.hpp; H = the first two rows of [I 0 0 0 0], stance_tilt_rad). The filter is closed-loop: each
+// update's estimate is taken off the nominal and the error state starts again from zero. The backward pass
+// works on those resets: with u_k the correction applied at sample k (zero where none), the smoothed error of
+// the corrected nominal at k is
 //   e_k = P_k Phi_k^T (Phi_k P_k Phi_k^T + Q_k)^-1 (e_{k+1} + u_{k+1}),   e_N = 0,
 // P_k the covariance after sample k's update, Phi_k and Q_k the step to k + 1 (first order: the resets' own
 // Jacobians are taken as identity). The forward pass stores P_k, Phi_k and the nominal in buffers reserved for
