@@ -27,10 +27,29 @@ std::array<bool, kSegmentCount> all_measured() {
 }
 
 // The one gap clock (pipeline/gap_tracker.hpp): a sensor is in a gap once its last valid sample is more than
-// hold_s old, and a gap longer than restart_s ends exactly once, at the first valid sample after it; a sensor
-// that never gave a sample is in a gap but never "back from" one.
+// hold_s old, and a gap longer than the filter's max_step ends exactly once, at the first valid sample after it; a
+// sensor that never gave a sample is in a gap but never "back from" one.
+TEST(GapTracker, RestartsAfterTheFiltersOwnMaxStep) {
+  CkfParams ckf;
+  ckf.max_step = 0.05;  // the filter integrates through 0.05 s at most: a 0.14 s gap now ends as a restart
+  pipeline::GapTracker gaps(ckf);
+  EXPECT_EQ(gaps.restart_s(), 0.05);
+  std::size_t ended = 0;
+  for (int k = 0; k <= 200; ++k) {
+    std::array<bool, kSegmentCount> m = all_measured();
+    m[1] = !(k >= 100 && k < 115);
+    gaps.update(0.01 * k, m);
+    ended += gaps.gap_ended()[1] ? 1 : 0;
+    if (k == 115) {
+      EXPECT_TRUE(gaps.gap_ended()[1]);
+    }
+  }
+  EXPECT_EQ(ended, 1u);
+  EXPECT_EQ(pipeline::GapTracker().restart_s(), CkfParams{}.max_step);
+}
+
 TEST(GapTracker, HoldsThenGapsAndEndsAGapOnce) {
-  pipeline::GapTracker gaps;  // hold 0.1 s, restart 0.2 s
+  pipeline::GapTracker gaps;  // hold 0.1 s, restart after CkfParams{}.max_step = 0.2 s
   std::size_t ended_short = 0, ended_long = 0, ended_late = 0;
   for (int k = 0; k <= 300; ++k) {
     const double t = 0.01 * k;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mmocap/core/atan_ratio.hpp"
 #include "mmocap/core/rotation_math.hpp"
 #include "mmocap/orientation/estimate.hpp"
 
@@ -52,7 +53,7 @@ void CkfFilter::set_state(const Eigen::Quaterniond& q_ES, const Eigen::Vector3d&
   state_.P.bottomRightCorner<3, 3>() = bias_sigma * bias_sigma * Eigen::Matrix3d::Identity();
   state_.initialised = true;
   state_.init_still = false;
-  state_.f_lp_N = Eigen::Vector3d::Zero();  // seeded by the first accelerometer sample
+  restart_lowpass();
 }
 
 void CkfFilter::restart_attitude(const Eigen::Quaterniond& q_ES, double sigma_rad) {
@@ -63,15 +64,20 @@ void CkfFilter::restart_attitude(const Eigen::Quaterniond& q_ES, double sigma_ra
   st.P.topRightCorner<3, 3>().setZero();
   st.P.bottomLeftCorner<3, 3>().setZero();
   st.pending_dt = 0.0;
-  // The low-passed specific force restarts at gravity as the restarted attitude sees it (no tilt error), not at
-  // the next sample: a segment moving after a gap (a swinging shank reads 30 m/s^2) would seed a tilt far from
-  // the true one that the 3 s low-pass holds for seconds, and the inclination update would pull the attitude onto
-  // it (docs/RELIABILITY.md, "Bridging a gap": 20-50 degrees, metres of end error).
+  restart_lowpass();
+  st.init_still = false;
+}
+
+void CkfFilter::restart_lowpass() {
+  CkfState& st = state_;
+  // The low-passed specific force restarts at gravity as the attitude sees it (no tilt error), not at the next
+  // sample: a segment moving after a gap (a swinging shank reads 30 m/s^2) would seed a tilt far from the true
+  // one that the 3 s low-pass holds for seconds, and the inclination update would pull the attitude onto it
+  // (docs/RELIABILITY.md, "Bridging a gap": 20-50 degrees, metres of end error).
   st.f_lp_N = Eigen::Vector3d(0.0, 0.0, params_.gravity);
   st.lag_D.setZero();
   st.rest_time = 0.0;
   st.rest = false;
-  st.init_still = false;
 }
 
 void CkfFilter::start_reversed(const CkfFilter& forward) {
@@ -131,25 +137,21 @@ void CkfFilter::initialise(const ImuSample& s) {
 
 void CkfFilter::update_gains(double h) {
   CkfState& st = state_;
-  if (h == st.gains_h) return;
-  st.gains_h = h;
-  const auto use = [&st](const CkfState::Gains& g) {
-    st.k_rest = g.k_rest;
-    st.k_acc = g.k_acc;
-    st.k_mag_cur = g.k_mag_cur;
-    st.k_mag_ref = g.k_mag_ref;
-  };
-  for (const CkfState::Gains& g : st.gains_seen) {
-    if (g.h == h) return use(g);
+  if (st.gains().h == h) return;
+  for (std::size_t i = 0; i < CkfState::kGainSteps; ++i) {
+    if (st.gains_seen[i].h == h) {
+      st.gains_in_use = i;
+      return;
+    }
   }
-  CkfState::Gains& g = st.gains_seen[st.gains_next];
+  st.gains_in_use = st.gains_next;
   st.gains_next = (st.gains_next + 1) % CkfState::kGainSteps;
+  CkfState::Gains& g = st.gains_seen[st.gains_in_use];
   g.h = h;
   g.k_rest = rotation::lowpass_gain(params_.rest_filter_tau, h);
   g.k_acc = rotation::lowpass_gain(params_.tau_acc, h);
   g.k_mag_cur = rotation::lowpass_gain(params_.mag_current_tau, h);
   g.k_mag_ref = rotation::lowpass_gain(params_.mag_ref_tau, h);
-  use(g);
 }
 
 void CkfFilter::update(const ImuSample& s, double dt) {
@@ -181,11 +183,8 @@ void CkfFilter::update(const ImuSample& s, double dt) {
   }
 
   propagate(s.gyr_S, h);
-  if (h > params_.max_step) {
-    if (acc_ok) st.f_lp_N = st.q_NS * s.acc_S;
-    st.lag_D.setZero();
-    st.rest_time = 0.0;
-    st.rest = false;
+  if (h > params_.max_step) {  // a gap: the attitude is held, its covariance widened
+    restart_lowpass();
     return;
   }
   // Sequential measurement updates of one error state, reset once (Sola 2017, Section 6.3): each innovation
@@ -245,7 +244,7 @@ bool CkfFilter::is_steady(const ImuSample& s) const {
 
 void CkfFilter::update_rest(const ImuSample& s, double h) {
   CkfState& st = state_;
-  const double k = st.k_rest;
+  const double k = st.gains().k_rest;
   st.rest_gyr_lp_S += k * (s.gyr_S - st.rest_gyr_lp_S);
   const bool acc_ok = s.acc_S.allFinite();
   if (acc_ok) st.rest_acc_lp_S += k * (s.acc_S - st.rest_acc_lp_S);
@@ -268,8 +267,8 @@ void CkfFilter::update_rest(const ImuSample& s, double h) {
 void CkfFilter::update_inclination(const Eigen::Matrix3d& R_NS, const Eigen::Vector3d& acc_S, double h) {
   CkfState& st = state_;
   const Eigen::Vector3d f_N = R_NS * acc_S;
-  if (st.f_lp_N.squaredNorm() == 0.0) st.f_lp_N = f_N;
-  const double k = st.k_acc;
+  if (st.f_lp_N.squaredNorm() == 0.0) st.f_lp_N = f_N;  // a reversed pass (start_reversed) starts here
+  const double k = st.gains().k_acc;
   st.f_lp_N += k * (f_N - st.f_lp_N);
   // D = J - LP(J) with J the running integral of R_NS dt, kept as D <- (1 - k)(D + R_NS h).
   st.lag_D = (1.0 - k) * (st.lag_D + R_NS * h);
@@ -326,10 +325,10 @@ void CkfFilter::update_heading(const Eigen::Matrix3d& R_NS, const Eigen::Vector3
   const double norm = m_N.norm();
   const double horizontal = m_N.head<2>().norm();
   if (!(norm > 0) || !(horizontal > 1e-3 * norm)) return;
-  const double dip = std::atan2(-m_N.z(), horizontal);
+  const double dip = rotation::atan_ratio(-m_N.z(), horizontal);
 
   // Disturbance detection on the low-passed norm and dip.
-  const double kc = st.k_mag_cur;
+  const double kc = st.gains().k_mag_cur;
   if (st.mag_norm == 0.0) {
     st.mag_norm = norm;
     st.mag_dip = dip;
@@ -341,7 +340,7 @@ void CkfFilter::update_heading(const Eigen::Matrix3d& R_NS, const Eigen::Vector3
     return ref_norm > 0 && std::abs(st.mag_norm - ref_norm) < p.mag_norm_th * ref_norm &&
            std::abs(st.mag_dip - ref_dip) < p.mag_dip_th;
   };
-  const double kr = st.k_mag_ref;
+  const double kr = st.gains().k_mag_ref;
   if (matches(st.mag_ref_norm, st.mag_ref_dip)) {
     st.mag_disturbed = false;
     st.mag_undisturbed_time += h;

@@ -41,7 +41,8 @@ struct CkfParams {
   double bias_sigma_init = 0.0087;  // initial bias standard deviation, rad/s (0.5 deg/s)
   double bias_clip = 0.035;         // largest bias magnitude per axis, rad/s (2 deg/s)
   double max_step = 0.2;            // longest step integrated from one gyroscope sample, s; a longer gap only
-                                    // widens the covariance
+                                    // widens the covariance and restarts the tilt reference at gravity (as
+                                    // restart_attitude does); pipeline::GapTracker's restart time
 
   // --- inclination (accelerometer) ---
   double tau_acc = 3.0;          // low-pass time constant of the specific force in N, s (0: no low-pass)
@@ -103,9 +104,9 @@ struct CkfState {
   };
   static constexpr std::size_t kGainSteps = 4;
   std::array<Gains, kGainSteps> gains_seen{};
-  std::size_t gains_next = 0;  // the entry of gains_seen to replace next
-  double gains_h = -1.0;       // the step of the gains in use
-  double k_rest = 0.0, k_acc = 0.0, k_mag_cur = 0.0, k_mag_ref = 0.0;
+  std::size_t gains_next = 0;    // the entry of gains_seen to replace next
+  std::size_t gains_in_use = 0;  // the entry of this sample's step
+  const Gains& gains() const { return gains_seen[gains_in_use]; }
 
   Eigen::Vector3d f_lp_N = Eigen::Vector3d::Zero(); // low-passed specific force in N, m/s^2
   Eigen::Matrix3d lag_D = Eigen::Matrix3d::Zero();  // how a bias error shows in the low-passed tilt, s
@@ -147,7 +148,8 @@ class CkfFilter {
   const CkfParams& params() const { return params_; }
   bool initialised() const { return state_.initialised; }
 
-  // Starts from a known state; q_ES in the chosen frame, P_att_E its covariance (rad^2), bias_sigma (rad/s).
+  // Starts from a known state; q_ES in the chosen frame, P_att_E its covariance (rad^2), bias_sigma (rad/s); the
+  // tilt reference starts at gravity as q_ES sees it, as after restart_attitude.
   void set_state(const Eigen::Quaterniond& q_ES, const Eigen::Vector3d& b_S, const Eigen::Matrix3d& P_att_E,
                  double bias_sigma);
   // Restarts the attitude at q_ES (chosen frame) with standard deviation sigma_rad per axis, keeping the bias, the
@@ -160,6 +162,7 @@ class CkfFilter {
 
  private:
   void initialise(const ImuSample& s);
+  void restart_lowpass();  // the tilt reference at gravity as the attitude sees it, the rest detection from zero
   void update_gains(double dt);
   void propagate(const Eigen::Vector3d& gyr_S, double dt);
   void correct(const Eigen::Matrix<double, 6, 1>& dx);

@@ -124,7 +124,7 @@ EstimatePair estimate_both_with_orientations(const Recording& rec, const Body& b
   EstimatePair out = make_pair_for(rec, series, options);
   std::array<const ImuSample*, kSegmentCount> imu{};
   std::array<bool, kSegmentCount> measured{};
-  GapTracker gaps;  // offline the orientations are not bridged: only the pipeline's support and anchoring read it
+  GapTracker gaps(options.orientation.ckf);  // offline the orientations are not bridged: only the pipeline's support and anchoring read it
   std::vector<double> depth(rec.size(), kNaN);
   if (options.progress != nullptr) options.progress->begin("estimating", rec.size());
   for (std::size_t i = 0; i < rec.size(); ++i) {

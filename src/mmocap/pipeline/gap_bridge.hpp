@@ -36,7 +36,7 @@ struct GapBridgeParams {
   // The relative rotation a missing segment is carried by is the exponential mean over this time of the two
   // segments' relative rotation (a stride's mean, not the last sample's angle of a swinging joint), s.
   double mean_time_constant_s = 1.0;
-  // After a gap longer than GapTrackerParams::restart_s the filter restarts from the bridged orientation, and for
+  // After a gap longer than CkfParams::max_step the filter restarts from the bridged orientation, and for
   // this long its orientation is compared with what the neighbour and the mean relative rotation say; the mean
   // difference (a constant turn in W: the restart's error carried by the gyroscope) is then taken off, s.
   double realign_window_s = 1.0;

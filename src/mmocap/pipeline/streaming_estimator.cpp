@@ -18,12 +18,6 @@ std::array<CkfFilter, kSegmentCount> make_filters(const CkfParams& ckf, bool use
 // The sample a missing sensor stands for: a dropped one (NaN everywhere), as a recording's dropped row.
 const ImuSample kDropped{};
 
-GapTrackerParams gap_params(const CkfParams& ckf) {
-  GapTrackerParams p;
-  p.restart_s = ckf.max_step;  // a shorter gap the filter integrates through
-  return p;
-}
-
 // The attitude standard deviation a filter restarts with after a gap (per axis): what the neighbours' last
 // relative rotation may be off by after a few strides (the ankle turns by about 0.3 rad in a stride), rad.
 constexpr double kRestartSigma_rad = 0.2;
@@ -36,7 +30,7 @@ StreamingEstimator::StreamingEstimator(const Body& body, const std::array<Eigen:
     : body_(body), params_(params), ckf_(ckf), use_mag_(use_mag), q_BS_(q_BS), heading_(params.heading),
       filters_(make_filters(ckf, use_mag)), pipeline_(std::make_unique<Pipeline>(body, q_BS, params)),
       heading_check_(body, q_BS, params.joint_heading), acc_compensation_(params.acc_compensation),
-      gaps_(gap_params(ckf)) {
+      gaps_(ckf) {
   for (Segment seg : kSegments) p_B_sensor_[index(seg)] = sensor_position(body, seg);
 }
 
