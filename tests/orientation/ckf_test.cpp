@@ -122,53 +122,30 @@ TEST(Ckf, SkipsNaNSamplesAndCarriesTheirTime) {
   EXPECT_LT(f.state().b_S.norm(), 1e-3);
 }
 
-// A still sensor at kTilted for 5 s, then interrupt(f, rate) (a restart or a gap; returns the time it took, s),
-// then one sample with 25 m/s^2 of horizontal push and 3 s of still samples: the worst tilt error after the push.
-template <class Interrupt>
-double worst_tilt_after_a_push(CkfFilter& f, Interrupt interrupt) {
-  Scenario sc;
-  sc.q0_NS = kTilted;
-  const double rate = 100.0;
-  for (int i = 0; i <= 500; ++i) f.update(sc.sample(i / rate), i == 0 ? 0.0 : 1.0 / rate);
-  const double t0 = 5.0 + interrupt(f, rate);
-  ImuSample push = sc.sample(t0 + 1.0 / rate);
-  push.acc_S = kTilted.conjugate() * Eigen::Vector3d(25.0, 0.0, test::kG);
-  f.update(push, 1.0 / rate);
-  double worst = 0.0;
-  for (int i = 2; i <= 300; ++i) {
-    f.update(sc.sample(t0 + i / rate), 1.0 / rate);
-    worst = std::max(worst, test::tilt_error(f.q_ES(), kTilted));
-  }
-  return worst;
-}
-
 TEST(Ckf, ARestartMidSwingIsNotPulledOntoThatSamplesTilt) {
   // After a gap the pipeline restarts a filter from the neighbours' orientation (pipeline/gap_bridge.hpp); the
   // segment is often moving then. A first sample with 25 m/s^2 of horizontal push must not become the tilt
   // reference: before, it seeded the 3 s low-pass of the specific force and pulled the attitude 20-50 degrees
   // off a swinging shank (docs/RELIABILITY.md, "Bridging a gap").
+  Scenario sc;
+  sc.q0_NS = kTilted;
   CkfFilter f;
-  EXPECT_LT(worst_tilt_after_a_push(f, [](CkfFilter& g, double) {
-              g.restart_attitude(kTilted, 0.2);
-              return 0.0;
-            }),
-            1.0 * kDeg);
-}
-
-TEST(Ckf, AGapRestartMidSwingIsNotPulledOntoThatSamplesTilt) {
-  // The same after a gap the filter itself holds through (longer than max_step, no restart_attitude: a foot's
-  // filter in the pipeline): the held path restarts the low-pass at gravity as restart_attitude does (before, the
-  // push seeded it and tilted the attitude by 5 degrees).
-  CkfFilter f;
-  EXPECT_LT(worst_tilt_after_a_push(f, [](CkfFilter& g, double rate) {
-              ImuSample lost;  // NaN everywhere: dropped
-              for (int i = 1; i <= 50; ++i) g.update(lost, 1.0 / rate);
-              return 0.5;  // s without a sample
-            }),
-            1.0 * kDeg);
+  const double rate = 100.0;
+  for (int i = 0; i <= 500; ++i) f.update(sc.sample(i / rate), i == 0 ? 0.0 : 1.0 / rate);
+  f.restart_attitude(kTilted, 0.2);
+  ImuSample push = sc.sample(5.01);
+  push.acc_S = kTilted.conjugate() * Eigen::Vector3d(25.0, 0.0, test::kG);
+  f.update(push, 1.0 / rate);
+  double worst = 0.0;
+  for (int i = 2; i <= 300; ++i) {
+    f.update(sc.sample(5.0 + i / rate), 1.0 / rate);
+    worst = std::max(worst, test::tilt_error(f.q_ES(), kTilted));
+  }
+  EXPECT_LT(worst, 1.0 * kDeg);
 }
 
 TEST(Ckf, SetStateStartsTheTiltReferenceAtGravity) {
+  // As restart_attitude: the state set is trusted, so the first sample after it does not become the reference.
   CkfFilter f;
   f.set_state(kTilted, Eigen::Vector3d::Zero(), 0.01 * Eigen::Matrix3d::Identity(), 0.01);
   EXPECT_EQ(f.state().f_lp_N, Eigen::Vector3d(0.0, 0.0, f.params().gravity));

@@ -1,11 +1,9 @@
-// The rotation kernels' fast paths (series, Newton renormalisation, atan by anchors) against their closed forms.
+// The rotation kernels' fast paths (series, Newton renormalisation) against their closed forms.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
-#include "mmocap/core/atan_ratio.hpp"
 #include "mmocap/core/rotation_math.hpp"
 
 namespace mmocap {
@@ -41,33 +39,6 @@ TEST(RotationMath, RenormalizedKeepsAMillionChainedProductsAtUnitLength) {
   const Eigen::Quaterniond step = rotation::exp_map(Eigen::Vector3d(0.011, -0.007, 0.013));
   for (int i = 0; i < 1000000; ++i) q = rotation::renormalized(q * step);
   EXPECT_NEAR(q.norm(), 1.0, 1e-14);
-}
-
-TEST(RotationMath, AtanRatioAgreesWithAtan2OverEveryDirectionAndScale) {
-  // Random directions of the right half plane at magnitudes from 1e-6 to 1e6, the anchors' midpoints and ends
-  // (t = (k + 1/2) / 16, 0, 1) and both signs.
-  std::mt19937_64 rng(17);
-  std::uniform_real_distribution<double> angle(-1.5707963, 1.5707963);
-  std::uniform_real_distribution<double> log_scale(-6.0, 6.0);
-  double worst = 0.0;
-  const auto check = [&](double y, double x) {
-    const double err = std::abs(rotation::atan_ratio(y, x) - std::atan2(y, x));
-    worst = std::max(worst, err);
-    ASSERT_LT(err, 4e-16) << "y " << y << " x " << x;
-  };
-  for (int i = 0; i < 200000; ++i) {
-    const double a = angle(rng), r = std::pow(10.0, log_scale(rng));
-    check(r * std::sin(a), r * std::cos(a));
-  }
-  for (int k = 0; k <= 16; ++k) {
-    for (double t : {k / 16.0, (k + 0.5) / 16.0}) {
-      for (double sign : {1.0, -1.0}) {
-        check(sign * t * 3.0, 3.0);
-        if (t > 0) check(sign * 3.0, t * 3.0);
-      }
-    }
-  }
-  EXPECT_GT(worst, 0.0);  // it is a different computation, not atan2 itself
 }
 
 }  // namespace

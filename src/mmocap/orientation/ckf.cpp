@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mmocap/core/atan_ratio.hpp"
 #include "mmocap/core/rotation_math.hpp"
 #include "mmocap/orientation/estimate.hpp"
 
@@ -184,7 +183,13 @@ void CkfFilter::update(const ImuSample& s, double dt) {
 
   propagate(s.gyr_S, h);
   if (h > params_.max_step) {  // a gap: the attitude is held, its covariance widened
+    // Unlike restart_attitude, the held attitude is not known to be right (the sensor turned unseen during the
+    // gap), so the tilt reference restarts at this sample, not at gravity as the held attitude sees it: seeding
+    // it at gravity was measured worse for the feet, whose filters hold through gaps in the pipeline
+    // (`mmocap reproduce --gaps`, the feet's mean bridged end error 0.130 -> 0.134 m on seeds 3, 8, 9 and
+    // 0.187 -> 0.196 m on the held-out 4, 5, 10, 11).
     restart_lowpass();
+    if (acc_ok) st.f_lp_N = st.q_NS * s.acc_S;
     return;
   }
   // Sequential measurement updates of one error state, reset once (Sola 2017, Section 6.3): each innovation
@@ -325,7 +330,7 @@ void CkfFilter::update_heading(const Eigen::Matrix3d& R_NS, const Eigen::Vector3
   const double norm = m_N.norm();
   const double horizontal = m_N.head<2>().norm();
   if (!(norm > 0) || !(horizontal > 1e-3 * norm)) return;
-  const double dip = rotation::atan_ratio(-m_N.z(), horizontal);
+  const double dip = std::atan2(-m_N.z(), horizontal);
 
   // Disturbance detection on the low-passed norm and dip.
   const double kc = st.gains().k_mag_cur;

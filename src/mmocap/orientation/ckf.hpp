@@ -41,8 +41,8 @@ struct CkfParams {
   double bias_sigma_init = 0.0087;  // initial bias standard deviation, rad/s (0.5 deg/s)
   double bias_clip = 0.035;         // largest bias magnitude per axis, rad/s (2 deg/s)
   double max_step = 0.2;            // longest step integrated from one gyroscope sample, s; a longer gap only
-                                    // widens the covariance and restarts the tilt reference at gravity (as
-                                    // restart_attitude does); pipeline::GapTracker's restart time
+                                    // widens the covariance and restarts the tilt reference at the sample
+                                    // after it; pipeline::GapTracker's restart time
 
   // --- inclination (accelerometer) ---
   double tau_acc = 3.0;          // low-pass time constant of the specific force in N, s (0: no low-pass)
