@@ -13,9 +13,11 @@ inline Eigen::Quaterniond exp_map(const Eigen::Vector3d& theta) {
   if (a < 1e-2) {
     // Below 0.1 rad (a filter's step, nearly always) the series of cos(angle/2) and sin(angle/2)/angle in
     // angle^2 to their fifth terms are exact to double precision (the next terms are below 1e-18), and spare a
-    // sincos.
-    const double c = 1.0 - a / 8.0 * (1.0 - a / 48.0 * (1.0 - a / 120.0 * (1.0 - a / 224.0)));
-    const double s = 0.5 * (1.0 - a / 24.0 * (1.0 - a / 80.0 * (1.0 - a / 168.0 * (1.0 - a / 288.0))));
+    // sincos. The coefficients multiply (a division by a constant stays a division without -ffast-math: these
+    // seven were most of a filter step's latency); each is a few 1e-20 off, far below the ulp of the sums.
+    const double c = 1.0 - a * 0.125 * (1.0 - a * (1.0 / 48) * (1.0 - a * (1.0 / 120) * (1.0 - a * (1.0 / 224))));
+    const double s =
+        0.5 * (1.0 - a * (1.0 / 24) * (1.0 - a * (1.0 / 80) * (1.0 - a * (1.0 / 168) * (1.0 - a * (1.0 / 288)))));
     return {c, s * theta.x(), s * theta.y(), s * theta.z()};
   }
   const double angle2 = a;

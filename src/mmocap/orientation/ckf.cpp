@@ -19,7 +19,7 @@ double azimuth(double x, double y) {
   if (x > 0 && std::abs(y) < 0.1 * x) {
     const double t = y / x;
     const double t2 = t * t;
-    return t * (1.0 - t2 * (1.0 / 3.0 - t2 * (1.0 / 5.0 - t2 * (1.0 / 7.0 - t2 / 9.0))));
+    return t * (1.0 - t2 * (1.0 / 3.0 - t2 * (1.0 / 5.0 - t2 * (1.0 / 7.0 - t2 * (1.0 / 9.0)))));
   }
   return std::atan2(y, x);
 }
@@ -288,7 +288,7 @@ void CkfFilter::update_inclination(const Eigen::Matrix3d& R_NS, const Eigen::Vec
   if (f.z() > 0 && t2 < 0.01) {
     // tilt * unit axis = atan(t) / t * axis / f_z, by the series of atan(t) / t where the tilt is small (the usual
     // case: it spares a square root and an atan2; within 1e-9 rad below t = 0.1).
-    y = (1.0 - t2 * (1.0 / 3.0 - t2 * (1.0 / 5.0 - t2 / 7.0))) / f.z() * axis;
+    y = (1.0 - t2 * (1.0 / 3.0 - t2 * (1.0 / 5.0 - t2 * (1.0 / 7.0)))) / f.z() * axis;
   } else {
     const double s = std::sqrt(s2);
     y = std::atan2(s, f.z()) / s * axis;
