@@ -144,6 +144,13 @@ TEST(Ckf, ARestartMidSwingIsNotPulledOntoThatSamplesTilt) {
   EXPECT_LT(worst, 1.0 * kDeg);
 }
 
+TEST(Ckf, SetStateStartsTheTiltReferenceAtGravity) {
+  // As restart_attitude: the state set is trusted, so the first sample after it does not become the reference.
+  CkfFilter f;
+  f.set_state(kTilted, Eigen::Vector3d::Zero(), 0.01 * Eigen::Matrix3d::Identity(), 0.01);
+  EXPECT_EQ(f.state().f_lp_N, Eigen::Vector3d(0.0, 0.0, f.params().gravity));
+}
+
 TEST(Ckf, HandlesIrregularTimeSteps) {
   Scenario sc;
   sc.q0_NS = kTilted;
