@@ -199,6 +199,18 @@ TEST(FeetAlone, OneFootWritesItsPathAndContactOnly) {
   EXPECT_LT(std::abs(end.y()), 0.05 * end.x());
 }
 
+TEST(FeetAlone, AZeroVelocitySmootherOverItsMemoryBudgetIsRefusedNamingTheWayOut) {
+  const auto s = simulate_with(sim::Scenario::walk_line, 4, {Segment::foot_l});
+  pipeline::FeetOptions options;
+  options.zupt_smoother.enabled = true;
+  options.max_zupt_smoother_bytes = 1e6;  // the walk's ~3,000 samples take ~7 MB with the backward pass
+  const std::string e = test::input_error_of([&] { pipeline::estimate_feet(s.recording, nullptr, options); });
+  EXPECT_NE(e.find("foot_l: the zero-velocity filter with its backward pass"), std::string::npos) << e;
+  EXPECT_NE(e.find("--zupt-filter causal"), std::string::npos) << e;
+  options.zupt_smoother.smooth = false;  // the forward filter alone: ~0.1 kB a sample fits
+  EXPECT_EQ(test::input_error_of([&] { pipeline::estimate_feet(s.recording, nullptr, options); }), "no error");
+}
+
 TEST(FeetAlone, NoStanceIsAClearError) {
   // A foot sensor that keeps turning (1 rad/s about z): never still, so its strapdown has nothing to anchor on.
   Recording rec;

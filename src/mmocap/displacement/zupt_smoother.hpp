@@ -4,8 +4,8 @@
 // propagated on every sample, and updated on EVERY stance sample with zero velocity (and, where set, zero angular
 // rate and the gravity's direction), so that what the stance's velocity shows (gravity leaking into it through a
 // tilt error) corrects the landing's tilt and the gyroscope's bias; then, offline, a Rauch-Tung-Striebel backward
-// pass over the whole series. The forward filter alone is causal (the streaming answer); the smoothed one is the
-// offline answer. Not in the paper; docs/GAIT.md, "The stance-long zero-velocity filter".
+// pass over the whole series. The forward filter alone uses no later sample of its own (but the feet-alone
+// pipeline feeds it the offline stance plan, so it is not the streaming answer yet); the smoothed one is offline. Not in the paper; docs/GAIT.md, "The stance-long zero-velocity filter".
 //
 // Frames and units: W (docs/CONVENTIONS.md), Z up; S the sensor. The nominal state is q_WS (from the start's
 // orientation, then the gyroscope alone minus the estimated bias), v_W (m/s), p_W (m), the gyroscope's bias
@@ -74,6 +74,13 @@ class ZuptSmoother {
   void step(double dt, const Eigen::Vector3d& f_S, const Eigen::Vector3d& omega_S, bool at_rest, bool still);
   // The backward pass over the samples so far (ZuptSmootherParams::smooth; without it the filtered states stay).
   void smooth();
+
+  // What the buffers hold per sample: the nominal, and with `smooth` also P_k and Phi_k for the backward pass
+  // (~2.5 kB a sample; without it ~0.1 kB).
+  static constexpr std::size_t bytes_per_sample(bool smooth) {
+    return sizeof(Eigen::Quaterniond) + 3 * sizeof(Eigen::Vector3d) +
+           (smooth ? 2 * sizeof(Cov) + sizeof(double) + sizeof(State) : 0);
+  }
 
   std::size_t size() const { return q_.size(); }
   // Sample k's state: filtered, or smoothed after smooth().

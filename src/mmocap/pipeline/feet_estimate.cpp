@@ -188,6 +188,18 @@ void filter_foot(const Recording& rec, const SensorSeries& series, const std::ve
   std::size_t first = 0;
   while (first < n && !valid(first)) ++first;
   if (first == n) return;
+  const bool smooth = options.zupt_smoother.smooth;
+  const auto per_sample = static_cast<double>(displacement::ZuptSmoother::bytes_per_sample(smooth));
+  const double bytes = static_cast<double>(n - first) * per_sample;
+  if (bytes > options.max_zupt_smoother_bytes) {
+    throw InputError(fmt::format(
+        "{}: {}: the zero-velocity filter{} keeps {:.2f} kB a sample: {} samples would take {:.2f} GiB, more than "
+        "its {:.2f} GiB; {}",
+        rec.source, series.name, smooth ? " with its backward pass (--zupt-filter smoothed)" : "",
+        per_sample / 1000.0, n - first, bytes / (1 << 30),
+        options.max_zupt_smoother_bytes / (1 << 30),
+        smooth ? "use its forward filter alone (--zupt-filter causal) or split the recording" : "split the recording"));
+  }
   displacement::ZuptSmoother zs(options.zupt_smoother, n - first);
   const ImuSample& s0 = series.samples[first];
   zs.begin(q_ES[first], s0.acc_S, s0.gyr_S, pass.g_mps2);

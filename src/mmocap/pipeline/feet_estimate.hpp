@@ -47,6 +47,9 @@ struct FeetOptions {
   // Instead: one zero-velocity filter through the whole series with every stance sample's zero velocity, smoothed
   // (zupt_smoother.hpp; its forward filter alone with smooth = false).
   displacement::ZuptSmootherParams zupt_smoother;
+  // Its buffers at most this, bytes: the backward pass keeps ~2.5 kB a sample (an hour at 100 Hz ~0.9 GB a foot),
+  // so a longer series is refused (naming the way out) rather than taking the machine's memory.
+  double max_zupt_smoother_bytes = 1024.0 * 1024.0 * 1024.0;
   // The stances the still test misses (rolling and running feet; displacement/rolling_rest.hpp); none: off.
   std::optional<displacement::RollingRestParams> rolling_rest = displacement::RollingRestParams{};
   double stand_margin_s = 0.5;        // phase `stand`: no foot in a swing within this time before or after, s
