@@ -21,6 +21,7 @@
 #include "mmocap/io/output_file.hpp"
 #include "mmocap/io/trajectory_csv.hpp"
 #include "mmocap/pipeline/estimate.hpp"
+#include "mmocap/pipeline/estimate_recording.hpp"
 #include "mmocap/pipeline/feet_estimate.hpp"
 #include "mmocap/pipeline/heading_fallback.hpp"
 #include "mmocap/report/html_report.hpp"
@@ -183,6 +184,7 @@ void run_report(const ReportConfig& c) {
 
   progress.begin("reading", 0);
   const Recording rec = c.recording.load();
+  pipeline::check_options_fit(rec, opt);
   const SensorSet set = find_sensor_set(rec);
   if (set.configuration == SensorConfiguration::feet || set.configuration == SensorConfiguration::one_foot ||
       set.configuration == SensorConfiguration::pelvis_feet) {

@@ -1,7 +1,7 @@
 #include "estimate_flags.hpp"
 
 #include "mmocap/core/error.hpp"
-#include "mmocap/core/sensor_configuration.hpp"
+#include "mmocap/pipeline/estimate_recording.hpp"
 #include "mmocap/pipeline/parameters.hpp"
 #include "param_option.hpp"
 
@@ -24,13 +24,7 @@ pipeline::EstimateOptions EstimateFlags::options() const {
   return opt;
 }
 
-void EstimateFlags::check_used_by(const Recording& header) const {
-  const char* feet_flag = swing_smoother ? "--swing-smoother" : (zupt_filter != "off" ? "--zupt-filter" : nullptr);
-  if (feet_flag != nullptr && find_sensor_set(header).configuration == SensorConfiguration::full_suit) {
-    throw InputError(header.source + ": " + feet_flag + " corrects the feet-alone strapdowns; this recording is a "
-                     "full suit, whose feet the leg chain anchors (leave the flag out, or estimate the feet alone)");
-  }
-}
+void EstimateFlags::check_used_by(const Recording& header) const { pipeline::check_options_fit(header, options()); }
 
 void apply_param(pipeline::EstimateOptions& options, const std::string& text, const std::string& option) {
   const auto [name, value] = parse_param(text, option);

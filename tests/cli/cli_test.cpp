@@ -106,9 +106,17 @@ TEST(Cli, EstimateRefusesTheSwingSmootherForAFullSuit) {
   for (const std::string& extra : {std::string(), std::string(" --smooth-orientation")}) {  // streamed, whole
     const auto r = run_cli(args + extra + " --swing-smoother");
     EXPECT_EQ(r.exit_code, 1) << r.output;
-    EXPECT_THAT(r.output, HasSubstr(w + ".csv: --swing-smoother corrects the feet-alone strapdowns"));
+    EXPECT_THAT(r.output, HasSubstr(w + ".csv: --swing-smoother (swing_smoother.enabled) corrects the feet-alone strapdowns"));
   }
   EXPECT_EQ(run_cli(args).exit_code, 0);
+  // The same for the other commands that estimate (they ignored it before).
+  const auto report = run_cli("report " + w + ".csv --body " + w + ".body.json -o " + dir.file("r.html") +
+                              " --zupt-filter causal");
+  EXPECT_EQ(report.exit_code, 1) << report.output;
+  EXPECT_THAT(report.output, HasSubstr(w + ".csv: --zupt-filter (zupt_smoother.enabled) corrects the feet-alone"));
+  const auto batch = run_cli("batch " + w + ".csv --body " + w + ".body.json -o " + dir.file("out") + " --swing-smoother");
+  EXPECT_NE(batch.exit_code, 0) << batch.output;
+  EXPECT_THAT(batch.output, HasSubstr("--swing-smoother (swing_smoother.enabled) corrects the feet-alone"));
 }
 
 // The feet's stance-long zero-velocity filter: its strides from a simulated walk, and a refusal (not a silent

@@ -15,7 +15,18 @@ std::optional<Method> find_method(std::string_view text) {
   return std::nullopt;
 }
 
+void check_options_fit(const Recording& header, const EstimateOptions& options) {
+  const char* feet_option = options.params.swing_smoother.enabled ? "--swing-smoother (swing_smoother.enabled)"
+                            : options.params.zupt_smoother.enabled ? "--zupt-filter (zupt_smoother.enabled)"
+                                                                   : nullptr;
+  if (feet_option != nullptr && find_sensor_set(header).configuration == SensorConfiguration::full_suit) {
+    throw InputError(header.source + ": " + feet_option + " corrects the feet-alone strapdowns; this recording is a "
+                     "full suit, whose feet the leg chain anchors (leave it out, or estimate the feet alone)");
+  }
+}
+
 RecordingEstimate estimate_recording(const Recording& rec, const Body* body, const EstimateOptions& options) {
+  check_options_fit(rec, options);
   RecordingEstimate out;
   out.sensors = find_sensor_set(rec);
   if (out.sensors.configuration == SensorConfiguration::unsupported) {

@@ -33,6 +33,11 @@ struct RecordingEstimate {
   std::vector<std::string> warnings;
 };
 
+// InputError naming the recording when the options ask for what its sensors' estimate does not do (the
+// feet-alone strapdowns' swing_smoother or zupt_smoother on a full suit, whose feet the chain anchors), rather
+// than ignoring it. The header's sensors suffice; estimate_recording and estimate_stream call it.
+void check_options_fit(const Recording& header, const EstimateOptions& options);
+
 // `body` may be null for the feet alone; the full suit needs one (InputError naming the recording otherwise),
 // as does a recording that can be estimated neither way (InputError saying what it can do).
 RecordingEstimate estimate_recording(const Recording& rec, const Body* body, const EstimateOptions& options);

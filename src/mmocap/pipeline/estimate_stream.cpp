@@ -9,6 +9,7 @@
 #include "mmocap/core/error.hpp"
 #include "mmocap/core/progress.hpp"
 #include "mmocap/core/sensor_configuration.hpp"
+#include "mmocap/pipeline/estimate_recording.hpp"
 #include "mmocap/pipeline/streaming_estimator.hpp"
 
 namespace mmocap::pipeline {
@@ -105,6 +106,7 @@ bool can_stream(const Recording& header, const Body* body, const EstimateOptions
 
 StreamedEstimate estimate_stream(const Recording& header, const ReadChunk& read, const Body& body,
                                  const EstimateOptions& options, const WriteRows& write, std::size_t cut_every) {
+  check_options_fit(header, options);
   if (!can_stream(header, &body, options)) {
     throw InputError(header.source + ": this estimate needs the whole recording (pipeline::can_stream)");
   }
