@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <stdexcept>
 #include <system_error>
 
 #include "mmocap/core/error.hpp"
@@ -194,6 +195,7 @@ bool CsvReader::next_row() {
 }
 
 bool CsvReader::next_numbers(std::span<double> values) {
+  if (values.size() != header_.size()) throw std::logic_error("CsvReader::next_numbers: one value per column");
   std::string_view line;
   while (read_line(line)) {
     if (line.empty() || line.starts_with(comment_prefix_)) continue;
