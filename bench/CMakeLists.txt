@@ -11,7 +11,7 @@ foreach(src ${MMOCAP_BENCH_SOURCES})
   mmocap_target_options(mmocap_bench_${name})
 endforeach()
 
-# Not a benchmark: draws the measurements of `scripts/speed.sh BUILD --scaling` (docs/PERFORMANCE.md).
+# Not a benchmark: draws the measurements of `scripts/scaling.sh BUILD` (docs/PERFORMANCE.md).
 add_executable(mmocap_scaling_figure figures/scaling_figure.cpp)
 target_link_libraries(mmocap_scaling_figure PRIVATE mmocap::mmocap CLI11::CLI11 fmt::fmt)
 mmocap_target_options(mmocap_scaling_figure)

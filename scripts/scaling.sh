@@ -8,6 +8,7 @@
 set -euo pipefail
 build="${1:?usage: scripts/scaling.sh BUILD_DIR [OUT_DIR]}"
 out="${2:-docs/img}"
+[ -x /usr/bin/time ] || { echo "scripts/scaling.sh: /usr/bin/time is missing (apt-get install time)" >&2; exit 1; }
 mkdir -p "$out"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT

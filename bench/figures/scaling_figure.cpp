@@ -1,5 +1,5 @@
 // mmocap_scaling_figure: how the whole process's cost grows with the recording's length and the number of
-// sensors (docs/PERFORMANCE.md, issue 17), drawn from the measurements `scripts/speed.sh BUILD --scaling` writes:
+// sensors (docs/PERFORMANCE.md, issue 17), drawn from the measurements `scripts/scaling.sh BUILD` writes:
 //   mmocap_scaling_figure MEASURED.csv -o FIGURE.svg [--force]
 // MEASURED.csv has the columns config, sensors, duration_s, cpu_s, wall_s, peak_mib (one row per run). The
 // figure: CPU time and peak memory against the recording's length, one line per configuration. Not a
@@ -83,7 +83,7 @@ std::string draw(const std::vector<Configuration>& configs) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Draws scripts/speed.sh --scaling's measurements (docs/PERFORMANCE.md)"};
+  CLI::App app{"Draws scripts/scaling.sh's measurements (docs/PERFORMANCE.md)"};
   std::string in, out;
   bool force = false;
   app.add_option("MEASURED", in, "CSV: config, sensors, duration_s, cpu_s, wall_s, peak_mib")->required();
