@@ -165,13 +165,15 @@ TEST(FeetAlone, RunningFootsInitialContactIsItsImpact) {
   MMOCAP_NEEDS_SHARED_DATA();
   // CMU 09_03 (a run) driving the simulator: the left foot's second contact is found only as its least-motion
   // instant, and the stride's IC is the touch-down's impact before it (the sagittal rate's first rise after the
-  // mid-swing was 0.3 s early: 0 of 2 strides matched). The right stride ends where the clip's labels put the
-  // contact 0.36 s after the foot has landed (its impact), so it stays unmatched (docs/GAIT.md).
+  // mid-swing was 0.3 s early: 0 of 2 strides matched; docs/GAIT.md).
   const auto s = simulate_with(sim::Scenario::walk_line, 1, {Segment::foot_l, Segment::foot_r}, sim::NoisePreset::mems,
                                test::shared_data("bvh/cmu_09_03_run.bvh"));
   const auto feet = pipeline::estimate_feet(s.recording, nullptr);
   const auto truth = true_strides(s.truth);
-  ASSERT_EQ(truth.size(), 2u);
+  // The clip comes to rest in its last contact, the left foot's (docs/SIMULATOR.md: a clock that changes in
+  // the air would make a flight that is not ballistic), so the truth has the left stride only.
+  ASSERT_EQ(truth.size(), 1u);
+  EXPECT_EQ(truth[0].foot, Side::left);
   const StrideComparison c = compare(feet.strides, truth);
   EXPECT_EQ(c.matched, 1u);
   EXPECT_LT(c.total_error, 0.02);

@@ -42,7 +42,7 @@ TEST(BvhModeSharedData, ReproducesTheClipsRootPath) {
   };
   for (const Clip& c : {Clip{"cmu_16_15_walk.bvh", {}, 2.0, 40.0, 0},
                         Clip{"cmu_131_01_start_walk_stop_meters.bvh", {}, 2.0, 40.0, 1},
-                        Clip{"cmu_16_35_run.bvh", {}, 3.0, 250.0, 0}, Clip{"cmu_09_03_run.bvh", 125, 3.0, 250.0, 1},
+                        Clip{"cmu_16_35_run.bvh", {}, 3.0, 250.0, 0}, Clip{"cmu_09_03_run.bvh", 125, 2.5, 250.0, 1},
                         Clip{"cmu_16_06_forward_jump.bvh", {}, 1.0, 250.0, 2},
                         Clip{"cmu_83_45_hop_forward.bvh", {}, 0.3, 250.0, 10}}) {
     const std::string path = test::shared_data("bvh/") + c.file;
@@ -74,19 +74,23 @@ TEST(BvhModeSharedData, ReproducesTheClipsRootPath) {
     for (std::size_t f : glitches) std::printf("%s: glitch at frame %zu (of the clip used)\n", c.file, f);
     const double heading = std::atan2(left.y(), left.x()) - 0.5 * std::numbers::pi;
     const Eigen::AngleAxisd yaw(-heading, Eigen::Vector3d::UnitZ());
-    const double D = clip.time_s(clip.frame_count() - 1), ease = bvh_ease_s(D);
-    const double offset = kBvhHold_s + 0.5 * ease;  // clip time = t - offset in the middle
+    // The clock holds and eases where a foot is down (BvhClock): the truth starts at its first held frame.
+    const BvhClock& clock = *bvh_clock(sim.plan);
+    const double f_begin = clock.begin_s / clip.frame_time_s;
+    ASSERT_NEAR(f_begin, std::round(f_begin), 1e-9) << c.file;
+    const Eigen::Vector3d ref0 = ref[static_cast<std::size_t>(std::lround(f_begin))];
+    const double offset = kBvhHold_s + 0.5 * clock.ease_in_s - clock.begin_s;  // clip time = t - offset in the middle
     double worst = 0.0, sum_sq = 0.0;
     std::size_t compared = 0;
     for (std::size_t i = 0; i < sim.truth.size(); ++i) {
       const double t = sim.truth.time_s[i];
       const double tc = t - offset;
-      if (t < kBvhHold_s + ease || tc > D - 0.5 * ease) continue;
+      if (t < kBvhHold_s + clock.ease_in_s || t > clock.end_of_clip_s() - clock.ease_out_s) continue;
       // The clip's root at the clip time (between frames: linear, far below a millimetre at 120 Hz).
-      const double tcl = bvh_clip_time(t, D);
+      const double tcl = clock.clip_time(t);
       const auto f = std::min(static_cast<std::size_t>(tcl / clip.frame_time_s), clip.frame_count() - 2);
       const double w = tcl / clip.frame_time_s - static_cast<double>(f);
-      const Eigen::Vector3d expected = (1.0 - w) * (ref[f] - ref[0]) + w * (ref[f + 1] - ref[0]);
+      const Eigen::Vector3d expected = (1.0 - w) * (ref[f] - ref0) + w * (ref[f + 1] - ref0);
       ASSERT_NEAR(tcl, tc, 1e-9);
       const double e = (sim.truth.p_W_root[i] - yaw * expected).norm();
       worst = std::max(worst, e);
@@ -244,6 +248,39 @@ TEST(BvhMode, FlightOnlyWhenTheRootFallsFreely) {
     EXPECT_LT(first, kT0 + 0.02);
     EXPECT_GT(last, kT0 + kT - 0.02);
     EXPECT_LT(last, kT0 + kT + kPush);
+  }
+}
+
+// A changing clock scales the clip's accelerations and adds to them (BvhClock), which no flight can have: the
+// clips that start or end in motion (the runs, the jump and the hop) ease in and out only while a foot is down,
+// so every sample without a foot down runs at the clip's own pace and the pelvis falls freely in it.
+TEST(BvhModeSharedData, TheClockChangesOnlyWhileAFootIsDown) {
+  MMOCAP_NEEDS_SHARED_DATA();
+  struct Clip {
+    const char* file;
+    std::optional<std::size_t> end_frame;
+  };
+  for (const Clip& c : {Clip{"cmu_16_35_run.bvh", {}}, Clip{"cmu_09_03_run.bvh", 125},
+                        Clip{"cmu_16_06_forward_jump.bvh", {}}, Clip{"cmu_83_45_hop_forward.bvh", {}}}) {
+    SimulationConfig cfg;
+    cfg.bvh_path = test::shared_data("bvh/") + c.file;
+    cfg.bvh.end_frame = c.end_frame;
+    const Simulation sim = simulate(cfg);
+    const BvhClock* clock = bvh_clock(sim.plan);
+    ASSERT_NE(clock, nullptr);
+    std::size_t airborne = 0;
+    double slowest = 1.0;
+    for (std::size_t i = 0; i < sim.truth.size(); ++i) {
+      if (sim.truth.support[i] != Support::none) continue;
+      ++airborne;
+      slowest = std::min(slowest, clock->rate(sim.truth.time_s[i]));
+    }
+    std::printf("%s: clip %.3f-%.3f s, ease in %.3f s, out %.3f s; %zu samples airborne, clock rate >= %.6f\n",
+                c.file, clock->begin_s, clock->end_s, clock->ease_in_s, clock->ease_out_s, airborne, slowest);
+    EXPECT_GT(airborne, 10u) << c.file;
+    EXPECT_EQ(slowest, 1.0) << c.file;
+    EXPECT_GE(clock->ease_in_s, 0.1) << c.file;
+    EXPECT_GE(clock->ease_out_s, 0.1) << c.file;
   }
 }
 

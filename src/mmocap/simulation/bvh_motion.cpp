@@ -288,6 +288,7 @@ class BvhMotion final : public ExternalMotion {
   }
 
   double duration() const { return duration_; }
+  const BvhClock& clock() const { return clock_; }
   double thigh_length(std::size_t s) const { return thigh_[s]; }
   double shank_length(std::size_t s) const { return shank_[s]; }
   double hip_width() const { return hip_width_; }
@@ -299,7 +300,7 @@ class BvhMotion final : public ExternalMotion {
   const std::array<Eigen::Quaterniond, kSegmentCount>& frame_turns() const { return turn_; }
 
   BodyState pose(double t) const override {
-    const double tc = bvh_clip_time(t, duration_);
+    const double tc = clock_.clip_time(t);
     const Points r = at(tc);
     BodyState st;
     st.p_W_root = r.root;
@@ -320,7 +321,7 @@ class BvhMotion final : public ExternalMotion {
       return (swing * q_W_parent).normalized();
     };
     const std::size_t f = frame_at(tc);
-    const bool held = t <= kBvhHold_s || t >= kBvhHold_s + duration_ + bvh_ease_s(duration_);  // first or last frame
+    const bool held = t <= kBvhHold_s || t >= clock_.end_of_clip_s();  // first or last frame
     for (Side side : kSides) {
       const std::size_t s = index(side);
       const Eigen::Quaterniond q_thigh = swing_from(q_pelvis, r.hip[s] - r.knee[s]);
@@ -351,7 +352,7 @@ class BvhMotion final : public ExternalMotion {
     // Walking is judged at the simulation's speed: the eased clock slows the clip's walk to rest at both ends.
     const Label& lab = held ? (t <= kBvhHold_s ? hold_ : end_) : labels_[f];
     st.phase = lab.phase;
-    const double rate = bvh_clock_rate(t, duration_);
+    const double rate = clock_.rate(t);
     if (st.phase == Phase::walk && rate < 1.0 && lab.speed_xy * rate <= kWalkSpeed) st.phase = Phase::stand;
     for (std::size_t i = 0; i < kSegmentCount; ++i) st.q_WB[i] = (st.q_WB[i] * turn_[i]).normalized();
     return st;
@@ -379,6 +380,26 @@ class BvhMotion final : public ExternalMotion {
   static constexpr double kMinPhase_s = 0.3;       // walking and standing stretches last at least this long
   static constexpr double kRunGap_s = 0.5;         // flights this close, with one foot down between: running
   static constexpr double kJumpPhaseMax_s = 1.0;   // a jump's push-off (its landing) lasts at most this long
+
+  // The clock's held frames and ramps where a foot is down (BvhClock): from the first frame with a foot down to
+  // the last, each ramp at most twice as long (in simulation time) as its contact lasts in the clip's.
+  void set_clock() {
+    const std::size_t nf = labels_.size();
+    auto ground = [this](std::size_t f) { return labels_[f].contact[0] || labels_[f].contact[1]; };
+    std::size_t a0 = 0;
+    while (a0 + 1 < nf && !ground(a0)) ++a0;
+    std::size_t b0 = a0;
+    while (b0 + 1 < nf && ground(b0 + 1)) ++b0;
+    std::size_t b1 = nf - 1;
+    while (b1 > a0 && !ground(b1)) --b1;
+    std::size_t a1 = b1;
+    while (a1 > a0 && ground(a1 - 1)) --a1;
+    clock_.begin_s = static_cast<double>(a0) * frame_time_;
+    clock_.end_s = static_cast<double>(b1) * frame_time_;
+    const double ease = std::min(bvh_ease_s(clock_.end_s - clock_.begin_s), clock_.end_s - clock_.begin_s);
+    clock_.ease_in_s = std::max(frame_time_, std::min(ease, 2.0 * static_cast<double>(b0 - a0) * frame_time_));
+    clock_.ease_out_s = std::max(frame_time_, std::min(ease, 2.0 * static_cast<double>(b1 - a1) * frame_time_));
+  }
 
   std::size_t frame_at(double tc) const {
     const double fidx = std::clamp(tc / frame_time_, 0.0, static_cast<double>(labels_.size() - 1));
@@ -476,8 +497,9 @@ class BvhMotion final : public ExternalMotion {
       if (!lab.contact[0] && !lab.contact[1]) lab.contact[lowest[0] <= lowest[1] ? 0 : 1] = true;
       return lab;
     };
-    hold_ = held_label(0.0);
-    end_ = held_label(duration_);
+    set_clock();
+    hold_ = held_label(clock_.begin_s);
+    end_ = held_label(clock_.end_s);
   }
 
 
@@ -564,6 +586,7 @@ class BvhMotion final : public ExternalMotion {
 
   double frame_time_ = 0.0;
   double duration_ = 0.0;
+  BvhClock clock_;
   std::array<Track, 3> root_, hip_line_;
   std::array<std::array<Track, 3>, 2> knee_, ankle_, toe_;
   std::array<Track, 3> up_;
@@ -595,22 +618,21 @@ std::vector<std::size_t> bvh_glitch_frames(const std::vector<Eigen::Vector3d>& p
 
 double bvh_ease_s(double D) { return std::clamp(D / 3.0, kBvhShortEase_s, kBvhEase_s); }
 
-double bvh_clock_rate(double t, double D) {
-  const double t0 = kBvhHold_s, e = bvh_ease_s(D), t_end = t0 + D + e;
+double BvhClock::rate(double t) const {
+  const double t0 = kBvhHold_s, t_end = end_of_clip_s();
   if (t <= t0 || t >= t_end) return 0.0;
-  if (t < t0 + e) return smoothstep5((t - t0) / e);
-  if (t > t_end - e) return smoothstep5((t_end - t) / e);
+  if (t < t0 + ease_in_s) return smoothstep5((t - t0) / ease_in_s);
+  if (t > t_end - ease_out_s) return smoothstep5((t_end - t) / ease_out_s);
   return 1.0;
 }
 
-double bvh_clip_time(double t, double D) {
-  const double t0 = kBvhHold_s, e = bvh_ease_s(D);
-  if (t <= t0) return 0.0;
-  const double t_end = t0 + D + e;  // the eased clip lasts D + e
-  if (t >= t_end) return D;
-  if (t < t0 + e) return e * ease_integral((t - t0) / e);
-  if (t > t_end - e) return D - e * ease_integral((t_end - t) / e);
-  return t - t0 - 0.5 * e;
+double BvhClock::clip_time(double t) const {
+  const double t0 = kBvhHold_s, t_end = end_of_clip_s();
+  if (t <= t0) return begin_s;
+  if (t >= t_end) return end_s;
+  if (t < t0 + ease_in_s) return begin_s + ease_in_s * ease_integral((t - t0) / ease_in_s);
+  if (t > t_end - ease_out_s) return end_s - ease_out_s * ease_integral((t_end - t) / ease_out_s);
+  return begin_s + t - t0 - 0.5 * ease_in_s;
 }
 
 MotionPlan bvh_motion_plan(const std::string& path, Body& body, std::optional<double> duration_s,
@@ -662,10 +684,15 @@ MotionPlan bvh_motion_plan(const std::string& path, Body& body, std::optional<do
   }
 
   MotionPlan plan;
-  plan.duration_s = kBvhHold_s + motion->duration() + bvh_ease_s(motion->duration()) + 1.0;
+  plan.duration_s = motion->clock().end_of_clip_s() + 1.0;
   if (duration_s) plan.duration_s = std::max(plan.duration_s, *duration_s);
   plan.external = motion;
   return plan;
+}
+
+const BvhClock* bvh_clock(const MotionPlan& plan) {
+  const auto* m = dynamic_cast<const BvhMotion*>(plan.external.get());
+  return m ? &m->clock() : nullptr;
 }
 
 }  // namespace mmocap::sim

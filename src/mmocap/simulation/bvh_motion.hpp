@@ -23,8 +23,10 @@
 // faces X at the first frame, Y up -> Z up, units from the skeleton's size (cm or m); the truth's origin is the
 // root's first position (docs/CONVENTIONS.md).
 //
-// Time: the clip is preceded by 2.5 s holding its first frame and eased in (its clock accelerates from rest over
-// 1 s), and eased out at its end in the same way, so that every velocity and acceleration is continuous.
+// Time: the clip is preceded by 2.5 s holding its first frame with a foot down and eased in (its clock accelerates
+// from rest over 1 s, or less where the foot leaves the floor sooner), and eased out in the same way at its last
+// frame with a foot down, so that every velocity and acceleration is continuous and every flight ballistic
+// (BvhClock).
 // Contacts and phases come from the clip's kinematics (heel and ball of each foot near their flat heights and
 // slow, with hysteresis and minimum durations; flight only when no foot is down for a while and the root falls
 // freely); docs/SIMULATOR.md gives the rule and its numbers.
@@ -61,11 +63,25 @@ std::vector<std::size_t> bvh_glitch_frames(const std::vector<Eigen::Vector3d>& p
 // 3 s (a run of 1.4 s would otherwise be slowed down over most of its length), at least kBvhShortEase_s.
 double bvh_ease_s(double clip_duration_s);
 
-// The clip's own time at simulation time t (s): 0 while held, then eased in; t - kBvhHold_s - kBvhEase_s / 2 in
-// the middle (ease = bvh_ease_s(clip_duration_s)); the clip's duration once eased out.
-double bvh_clip_time(double t_s, double clip_duration_s);
-// d(clip time)/dt at simulation time t: 0 while held, 1 in the middle.
-double bvh_clock_rate(double t_s, double clip_duration_s);
+// The clock of a BVH clip: simulation time -> the clip's own time. The clip's frame at begin_s is held for
+// kBvhHold_s, the clock accelerates from rest over ease_in_s (simulation time), runs at the clip's pace, and comes
+// to rest at end_s over ease_out_s; end_s is held from then on. A changing clock rate r scales the clip's
+// accelerations by r^2 and adds r' times its velocity, which a flight cannot have (the root would no longer fall
+// freely), so both ramps lie where a foot is on the floor: begin_s is the clip's first frame with a foot down,
+// end_s its last, and each ramp covers (ease / 2 of clip time) at most its contact (docs/SIMULATOR.md).
+struct BvhClock {
+  double begin_s = 0.0;              // clip time of the held first frame, s
+  double end_s = 0.0;                // clip time of the held last frame, s
+  double ease_in_s = kBvhEase_s;     // simulation time of the ramp 0 -> 1
+  double ease_out_s = kBvhEase_s;    // simulation time of the ramp 1 -> 0
+  // Simulation time at which the last frame is reached (and held from then on).
+  double end_of_clip_s() const { return kBvhHold_s + (end_s - begin_s) + 0.5 * (ease_in_s + ease_out_s); }
+  // The clip's time at simulation time t: begin_s while held, then eased in; begin_s + t - kBvhHold_s -
+  // ease_in_s / 2 in the middle; end_s once eased out.
+  double clip_time(double t_s) const;
+  // d(clip time)/dt at simulation time t: 0 while held, 1 in the middle.
+  double rate(double t_s) const;
+};
 
 // How to read a clip where the file does not say (`mmocap simulate --bvh-unit, --bvh-up, --bvh-start,
 // --bvh-end`); each left unset is inferred (io/bvh_legs.hpp).
@@ -83,5 +99,8 @@ struct BvhOptions {
 // (and the joint it looked for) when it cannot be used.
 MotionPlan bvh_motion_plan(const std::string& path, Body& body, std::optional<double> duration_s,
                            const BvhOptions& options = {});
+
+// The clock of a plan made by bvh_motion_plan; nullptr for any other plan.
+const BvhClock* bvh_clock(const MotionPlan& plan);
 
 }  // namespace mmocap::sim
