@@ -107,13 +107,13 @@ void run_estimate(const EstimateConfig& c) {
   const bool streamable = can_stream_input(input);
   if (streamable) {
     RecordingInputStream stream(input);
-    c.flags.check_used_by(stream.header());
+    pipeline::check_options_fit(stream.header(), opt);
     read_body();
     if (body && pipeline::can_stream(stream.header(), &*body, opt)) return run_streamed(c, stream, *body, opt, progress);
   }
   const Recording rec = c.recording.load();
   if (!streamable) {
-    c.flags.check_used_by(rec);
+    pipeline::check_options_fit(rec, opt);
     read_body();
   }
   if (!body && find_sensor_set(rec).configuration == SensorConfiguration::full_suit) {

@@ -24,8 +24,6 @@ pipeline::EstimateOptions EstimateFlags::options() const {
   return opt;
 }
 
-void EstimateFlags::check_used_by(const Recording& header) const { pipeline::check_options_fit(header, options()); }
-
 void apply_param(pipeline::EstimateOptions& options, const std::string& text, const std::string& option) {
   const auto [name, value] = parse_param(text, option);
   pipeline::set_parameter(options, name, value, option);

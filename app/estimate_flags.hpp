@@ -21,9 +21,6 @@ struct EstimateFlags {
 
   // The pipeline's options with these flags applied; throws InputError naming --param for a bad one.
   pipeline::EstimateOptions options() const;
-  // InputError naming the recording for a flag its sensors' estimate does not use (--swing-smoother: the feet
-  // alone; a full suit's feet are anchored by the chain), rather than ignoring it. The header's sensors suffice.
-  void check_used_by(const Recording& header) const;
   // The flags that differ from the defaults, as typed (" --no-mag --param a=1"; quoted by `quote`).
   std::string command_line(std::string (*quote)(const std::string&)) const;
 };

@@ -35,7 +35,8 @@ struct RecordingEstimate {
 
 // InputError naming the recording when the options ask for what its sensors' estimate does not do (the
 // feet-alone strapdowns' swing_smoother or zupt_smoother on a full suit, whose feet the chain anchors), rather
-// than ignoring it. The header's sensors suffice; estimate_recording and estimate_stream call it.
+// than ignoring it. The header's sensors suffice; estimate_recording and estimate_stream call it (and `estimate`
+// before it reads the body, so that this is named before a body problem).
 void check_options_fit(const Recording& header, const EstimateOptions& options);
 
 // `body` may be null for the feet alone; the full suit needs one (InputError naming the recording otherwise),
