@@ -84,8 +84,10 @@ Recording read_unscreened(const RecordingInput& input) {
       return read_recording_csv(input.paths[0]);
     case RecordingFormat::xsens_mt:
       if (input.sensors_json.empty()) {
-        throw InputError(input.paths[0] +
-                         ": --format xsens-mt needs --sensors SENSORS.json (which sensor sits on which segment)");
+        // Named as read: a folder given without --format is guessed to be an export and should say so.
+        const bool folder = std::filesystem::is_directory(input.paths[0]);
+        throw InputError(input.paths[0] + (folder ? ": a folder is read as an Xsens MT export, and" : ":") +
+                         " --format xsens-mt needs --sensors SENSORS.json (which sensor sits on which segment)");
       }
       return read_xsens_mt(input.paths, read_sensor_map_json(input.sensors_json)).recording;
     case RecordingFormat::csv_map:
