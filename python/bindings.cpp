@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdint>
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <string>
@@ -421,6 +422,33 @@ py::dict feet_of(const Trajectory& t) {
   return d;
 }
 
+
+// What `repr` shows: the source, the sensors or what was estimated, the samples and their span (a user's first
+// look at an object in the interpreter; the arrays are the properties).
+std::string span_of(const std::vector<double>& time_s) {
+  if (time_s.empty()) return "0 samples";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%zu samples, %.2f s", time_s.size(), time_s.back() - time_s.front());
+  return buf;
+}
+
+std::string repr_of(const Recording& r) {
+  std::string sensors;
+  for (const auto& s : r.sensors) sensors += (sensors.empty() ? "" : ", ") + s.name;
+  return "<mmocap.Recording '" + r.source + "': " + span_of(r.time_s) + "; " + std::to_string(r.sensors.size()) +
+         " sensors (" + sensors + ")" +
+         (r.warnings.empty() ? "" : "; " + std::to_string(r.warnings.size()) + " warnings") + ">";
+}
+
+std::string contents_of(const Trajectory& t) {
+  std::string what;
+  if (!t.p_W_root.empty()) what = "root";
+  for (Side side : kSides) {
+    if (t.has_foot(side)) what += (what.empty() ? "" : ", ") + std::string(name(foot(side)));
+  }
+  if (t.has_orientations()) what += (what.empty() ? "" : ", ") + std::string("orientations");
+  return span_of(t.time_s) + (what.empty() ? "" : "; " + what);
+}
 }  // namespace
 
 PYBIND11_MODULE(_mmocap, m) {
@@ -459,11 +487,18 @@ PYBIND11_MODULE(_mmocap, m) {
             return channel(sensor_of(r, s), [](const ImuSample& x) -> const Eigen::Vector3d& { return x.mag_S; });
           },
           py::arg("sensor"), "Magnetic field in S, any unit (N x 3; NaN where there is none).")
-      .def("__len__", &Recording::size);
+      .def("__len__", &Recording::size)
+      .def("__repr__", &repr_of);
 
   py::class_<Body>(m, "Body", "The body model: segment lengths (m) and each sensor's mounting q_BS where known.")
       .def_readwrite("hip_width_m", &Body::hip_width_m, "Distance between the hip joint centres, m.")
-      .def("has_all_mountings", &Body::has_all_mountings, "Every sensor's q_BS is known (no calibration needed).");
+      .def("has_all_mountings", &Body::has_all_mountings, "Every sensor's q_BS is known (no calibration needed).")
+      .def("__repr__", [](const Body& b) {
+        char buf[128];
+        std::snprintf(buf, sizeof buf, "<mmocap.Body: hip width %.3f m, %s>", b.hip_width_m,
+                      b.has_all_mountings() ? "every mounting known" : "mountings to calibrate");
+        return std::string(buf);
+      });
 
   py::class_<Trajectory>(m, "Trajectory",
                          "A trajectory in W: an estimate (estimate()) or a truth (read_trajectory(), simulate()).")
@@ -479,7 +514,8 @@ PYBIND11_MODULE(_mmocap, m) {
       .def_property_readonly("feet", &feet_of,
                              "Each estimated foot sensor's position p_W_foot by segment name (foot_l, foot_r), m "
                              "(N x 3 each; the feet alone, or a truth with feet; {} if none).")
-      .def("__len__", &Trajectory::size);
+      .def("__len__", &Trajectory::size)
+      .def("__repr__", [](const Trajectory& t) { return "<mmocap.Trajectory: " + contents_of(t) + ">"; });
 
   py::class_<Estimate, Trajectory>(m, "Estimate", "A trajectory estimate() made, with what it says about itself.")
       .def_readonly("warnings", &Estimate::warnings,
@@ -488,7 +524,11 @@ PYBIND11_MODULE(_mmocap, m) {
       .def_readonly("feet_apart_known", &Estimate::feet_apart_known,
                     "Feet alone: both feet placed hip width apart by the body (stride width known).")
       .def_readonly("mountings_calibrated", &Estimate::mountings_calibrated,
-                    "The body lacked sensor mountings and they were calibrated from the recording.");
+                    "The body lacked sensor mountings and they were calibrated from the recording.")
+      .def("__repr__", [](const Estimate& e) {
+        return "<mmocap.Estimate: " + contents_of(e) +
+               (e.warnings.empty() ? "" : "; " + std::to_string(e.warnings.size()) + " warnings") + ">";
+      });
 
   m.def("read_recording", &py_read_recording, py::arg("path"), py::arg("format") = "auto",
         py::arg("sensors") = "",

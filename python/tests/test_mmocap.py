@@ -82,6 +82,20 @@ def test_recording_arrays(walk):
         rec.acc("hand")
 
 
+def test_repr_says_what_an_object_holds(walk):
+    rec = mmocap.read_recording(walk + ".csv")
+    text = repr(rec)
+    assert text.startswith("<mmocap.Recording '") and walk in text
+    assert f"{len(rec)} samples, {rec.time[-1] - rec.time[0]:.2f} s" in text and "7 sensors (pelvis, " in text
+    body = mmocap.read_body(walk + ".body.json")
+    assert repr(body) == f"<mmocap.Body: hip width {body.hip_width_m:.3f} m, every mounting known>"
+    res = mmocap.estimate(rec, body)
+    assert repr(res).startswith(f"<mmocap.Estimate: {len(res)} samples") and "; root" in repr(res)
+    assert ("orientations" in repr(res)) == bool(res.orientations)
+    truth = mmocap.read_trajectory(walk + ".truth.csv")
+    assert repr(truth).startswith("<mmocap.Trajectory: ") and "foot_l, foot_r" in repr(truth)
+
+
 def test_streaming_gives_the_offline_positions_frame_by_frame(walk):
     rec = mmocap.read_recording(walk + ".csv")
     body = mmocap.read_body(walk + ".body.json")
