@@ -144,6 +144,30 @@ TEST(Ckf, ARestartMidSwingIsNotPulledOntoThatSamplesTilt) {
   EXPECT_LT(worst, 1.0 * kDeg);
 }
 
+TEST(Ckf, AfterAGapTheFirstMeasuredSpecificForceStartsTheTiltReference) {
+  // The attitude held through a gap is not known to be right (the sensor turned unseen), so the tilt reference
+  // restarts at the first sample after it that measures the specific force, also when the gap's first sample
+  // has none: seeding gravity as the held attitude sees it would leave the 3 s low-pass at the held, wrong tilt.
+  Scenario sc;
+  sc.q0_NS = kTilted;
+  CkfFilter f;
+  const double rate = 100.0;
+  for (int i = 0; i <= 300; ++i) f.update(sc.sample(i / rate), i == 0 ? 0.0 : 1.0 / rate);
+  const double gap = 2.0 * f.params().max_step;
+  ImuSample blind = sc.sample(3.0 + gap);
+  blind.acc_S.setZero();  // no specific force measured (an all-zero accelerometer)
+  f.update(blind, gap);
+  // Turned 20 degrees about N's x during the gap: what the next sample measures.
+  const Eigen::Quaterniond q_turned = rotation::exp_map(Eigen::Vector3d(20 * kDeg, 0, 0)) * kTilted;
+  ImuSample next = sc.sample(3.0 + gap + 1.0 / rate);
+  next.acc_S = q_turned.conjugate() * Eigen::Vector3d(0.0, 0.0, test::kG);
+  const Eigen::Vector3d f_N = f.state().q_NS * next.acc_S;  // before the update: where the filter will see it
+  f.update(next, 1.0 / rate);
+  const Eigen::Vector3d& lp = f.state().f_lp_N;
+  // Within the correction this one sample makes (about k_acc of the 20 degrees), not at the held vertical.
+  EXPECT_LT(std::acos(std::clamp(lp.normalized().dot(f_N.normalized()), -1.0, 1.0)), 2.0 * kDeg);
+}
+
 TEST(Ckf, SetStateStartsTheTiltReferenceAtGravity) {
   // As restart_attitude: the state set is trusted, so the first sample after it does not become the reference.
   CkfFilter f;

@@ -188,8 +188,10 @@ void CkfFilter::update(const ImuSample& s, double dt) {
     // it at gravity was measured worse for the feet, whose filters hold through gaps in the pipeline
     // (`mmocap reproduce --gaps`, the feet's mean bridged end error 0.130 -> 0.134 m on seeds 3, 8, 9 and
     // 0.187 -> 0.196 m on the held-out 4, 5, 10, 11).
+    // Without a specific force in this sample, the next one that has it starts the reference (update_inclination
+    // seeds a zero f_lp_N from its sample), not gravity as the held attitude sees it.
     restart_lowpass();
-    if (acc_ok) st.f_lp_N = st.q_NS * s.acc_S;
+    st.f_lp_N = acc_ok ? Eigen::Vector3d(st.q_NS * s.acc_S) : Eigen::Vector3d::Zero();
     return;
   }
   // Sequential measurement updates of one error state, reset once (Sola 2017, Section 6.3): each innovation
