@@ -98,6 +98,25 @@ TEST(SupportLeg, AThrownSupportFootHandsOverToTheLowerPivotingFoot) {
   EXPECT_EQ(det.output().anchor, Side::left);
 }
 
+// CMU 131_01's walk: the landing foot decelerates (|f| 18-23 m/s^2, 5 rad/s) while the support foot is thrown
+// off at three times that (36-70 m/s^2). It carries the body though it is not yet at g: the support passes
+// once the landing foot's | |f| - g | is below support.thrown_ratio of the thrown one's (0.5), not before, and
+// not at all with the ratio 0 (the band of 2.5 m/s^2 alone, as before: 8 frames late on that clip).
+TEST(SupportLeg, AThrownSupportFootHandsOverToALandingFootThatReadsLessThanHalfItsForce) {
+  for (double ratio : {0.5, 0.0}) {
+    SupportParams p;
+    p.thrown_ratio = ratio;
+    for (double landing_dev : {12.0, 20.0}) {
+      SupportDetector det(p);
+      for (int i = 0; i < 40; ++i) det.update(frame(0.01 * i, g, 0.0, -0.96, g, 0.0, -0.965));
+      ASSERT_EQ(det.output().anchor, Side::right);
+      for (int i = 40; i < 45; ++i) det.update(frame(0.01 * i, g + landing_dev, 5.0, -0.96, g + 36.0, 14.0, -0.92, 0.03));
+      const bool passes = ratio > 0.0 && landing_dev < 0.5 * 36.0;
+      EXPECT_EQ(det.output().anchor, passes ? Side::left : Side::right) << "ratio " << ratio << " dev " << landing_dev;
+    }
+  }
+}
+
 // A single violent sample of the support foot (an impact) is not a throw, nor is a thrown foot that the chain
 // has lower than the other.
 TEST(SupportLeg, AShortSpikeOrALowerThrownFootKeepsTheSupport) {

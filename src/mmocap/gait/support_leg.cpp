@@ -123,8 +123,9 @@ const SupportOutput& SupportDetector::update(const SupportInput& raw) {
   } else {
     const double s_anchor = still[index(out_.anchor)];
     const bool other_lower = other_side == Side::left ? sup_b > 0.5 : sup_b < 0.5;
-    const bool thrown = dev_min[index(out_.anchor)] > p_.thrown_acc_mps2 && dev[other_i] < p_.foot_band_mps2 &&
-                        other_lower;
+    const double thrown_dev = dev_min[index(out_.anchor)];
+    const bool thrown = thrown_dev > p_.thrown_acc_mps2 &&
+                        dev[other_i] < std::max(p_.foot_band_mps2, p_.thrown_ratio * thrown_dev) && other_lower;
     if ((still[other_i] > p_.still_switch && s_anchor < p_.moving_switch) || thrown) {
       switch_to(other_side, t);  // stepping off, or the support foot thrown off the ground
     }

@@ -73,6 +73,8 @@ struct SupportParams {
   double double_still = 0.6;       // double support is reported when both feet are planted and this still
   double thrown_acc_mps2 = 9.81;   // support foot's | |f| - g | above this over still_window_s: it is thrown ...
   double foot_band_mps2 = 2.5;     // ... and the support passes to a lower other foot with | |f| - g | below this
+  double thrown_ratio = 0.5;       // ... or below this fraction of the thrown foot's (a landing foot reads
+                                   // 15-25 m/s^2 while it decelerates; 0: foot_band_mps2 alone)
   double one_foot_landing_m = 0.03;  // after a flight, contacts this far apart in height: a landing on the lower foot
   double strike_height_m = 0.05;     // an other foot whose contact is this much higher than the support's has
                                      // not struck the ground, however still it is (a foot held up), m

@@ -127,6 +127,8 @@ constexpr std::array kFields = {
           "support foot's | |f| - g | above this over the stillness window: it is thrown off the ground", kPositive},
     Field{"support.foot_band_mps2", [](PipelineParams& p) -> double& { return p.support.foot_band_mps2; },
           "... and a lower other foot with | |f| - g | below this takes over", kPositive},
+    Field{"support.thrown_ratio", [](PipelineParams& p) -> double& { return p.support.thrown_ratio; },
+          "... or below this fraction of the thrown foot's (a landing foot decelerating)", kUnitInterval},
     Field{"support.one_foot_landing_m", [](PipelineParams& p) -> double& { return p.support.one_foot_landing_m; },
           "after a flight, contacts this far apart in height: the support passes to the lower foot, m", kPositive},
     Field{"support.strike_height_m", [](PipelineParams& p) -> double& { return p.support.strike_height_m; },
