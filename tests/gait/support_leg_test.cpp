@@ -110,7 +110,9 @@ TEST(SupportLeg, AThrownSupportFootHandsOverToALandingFootThatReadsLessThanHalfI
       SupportDetector det(p);
       for (int i = 0; i < 40; ++i) det.update(frame(0.01 * i, g, 0.0, -0.96, g, 0.0, -0.965));
       ASSERT_EQ(det.output().anchor, Side::right);
-      for (int i = 40; i < 45; ++i) det.update(frame(0.01 * i, g + landing_dev, 5.0, -0.96, g + 36.0, 14.0, -0.92, 0.03));
+      for (int i = 40; i < 45; ++i) {
+        det.update(frame(0.01 * i, g + landing_dev, 5.0, -0.96, g + 36.0, 14.0, -0.92, 0.03));
+      }
       const bool passes = ratio > 0.0 && landing_dev < 0.5 * 36.0;
       EXPECT_EQ(det.output().anchor, passes ? Side::left : Side::right) << "ratio " << ratio << " dev " << landing_dev;
     }

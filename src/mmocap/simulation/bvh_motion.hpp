@@ -25,7 +25,7 @@
 //
 // Time: the clip is preceded by 2.5 s holding its first frame with a foot down and eased in (its clock accelerates
 // from rest over 1 s, or less where the foot leaves the floor sooner), and eased out in the same way at its last
-// frame with a foot down, so that every velocity and acceleration is continuous and every flight ballistic
+// frame with a foot down, so that every velocity and acceleration is continuous and no flight is slowed
 // (BvhClock).
 // Contacts and phases come from the clip's kinematics (heel and ball of each foot near their flat heights and
 // slow, with hysteresis and minimum durations; flight only when no foot is down for a while and the root falls
@@ -67,8 +67,8 @@ double bvh_ease_s(double clip_duration_s);
 // kBvhHold_s, the clock accelerates from rest over ease_in_s (simulation time), runs at the clip's pace, and comes
 // to rest at end_s over ease_out_s; end_s is held from then on. A changing clock rate r scales the clip's
 // accelerations by r^2 and adds r' times its velocity, which a flight cannot have (the root would no longer fall
-// freely), so both ramps lie where a foot is on the floor: begin_s is the clip's first frame with a foot down,
-// end_s its last, and each ramp covers (ease / 2 of clip time) at most its contact (docs/SIMULATOR.md).
+// as the clip's does), so both ramps lie where a foot is on the floor: begin_s is the clip's first frame with a
+// foot down, end_s its last, and each ramp covers (ease / 2 of clip time) at most its contact (docs/SIMULATOR.md).
 struct BvhClock {
   double begin_s = 0.0;              // clip time of the held first frame, s
   double end_s = 0.0;                // clip time of the held last frame, s
