@@ -115,6 +115,34 @@ TEST(FootIns, AKnownRestSampleEndsTheSwingWhereTheStillTestWouldNot) {
   EXPECT_FALSE(r.ins.standing());
 }
 
+TEST(FootIns, ARestSampleWithAVelocityTakesOnlyTheRestAsTheSwingsError) {
+  // A rolling foot's least-motion instant where its sensor still moves at v_rest (omega x lever arm): the swing's
+  // error is its end velocity less v_rest, spread linearly, so the landing comes v_rest T / 2 further than with a
+  // zero-velocity update, and the next swing starts from v_rest.
+  const Eigen::Vector3d v_rest(0.1, 0.0, 0.0), zero = Eigen::Vector3d::Zero();
+  double x[2];
+  for (int with : {0, 1}) {
+    Foot r;
+    r.stand(1.0, zero);
+    const double t0 = r.t - 0.01;  // the last standing sample: the swing's start
+    r.swing(0.7, 0.6, zero);
+    const double T = r.t - 0.01 - t0;
+    r.ins.update_at_rest(r.t, Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, kG), zero, with ? v_rest : zero);
+    ASSERT_TRUE(r.ins.standing());
+    EXPECT_EQ(r.ins.velocity(), with ? v_rest : zero);
+    x[with] = r.ins.position().x();
+    if (with) {
+      EXPECT_NEAR(x[1] - x[0], v_rest.x() * T / 2, 1e-3);
+      r.t += 0.01;
+      r.ins.update(r.t, Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, kG + 2.0), Eigen::Vector3d(0, 1, 0));
+      EXPECT_FALSE(r.ins.standing());
+      // From v_rest (not from zero), plus one trapezoid step of 10 ms (its landing end turned with the swing's
+      // orientation, a little off level: a few mm/s).
+      EXPECT_NEAR(r.ins.velocity().x(), v_rest.x(), 0.005);
+    }
+  }
+}
+
 TEST(FootIns, LevelGroundTakesATiltErrorsHeightDriftOff) {
   // The filter's pitch 2 degrees off while standing: the swing's forward acceleration leaks into the vertical,
   // sin(2 deg) * 0.7 m = 2.4 cm of height per stride, which the linear velocity correction does not see.

@@ -80,5 +80,16 @@ TEST(RollingRest, ASteadyTurnOrAPauseHasNoCycle) {
   EXPECT_TRUE(find_rolling_rest(s.t, s.imu, s.standing, kGravity_mps2).empty());
 }
 
+TEST(RollingRest, TheSensorMovesAtOmegaCrossItsHeightAboveTheContact) {
+  // A foot pitching forward at 2 rad/s about its contact 5 cm under the sensor: the sensor moves forward at
+  // 0.1 m/s; turned by 90 degrees about z, the same in W's y.
+  const Eigen::Vector3d omega_S(0.0, 2.0, 0.0);
+  EXPECT_TRUE(rolling_velocity(Eigen::Quaterniond::Identity(), omega_S, 0.05).isApprox(Eigen::Vector3d(0.1, 0, 0)));
+  const Eigen::Quaterniond yaw(Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()));
+  EXPECT_TRUE(rolling_velocity(yaw, omega_S, 0.05).isApprox(Eigen::Vector3d(0, 0.1, 0), 1e-12));
+  // A turn about the vertical moves a sensor right above its contact not at all.
+  EXPECT_TRUE(rolling_velocity(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, 3), 0.05).isZero());
+}
+
 }  // namespace
 }  // namespace mmocap::displacement

@@ -146,7 +146,8 @@ TEST(FeetAlone, RollingFeetGetAZeroVelocityInstantPerCycle) {
   MMOCAP_NEEDS_SHARED_DATA();
   // CMU 16_15 driving the simulator: the mocap feet roll through every contact (never 50 ms under 0.5 rad/s), so
   // the still test alone stands them at the start and the end only; each contact's least-motion instant
-  // (displacement/rolling_rest.hpp) ends a stride. Measured: 7 of 7 strides, 4.0 % total (docs/GAIT.md).
+  // (displacement/rolling_rest.hpp) ends a stride. Measured: 7 of 7 strides, 3.4 % total (docs/GAIT.md; 4.0 % with
+  // zero velocity at the instants instead of the rolling foot's omega x lever arm).
   const auto s = simulate_with(sim::Scenario::walk_line, 1, {Segment::foot_l, Segment::foot_r}, sim::NoisePreset::mems,
                                test::shared_data("bvh/cmu_16_15_walk.bvh"));
   pipeline::FeetOptions still_test_only;
@@ -158,7 +159,34 @@ TEST(FeetAlone, RollingFeetGetAZeroVelocityInstantPerCycle) {
   const auto truth = true_strides(s.truth);
   const StrideComparison c = compare(feet.strides, truth);
   EXPECT_EQ(c.matched, truth.size());
-  EXPECT_LT(c.total_error, 0.05);
+  EXPECT_LT(c.total_error, 0.04);
+}
+
+TEST(FeetAlone, AContactTheFootNeverLeftMakesNoStride) {
+  MMOCAP_NEEDS_SHARED_DATA();
+  // CMU 131_01 (start, walk, stop) driving the simulator: the left foot stays in one contact from 4.0 to 7.2 s
+  // while its mocap orientation turns at up to 17 rad/s; the least-motion instants there were five "strides" of
+  // 5-11 cm, which took the matches of true strides, and the right foot's swing dips twice, so its IC came at the
+  // first rise, 0.39 s early. Now the stances closer than a decimetre are one, the IC follows the last dip: all 9
+  // true strides are matched (were 7), the right one landing at 7.17 s within 0.15 s (docs/GAIT.md).
+  const auto s = simulate_with(sim::Scenario::walk_line, 1, {Segment::foot_l, Segment::foot_r}, sim::NoisePreset::mems,
+                               test::shared_data("bvh/cmu_131_01_start_walk_stop_meters.bvh"));
+  const auto feet = pipeline::estimate_feet(s.recording, nullptr);
+  const auto truth = true_strides(s.truth);
+  ASSERT_EQ(truth.size(), 9u);
+  EXPECT_EQ(compare(feet.strides, truth).matched, truth.size());
+  std::size_t left_inside = 0;
+  for (const gait::Stride& st : feet.strides) {
+    EXPECT_GE(st.length_m, 0.1);
+    if (st.foot == Side::left && st.start_s > 4.2 && st.end_s < 7.2) ++left_inside;
+  }
+  EXPECT_LE(left_inside, 1u);  // one of 0.106 m stays (docs/GAIT.md)
+  for (const TrueStride& t : truth) {
+    if (t.foot != Side::right || std::abs(t.ic_s - 7.165) > 0.01) continue;
+    bool found = false;
+    for (const gait::Stride& st : feet.strides) found = found || (st.foot == Side::right && std::abs(st.ic_s - t.ic_s) < 0.15);
+    EXPECT_TRUE(found);
+  }
 }
 
 TEST(FeetAlone, RunningFootsInitialContactIsItsImpact) {

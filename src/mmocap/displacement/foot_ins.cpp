@@ -19,7 +19,8 @@ bool still_sample(const FootInsParams& params, double g_mps2, const Eigen::Vecto
 }
 
 void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,
-                   const Eigen::Vector3d& omega_S, const Eigen::Vector3d& p_W_start, bool at_rest, bool with_chain) {
+                   const Eigen::Vector3d& omega_S, const Eigen::Vector3d& p_W_start, bool at_rest, bool with_chain,
+                   const Eigen::Vector3d& v_W_rest) {
   if (!f_S.allFinite() || !omega_S.allFinite() || !q_WS.coeffs().allFinite()) return;
   const double f_norm = f_S.norm();
   const bool after_gap = started_ && time_s - t_prev_ > kMaxGap_s;
@@ -72,11 +73,11 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
       // Judged on the end error before the restored impulses: how much the clipping lost, not how well the
       // chain's estimate of it closed the gap.
       swing_untrusted_ = clipped_ && (v_ - restored_).head<2>().norm() > params_.clipped_max_end_error_mps;
-      // Landing: the swing's velocity error, taken as growing linearly in time from t0 to its last sample,
-      // comes off its path (and the velocity from there to now is zero).
+      // Landing: the swing's velocity error (its end velocity less the true one, zero or v_W_rest), taken as
+      // growing linearly in time from t0 to its last sample, comes off its path.
       const double T = t_last - swing_t0_;
       if (T > 0 && T <= params_.max_swing_s) {
-        p_W_ -= v_ / swing_weight_ * swing_moment_;
+        p_W_ -= (v_ - v_W_rest) / swing_weight_ * swing_moment_;
         if (params_.level_ground) p_W_.z() = p_stand_.z();
       } else if (T > params_.max_swing_s) {
         p_W_ = p_stand_;
@@ -86,7 +87,7 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
     standing_ = true;
     clipped_ = false;
     restored_.setZero();
-    v_.setZero();
+    v_ = v_W_rest;
     p_stand_ = p_W_;
     swing_t0_ = time_s;
     swing_moment_ = 0.0;

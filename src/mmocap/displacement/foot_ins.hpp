@@ -60,6 +60,12 @@ struct FootInsParams {
   // loses as the foot turns (its scale and bias), so the quiet start of a swing takes less of the end error than
   // its fast rotation. The end error v_end is spread as v_end W(t) / W(T), W the integral of that rate, 1/rad.
   double error_growth_per_rad = 0.0;
+  // The sensor's height above the sole, m: at a rolling foot's least-motion instant (rolling_rest.hpp) the foot
+  // turns about its contact, taken under the sensor, so the sensor moves at omega x (this e_z) there
+  // (rolling_velocity(); the feet's pipeline gives it to update_at_rest). A body file's foot geometry replaces it
+  // (the foot's ankle height plus the sensor's height in B); the default is FootGeometry's ankle height with the
+  // default mounting (default_sensor_position: at ankle height). FootIns itself does not use it.
+  double sensor_height_m = 0.08;
 };
 
 // The still test of one sample: |omega_S| < max_gyro_rad_s and ||f_S| - g| < max_acc_deviation_m_s2, g the
@@ -73,7 +79,7 @@ class FootIns {
   // One frame. A sample with a non-finite f_S or omega_S is skipped (a dropped sample). Starts at p_W_start.
   void update(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,
               const Eigen::Vector3d& omega_S, const Eigen::Vector3d& p_W_start = Eigen::Vector3d::Zero()) {
-    step(time_s, q_WS, f_S, omega_S, p_W_start, false, false);
+    step(time_s, q_WS, f_S, omega_S, p_W_start, false, false, Eigen::Vector3d::Zero());
   }
   // The same with the chain's position of the sensor at this frame (the root's displacement plus the chain's
   // root -> sensor vector; it is also where the strapdown starts). A clipped run's lost impulse is then taken
@@ -81,19 +87,22 @@ class FootIns {
   // (docs/METHOD.md, "A clipped swing").
   void update_with_chain(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,
                          const Eigen::Vector3d& omega_S, const Eigen::Vector3d& p_W_chain) {
-    step(time_s, q_WS, f_S, omega_S, p_W_chain, false, true);
+    step(time_s, q_WS, f_S, omega_S, p_W_chain, false, true, Eigen::Vector3d::Zero());
   }
   // The same for a sample an offline detector knows to be at zero velocity although the still test does not pass
   // it (a rolling or running foot's least-motion instant, rolling_rest.hpp): the foot stands at this sample (a
-  // landing if it was swinging). Its own |f| only updates g if the sample passes the still test.
+  // landing if it was swinging). Its own |f| only updates g if the sample passes the still test. v_W_rest is the
+  // sensor's velocity there (a foot rolling about its contact moves its sensor at omega x lever arm,
+  // rolling_velocity() of rolling_rest.hpp), m/s: the landing takes the swing's end velocity less it as the
+  // error, and the next swing starts from it.
   void update_at_rest(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,
-                      const Eigen::Vector3d& omega_S) {
-    step(time_s, q_WS, f_S, omega_S, Eigen::Vector3d::Zero(), true, false);
+                      const Eigen::Vector3d& omega_S, const Eigen::Vector3d& v_W_rest = Eigen::Vector3d::Zero()) {
+    step(time_s, q_WS, f_S, omega_S, Eigen::Vector3d::Zero(), true, false, v_W_rest);
   }
 
   bool standing() const { return standing_; }
   const Eigen::Vector3d& position() const { return p_W_; }  // the sensor's origin in W, m
-  // The integrated velocity in W, m/s: zero while standing; in a swing the plain integration, whose value at
+  // The integrated velocity in W, m/s: zero while standing (at a rest sample its v_W_rest); in a swing the plain integration, whose value at
   // landing is the error taken off the path (an offline caller can spread it over the swing's samples).
   const Eigen::Vector3d& velocity() const { return v_; }
   std::uint32_t epoch() const { return epoch_; }          // counts the restarts after untrusted swings
@@ -115,7 +124,8 @@ class FootIns {
 
  private:
   void step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,
-            const Eigen::Vector3d& omega_S, const Eigen::Vector3d& p_W_start, bool at_rest, bool with_chain);
+            const Eigen::Vector3d& omega_S, const Eigen::Vector3d& p_W_start, bool at_rest, bool with_chain,
+            const Eigen::Vector3d& v_W_rest);
   // At the end of a clipped run: what the clipped samples lost, from the chain's velocity (update_with_chain).
   void restore_clipped_impulse(double time_s, double dt, const Eigen::Vector3d& p_W_chain);
 

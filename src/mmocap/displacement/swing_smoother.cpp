@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-#include "mmocap/core/rotation_math.hpp"
+#include "mmocap/displacement/strapdown_error.hpp"
 
 namespace mmocap::displacement {
 
@@ -44,14 +44,9 @@ void SwingSmoother::propagate(double dt, const Eigen::Quaterniond& q_WS_prev, co
   const Eigen::Matrix3d R = (q_WS_prev.toRotationMatrix() + q_WS.toRotationMatrix()) * 0.5;
   const Eigen::Vector3d f_W = 0.5 * (q_WS_prev * f_S_prev + q_WS * f_S);
   Cov Phi = Cov::Identity();
-  Phi.block<3, 3>(0, 9) = R * dt;
-  Phi.block<3, 3>(3, 0) = -rotation::skew(f_W) * dt;
-  // dp' = dp + dv' dt: the strapdown moves the position with the step's new velocity.
-  Phi.block<3, 3>(6, 0) = Phi.block<3, 3>(3, 0) * dt;
-  Phi.block<3, 3>(6, 3) = Eigen::Matrix3d::Identity() * dt;
+  set_strapdown_error_transition(Phi, R, f_W, dt);
   Cov P = Phi * P_.back() * Phi.transpose();
-  P.diagonal().head<3>().array() += params_.gyro_noise_rad_sqrt_s * params_.gyro_noise_rad_sqrt_s * dt;
-  P.diagonal().segment<3>(3).array() += params_.acc_noise_mps_sqrt_s * params_.acc_noise_mps_sqrt_s * dt;
+  add_strapdown_error_noise(P, params_.gyro_noise_rad_sqrt_s, params_.acc_noise_mps_sqrt_s, dt);
   Phi_.push_back(Phi);
   P_.push_back(P);
 }

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "mmocap/core/rotation_math.hpp"
+#include "mmocap/displacement/strapdown_error.hpp"
 #include "mmocap/displacement/swing_smoother.hpp"
 
 namespace mmocap::displacement {
@@ -68,8 +69,7 @@ void ZuptSmoother::begin(const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& 
 
 void ZuptSmoother::add_process_noise(Cov& P, double dt) const {
   const auto& p = params_;
-  P.diagonal().head<3>().array() += p.gyro_noise_rad_sqrt_s * p.gyro_noise_rad_sqrt_s * dt;
-  P.diagonal().segment<3>(3).array() += p.acc_noise_mps_sqrt_s * p.acc_noise_mps_sqrt_s * dt;
+  add_strapdown_error_noise(P, p.gyro_noise_rad_sqrt_s, p.acc_noise_mps_sqrt_s, dt);
   P.diagonal().segment<3>(9).array() += p.gyro_bias_walk_rad_s_sqrt_s * p.gyro_bias_walk_rad_s_sqrt_s * dt;
   P.diagonal().tail<3>().array() += p.acc_bias_walk_mps2_sqrt_s * p.acc_bias_walk_mps2_sqrt_s * dt;
 }
@@ -85,7 +85,7 @@ void ZuptSmoother::scalar_update(const State& h, double z, double r) {
 }
 
 void ZuptSmoother::step(double dt, const Eigen::Vector3d& f_S, const Eigen::Vector3d& omega_S, bool at_rest,
-                        bool still) {
+                        bool still, const Eigen::Vector3d& v_rest_W) {
   if (q_.empty()) throw std::logic_error("ZuptSmoother::step before begin");
   if (q_.size() >= capacity_) throw std::logic_error("ZuptSmoother: more samples than its capacity");
   const Eigen::Vector3d e_z = Eigen::Vector3d::UnitZ();
@@ -100,12 +100,10 @@ void ZuptSmoother::step(double dt, const Eigen::Vector3d& f_S, const Eigen::Vect
 
   const Eigen::Matrix3d R = (q0.toRotationMatrix() + q1.toRotationMatrix()) * 0.5;
   Cov Phi = Cov::Identity();
-  Phi.block<3, 3>(0, 9) = R * dt;
-  Phi.block<3, 3>(3, 0) = -rotation::skew(0.5 * (f0_W + f1_W)) * dt;
+  set_strapdown_error_transition(Phi, R, 0.5 * (f0_W + f1_W), dt);
+  // The accelerometer's bias, turned to W, into the velocity (and so the position).
   Phi.block<3, 3>(3, 12) = R * dt;
   Phi.block<3, 3>(6, 12) = Phi.block<3, 3>(3, 12) * dt;
-  Phi.block<3, 3>(6, 0) = Phi.block<3, 3>(3, 0) * dt;  // dp' = dp + dv' dt
-  Phi.block<3, 3>(6, 3) = Eigen::Matrix3d::Identity() * dt;
   P_ = Phi * P_ * Phi.transpose();
   add_process_noise(P_, dt);
 
@@ -113,7 +111,7 @@ void ZuptSmoother::step(double dt, const Eigen::Vector3d& f_S, const Eigen::Vect
   bool updated = false;
   if (at_rest) {
     const double r = params_.zero_velocity_mps * params_.zero_velocity_mps;
-    for (int i = 0; i < 3; ++i) scalar_update(unit(3 + i), v1(i), r);
+    for (int i = 0; i < 3; ++i) scalar_update(unit(3 + i), v1(i) - v_rest_W(i), r);
     updated = true;
   }
   if (still && params_.zero_rate_rad_s > 0) {

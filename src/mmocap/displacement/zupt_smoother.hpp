@@ -12,11 +12,13 @@
 // b_S (rad/s) and the accelerometer's a_S (m/s^2). The error state, 15 values, is
 // x = [dtheta_W, dv_W, dp_W, beta_S, alpha_S]: q_nom = Exp(dtheta) q_true (rad), v_nom - v_true, p_nom - p_true,
 // beta the bias left in the nominal's rate (b_true - b_nom, rad/s) and alpha the one left in its specific force
-// (a_true - a_nom, m/s^2). Between two samples, R the step's mean nominal rotation and f_W = R (f_S - a_nom):
+// (a_true - a_nom, m/s^2). Between two samples, R the step's mean nominal rotation and f_W = R (f_S - a_nom)
+// (strapdown_error.hpp, shared with swing_smoother.hpp, plus the accelerometer's bias):
 //   dtheta' = dtheta + R beta dt,   dv' = dv - [f_W]x dtheta dt + R alpha dt,   dp' = dp + dv' dt,
 //   beta' = beta,   alpha' = alpha,
 // plus white noise on dtheta (gyro_noise), dv (acc_noise), beta (gyro_bias_walk) and alpha (acc_bias_walk).
-// Measurements at a stance sample: z = v_nom (H = [0 I 0 0 0], zero_velocity_mps); at a still sample also
+// Measurements at a stance sample: z = v_nom - v_rest (H = [0 I 0 0 0], zero_velocity_mps; v_rest zero but at a
+// rolling foot's instant); at a still sample also
 // z = omega_S - b_nom (H = [0 0 0 I 0], zero_rate_rad_s) and the tilt of the nominal's f_W (tilt_of,
 // swing_smoother.hpp; H = the first two rows of [I 0 0 0 0], stance_tilt_rad). The filter is closed-loop: each
 // update's estimate is taken off the nominal and the error state starts again from zero. The backward pass
@@ -40,17 +42,15 @@ struct ZuptSmootherParams {
   bool enabled = false;
   // The backward pass (offline); false: the forward filter alone (causal).
   bool smooth = true;
-  // Set on gaitmap's walk, looking at x-io's loops too (docs/GAIT.md); the simulations and CMU clips held out.
+  // The values: docs/GAIT.md, "The stance-long zero-velocity filter" (what they were set on, and the others tried).
   double tilt_prior_rad = 0.02;           // std of the start orientation's tilt (the orientation filter's), rad
   // std of the gyroscope's bias at the start, rad/s: larger lets the stances' rolling (a foot "standing" at up to
-  // 0.5 rad/s moves its sensor) into the bias, and so into the swings' heading (x-io's long loop 0.12 -> 0.67 m
-  // horizontally at 0.003).
+  // 0.5 rad/s moves its sensor) into the bias, and so into the swings' heading.
   double gyro_bias_prior_rad_s = 0.001;
   double gyro_noise_rad_sqrt_s = 0.001;   // angle random walk (with the gyroscope's scale errors), rad/sqrt(s)
   double acc_noise_mps_sqrt_s = 0.05;     // velocity random walk (accelerometer noise and scale), m/s/sqrt(s)
   double gyro_bias_walk_rad_s_sqrt_s = 1e-4;  // the bias' random walk, rad/s/sqrt(s)
-  // std of the accelerometer's bias at the start, m/s^2: as good as off by default (at 0.05 gaitmap 3.57 ->
-  // 3.46 cm, but x-io's long loop 0.124 -> 0.182 m horizontally and the simulations' seed 2 worse; docs/GAIT.md).
+  // std of the accelerometer's bias at the start, m/s^2: as good as off by default.
   double acc_bias_prior_mps2 = 1e-4;
   double acc_bias_walk_mps2_sqrt_s = 1e-4;    // its random walk, m/s^2/sqrt(s)
   // std of a stance sample's zero velocity, m/s: a "standing" foot still rolls a little.
@@ -70,8 +70,10 @@ class ZuptSmoother {
   // The series' first sample: the nominal at rest at p = 0 with orientation q_WS; g the foot's |f| at rest, m/s^2.
   void begin(const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S, const Eigen::Vector3d& omega_S, double g_mps2);
   // The next sample, dt s after the one before: propagate, then the stance's measurements where `at_rest`
-  // (zero velocity) and `still` (a still sample: zero rate, gravity's direction).
-  void step(double dt, const Eigen::Vector3d& f_S, const Eigen::Vector3d& omega_S, bool at_rest, bool still);
+  // (the velocity is v_rest_W: zero, or a rolling foot's omega x lever arm, rolling_rest.hpp) and `still` (a
+  // still sample: zero rate, gravity's direction).
+  void step(double dt, const Eigen::Vector3d& f_S, const Eigen::Vector3d& omega_S, bool at_rest, bool still,
+            const Eigen::Vector3d& v_rest_W = Eigen::Vector3d::Zero());
   // The backward pass over the samples so far (ZuptSmootherParams::smooth; without it the filtered states stay).
   void smooth();
 

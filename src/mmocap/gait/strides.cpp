@@ -90,6 +90,27 @@ Eigen::Vector3d sagittal_axis(const std::vector<std::uint8_t>& contact, const st
 
 double horizontal(const Eigen::Vector3d& d) { return std::hypot(d.x(), d.y()); }
 
+// The IC follows the swing's last dip of the sagittal rate below this fraction of the mid-swing's, 1.
+constexpr double kIcLobeDepth = 0.2;
+
+// A stride is swing to swing: two stances closer than min_length_m (horizontally, stance middle to middle) are
+// one contact that the foot never left (a contact's drift between a rolling foot's least-motion instants, a
+// shuffle, a turn on the spot), merged: the stride into it ends at the first one, the one out of it starts at
+// the last one.
+void merge_stances_without_stride(std::vector<Stance>& st, const std::vector<Eigen::Vector3d>& p, double min_length_m) {
+  std::size_t kept = 0;
+  for (std::size_t k = 1; k < st.size(); ++k) {
+    Stance& a = st[kept];
+    if (horizontal(p[st[k].mid_in] - p[a.mid_out]) < min_length_m) {
+      a.end = st[k].end;
+      a.mid_out = st[k].mid_out;
+    } else {
+      st[++kept] = st[k];
+    }
+  }
+  if (!st.empty()) st.resize(kept + 1);
+}
+
 }  // namespace
 
 std::vector<Stride> find_strides(const Trajectory& traj, const Recording& rec, bool feet_apart_known,
@@ -107,6 +128,7 @@ std::vector<Stride> find_strides(const Trajectory& traj, const Recording& rec, b
     }
     const auto& imu = series->samples;
     stances[index(side)] = find_stances(traj.time_s, contact, imu, params.min_swing_s);
+    merge_stances_without_stride(stances[index(side)], p, params.min_length_m);
     const auto& st = stances[index(side)];
     const Eigen::Vector3d axis = sagittal_axis(contact, imu, st);
     auto rate = [&](std::size_t i) {
@@ -124,7 +146,7 @@ std::vector<Stride> find_strides(const Trajectory& traj, const Recording& rec, b
       s.time_s = s.end_s - s.start_s;
       const Eigen::Vector3d d = p[b.mid_in] - p[a.mid_out];
       s.length_m = horizontal(d);
-      if (s.time_s > params.max_stride_s || s.length_m < params.min_length_m) continue;
+      if (s.time_s > params.max_stride_s) continue;
       std::size_t mid_swing = a.end + 1;
       for (std::size_t i = a.end + 1; i < b.begin; ++i) {
         if (rate(i) < rate(mid_swing)) mid_swing = i;
@@ -139,7 +161,13 @@ std::vector<Stride> find_strides(const Trajectory& traj, const Recording& rec, b
       std::size_t tc = mid_swing;
       while (tc > a.mid_out && rate(tc - 1) <= 0.0) --tc;
       s.tc_s = tc > a.mid_out ? crossing(tc - 1) : t[a.end];
+      // The IC's dorsiflexion is the swing's last dip below kIcLobeDepth of the mid-swing's rate (a foot that
+      // turns back and forth in its swing has more than one: CMU 131_01's right foot dips to -6 and -5.8 rad/s,
+      // and the first rise through zero is 0.39 s before the contact).
       std::size_t ic = mid_swing;
+      for (std::size_t i = mid_swing + 1; i < b.begin; ++i) {
+        if (rate(i) <= kIcLobeDepth * rate(mid_swing)) ic = i;
+      }
       while (ic + 1 < b.mid_in && rate(ic + 1) <= 0.0) ++ic;
       s.ic_s = ic + 1 < b.mid_in ? crossing(ic) : t[b.begin];
       if (b.begin == b.end) {

@@ -44,7 +44,9 @@ struct Stride {
 
 struct StrideParams {
   double max_stride_s = 3.0;      // a longer gap between two stances is a pause, not a stride, s
-  double min_length_m = 0.05;     // a shorter one is a shuffle or a turn on the spot, not a stride, m
+  // Two stances closer than this are one (the foot never left the ground: a shuffle, a turn on the spot, a
+  // contact's drift between a rolling foot's least-motion instants), m.
+  double min_length_m = 0.1;
   // A break in a foot's stillness shorter than this is part of its stance, not a swing (the stillness test
   // flickers while the foot rolls: on gaitmap's walk a third of the stances came in two to four pieces), s.
   double min_swing_s = 0.2;

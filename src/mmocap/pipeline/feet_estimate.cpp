@@ -33,8 +33,8 @@ struct RestPlan {
 };
 
 // One pass of the strapdown over the whole series, in the filter's frame E, with each swing's landing correction
-// spread over its samples (the per-stride smoother's, or linear in time), and the velocity error at rest taken
-// as zero at the samples `zupt` marks (none: the still test alone).
+// spread over its samples (the per-stride smoother's, or linear in time), and the velocity at rest taken as the
+// rolling foot's (displacement::rolling_velocity) at the samples `zupt` marks (none: the still test alone).
 struct FootPass {
   FootRun run;
   std::vector<Eigen::Vector3d> v;  // the corrected velocity in E, m/s
@@ -44,7 +44,7 @@ struct FootPass {
 };
 
 FootPass integrate(const Recording& rec, const SensorSeries& series, const std::vector<Eigen::Quaterniond>& q_ES,
-                   const std::vector<std::uint8_t>* zupt, const FeetOptions& options) {
+                   const std::vector<std::uint8_t>* zupt, double sensor_height_m, const FeetOptions& options) {
   const std::size_t n = rec.size();
   FootPass out;
   out.run.q_ES = q_ES;
@@ -70,8 +70,11 @@ FootPass integrate(const Recording& rec, const SensorSeries& series, const std::
     if (s.has_inertial() && q.coeffs().allFinite()) {
       const bool was_standing = ins.standing();
       const std::uint32_t epoch = ins.epoch();
-      if (zupt != nullptr && (*zupt)[i]) {
-        ins.update_at_rest(rec.time_s[i], q, s.acc_S, s.gyr_S);
+      const bool at_rest = zupt != nullptr && (*zupt)[i];
+      const Eigen::Vector3d v_rest =
+          at_rest ? displacement::rolling_velocity(q, s.gyr_S, sensor_height_m) : Eigen::Vector3d::Zero();
+      if (at_rest) {
+        ins.update_at_rest(rec.time_s[i], q, s.acc_S, s.gyr_S, v_rest);
       } else {
         ins.update(rec.time_s[i], q, s.acc_S, s.gyr_S);
       }
@@ -108,7 +111,7 @@ FootPass integrate(const Recording& rec, const SensorSeries& series, const std::
               if (!ins.still_sample(sj.acc_S, sj.gyr_S)) break;
               f_W += q_nom[j] * sj.acc_S;
             }
-            if (smoother.finish(v[last], displacement::tilt_of(f_W))) {
+            if (smoother.finish(v[last] - v_rest, displacement::tilt_of(f_W))) {
               smoothed = true;
               for (std::size_t j = last_stand + 1; j <= last; ++j) {
                 const auto& x = smoother.error(j - last_stand);
@@ -119,7 +122,7 @@ FootPass integrate(const Recording& rec, const SensorSeries& series, const std::
           }
           if (!smoothed) {
             // Linear in time by default (FootIns::swing_weight), as the strapdown's own landing.
-            const Eigen::Vector3d rate = v[last] / w[last];
+            const Eigen::Vector3d rate = (v[last] - v_rest) / w[last];
             double moment = 0.0;
             for (std::size_t j = last_stand + 1; j <= last; ++j) {
               moment += w[j] * (rec.time_s[j] - rec.time_s[j - 1]);
@@ -180,9 +183,11 @@ RestPlan plan_rest(const Recording& rec, const SensorSeries& series, const std::
 
 // The stance-long zero-velocity filter (displacement/zupt_smoother.hpp) over the whole series, in the
 // orientation filter's frame E (it starts from its orientation): its positions and velocities replace the pass'.
-// Zero velocity where the pass stands (the still test's stances and the rolling instants that took an update).
+// Zero velocity where the pass stands (the still test's stances), the rolling foot's velocity at the rolling
+// instants that took an update (`zupt`).
 void filter_foot(const Recording& rec, const SensorSeries& series, const std::vector<Eigen::Quaterniond>& q_ES,
-                 FootPass& pass, const FeetOptions& options) {
+                 const std::vector<std::uint8_t>& zupt, double sensor_height_m, FootPass& pass,
+                 const FeetOptions& options) {
   const std::size_t n = rec.size();
   const auto valid = [&](std::size_t i) { return series.samples[i].has_inertial() && q_ES[i].coeffs().allFinite(); };
   std::size_t first = 0;
@@ -209,7 +214,8 @@ void filter_foot(const Recording& rec, const SensorSeries& series, const std::ve
     if (valid(i)) {
       const ImuSample& s = series.samples[i];
       zs.step(rec.time_s[i] - rec.time_s[prev], s.acc_S, s.gyr_S, pass.run.standing[i] != 0,
-              displacement::still_sample(options.foot_ins, pass.g_mps2, s.acc_S, s.gyr_S));
+              displacement::still_sample(options.foot_ins, pass.g_mps2, s.acc_S, s.gyr_S),
+              zupt[i] ? displacement::rolling_velocity(q_ES[i], s.gyr_S, sensor_height_m) : Eigen::Vector3d::Zero());
       prev = i;
     }
     at[i] = zs.size() - 1;
@@ -222,20 +228,21 @@ void filter_foot(const Recording& rec, const SensorSeries& series, const std::ve
 }
 
 // The strapdown of one foot: a pass with the still test alone, whose stances find the rolling instants
-// (rolling_rest.hpp); a second pass only where some of them take a zero-velocity update.
-FootRun run_foot(const Recording& rec, const SensorSeries& series, const FeetOptions& options) {
+// (rolling_rest.hpp); a second pass only where some of them take a zero-velocity update. sensor_height_m: the
+// sensor above the sole (FootInsParams::sensor_height_m, or the body file's).
+FootRun run_foot(const Recording& rec, const SensorSeries& series, double sensor_height_m, const FeetOptions& options) {
   const std::size_t n = rec.size();
   OrientationConfig cfg = options.orientation;
   cfg.use_mag = cfg.use_mag && series.has_mag_channels;
   const std::vector<Eigen::Quaterniond> q_ES = estimate_orientation(rec.time_s, series.samples, cfg);
-  FootPass pass = integrate(rec, series, q_ES, nullptr, options);
+  FootPass pass = integrate(rec, series, q_ES, nullptr, sensor_height_m, options);
   const RestPlan plan = plan_rest(rec, series, pass.run.standing, pass.g_mps2, options);
   if (std::find(plan.zupt.begin(), plan.zupt.end(), 1) != plan.zupt.end()) {
     pass = FootPass{};  // not held beside the second pass (~120 bytes a sample)
-    pass = integrate(rec, series, q_ES, &plan.zupt, options);
+    pass = integrate(rec, series, q_ES, &plan.zupt, sensor_height_m, options);
   }
   if (!pass.started) throw InputError(rec.source + ": " + series.name + ": no sample with accelerometer and gyroscope");
-  if (options.zupt_smoother.enabled) filter_foot(rec, series, q_ES, pass, options);
+  if (options.zupt_smoother.enabled) filter_foot(rec, series, q_ES, plan.zupt, sensor_height_m, pass, options);
   FootRun out = std::move(pass.run);
   const auto& v = pass.v;
   // An instant that only ends a stride moves to the least speed of the corrected strapdown near it (the foot's
@@ -338,7 +345,12 @@ FeetEstimate estimate_feet(const Recording& rec, const Body* body, const FeetOpt
     const SensorSeries* series = rec.find(name(foot(side)));
     if (series == nullptr) continue;
     ++feet;
-    const FootRun run = run_foot(rec, *series, options);
+    // The sensor above the sole: the body file's (the foot's ankle height and the sensor's height in B).
+    double sensor_height_m = options.foot_ins.sensor_height_m;
+    if (body != nullptr) {
+      sensor_height_m = std::max(0.0, body->leg(side).foot.ankle_height_m + sensor_position(*body, foot(side)).z());
+    }
+    const FootRun run = run_foot(rec, *series, sensor_height_m, options);
     Eigen::Quaterniond q_SB = Eigen::Quaterniond::Identity();
     if (body != nullptr && body->sensor(foot(side)).q_BS) q_SB = body->sensor(foot(side)).q_BS->normalized().conjugate();
     const double psi = start_heading_E(run, q_SB, options.min_heading_stride_m);

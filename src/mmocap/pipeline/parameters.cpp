@@ -158,6 +158,10 @@ constexpr std::array kFields = {
     Field{"foot_ins.error_growth_per_rad", [](PipelineParams& p) -> double& { return p.foot_ins.error_growth_per_rad; },
           "a swing's velocity error grows at 1 + this x the foot's rotation so far (0: linearly in time), 1/rad",
           kNonNegative},
+    Field{"foot_ins.sensor_height_m", [](PipelineParams& p) -> double& { return p.foot_ins.sensor_height_m; },
+          "the foot sensor above the sole, where a rolling foot's least-motion instant has its velocity omega x this "
+          "height (feet alone, without a body file), m",
+          kNonNegative},
     Field{"swing_smoother.tilt_prior_rad", [](PipelineParams& p) -> double& { return p.swing_smoother.tilt_prior_rad; },
           "std of a foot swing's start tilt (the per-stride smoother's prior), rad", kPositive},
     Field{"swing_smoother.gyro_bias_prior_rad_s",
