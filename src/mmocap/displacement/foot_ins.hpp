@@ -102,8 +102,9 @@ class FootIns {
 
   bool standing() const { return standing_; }
   const Eigen::Vector3d& position() const { return p_W_; }  // the sensor's origin in W, m
-  // The integrated velocity in W, m/s: zero while standing (at a rest sample its v_W_rest); in a swing the plain integration, whose value at
-  // landing is the error taken off the path (an offline caller can spread it over the swing's samples).
+  // The integrated velocity in W, m/s: zero while standing (at a rest sample its v_W_rest); in a swing the plain
+  // integration, whose value at landing is the error taken off the path (an offline caller can spread it over the
+  // swing's samples).
   const Eigen::Vector3d& velocity() const { return v_; }
   std::uint32_t epoch() const { return epoch_; }          // counts the restarts after untrusted swings
   // The swing that ended at the last landing had a clipped sample (FootInsParams::saturation_mps2) and ended

@@ -128,7 +128,8 @@ std::vector<std::size_t> find_rolling_rest(const std::vector<double>& time_s, co
   return out;
 }
 
-Eigen::Vector3d rolling_velocity(const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& omega_S, double sensor_height_m) {
+Eigen::Vector3d rolling_velocity(const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& omega_S,
+                                 double sensor_height_m) {
   const Eigen::Vector3d omega_W = q_WS * omega_S;
   return sensor_height_m * Eigen::Vector3d(omega_W.y(), -omega_W.x(), 0.0);
 }

@@ -4,15 +4,16 @@
 //
 // A stride of one foot runs from the middle of one of its stances to the middle of its next (the sample of
 // least angular rate in each; gaitmap's "min_vel" strides; in a stance over 1 s, a pause, within 0.5 s of the
-// stance's end or begin), so each holds exactly one swing with its toe-off
-// (TC) and its initial contact (IC). While the foot stands its strapdown holds the position, so the stride's
+// stance's end or begin; two stances closer than min_length_m are one), so each holds exactly one swing with its
+// toe-off (TC) and its initial contact (IC). While the foot stands its strapdown holds the position, so the stride's
 // length is the horizontal distance between its two stances: any point of a foot that stands flat twice moves
 // by the same, heel or sensor. Events come from the sagittal rate r (the angular rate about the foot's
 // medio-lateral axis, found as the gyroscope's principal axis over the swings, signed so that the middle of
 // every swing, the dorsiflexion, is negative and plantarflexion positive): the swing is the dorsiflexion around
 // the mid-swing (min r),
 //   TC: where r falls through zero before the mid-swing (the push-off's plantarflexion ends: the toe is off),
-//   IC: where r rises through zero after it (the heel is down and the foot rotates onto its sole),
+//   IC: where r rises through zero after the swing's last dip below a fifth of the mid-swing's r (the heel is
+//       down and the foot rotates onto its sole; a foot that turns back and forth in its swing dips twice),
 // both interpolated between samples; where r does not cross within the stride, the stance's end or begin. A stride
 // that ends at a rolling or running foot's least-motion instant (a one-sample stance) takes its IC from the
 // touch-down's impact, the greatest specific force |f| between r's last rise through zero and the instant.
