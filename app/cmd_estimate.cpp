@@ -18,6 +18,7 @@
 #include "mmocap/io/trajectory_csv.hpp"
 #include "mmocap/pipeline/estimate_recording.hpp"
 #include "mmocap/pipeline/estimate_stream.hpp"
+#include "mmocap/pipeline/feet_stream.hpp"
 #include "estimate_flags.hpp"
 #include "recording_options.hpp"
 
@@ -86,6 +87,47 @@ void run_streamed(const EstimateConfig& c, RecordingInputStream& stream, const B
   print_root_summary(c, est.samples, est.p_W_root_end, est.flights);
 }
 
+void print_feet_summary(const EstimateConfig& c, std::size_t samples, const SensorSet& sensors,
+                        const std::array<std::optional<Eigen::Vector3d>, 2>& end) {
+  fmt::print("wrote {} ({} samples, {}: each foot's path from its own start)\n", c.output, samples, describe(sensors));
+  for (Side side : kSides) {
+    if (!end[index(side)]) continue;
+    const Eigen::Vector3d& e = *end[index(side)];
+    fmt::print("  {} ends at [{:.3f}, {:.3f}, {:.3f}] m\n", name(foot(side)), e.x(), e.y(), e.z());
+  }
+}
+
+// The feet alone from the project's CSV or HDF5: the recording read three times in chunks, the trajectory written
+// as it is final (pipeline/feet_stream.hpp). False, with nothing written, where the stream needs the whole
+// recording after all (a swing or a wait for the first stride too long to hold).
+bool run_feet_streamed(const EstimateConfig& c, const RecordingInput& input, const Recording& header,
+                       const Body* body, const pipeline::FeetOptions& feet) {
+  std::shared_ptr<RecordingInputStream> last;
+  const pipeline::OpenRecording open = [&] {
+    last = std::make_shared<RecordingInputStream>(input);
+    return pipeline::ReadChunk([s = last](Recording& chunk) { return s->next(chunk, kChunkRows); });
+  };
+  std::unique_ptr<TrajectoryCsvWriter> writer;
+  pipeline::StreamedFeet est;
+  try {
+    est = pipeline::estimate_feet_stream(header, open, body, feet, [&](const Trajectory& rows) {
+      if (!writer) writer = std::make_unique<TrajectoryCsvWriter>(c.output, TrajectoryColumns::of(rows), WriteOptions{c.force});
+      writer->write(rows);
+    });
+  } catch (const pipeline::NeedsWholeRecording& e) {
+    fmt::print(stderr, "mmocap: note: {}: the recording is estimated whole\n", e.what());
+    return false;
+  }
+  for (const std::string& w : last->warnings()) fmt::print(stderr, "mmocap: warning: {}\n", w);
+  writer->commit();
+  std::array<std::optional<Eigen::Vector3d>, 2> end;
+  for (Side side : kSides) {
+    if (est.measured[index(side)]) end[index(side)] = est.p_W_end[index(side)];
+  }
+  print_feet_summary(c, est.samples, find_sensor_set(header), end);
+  return true;
+}
+
 void run_estimate(const EstimateConfig& c) {
   if (!c.force && std::filesystem::exists(c.output)) {
     throw InputError(c.output + ": exists; pass --force to overwrite it");
@@ -110,6 +152,12 @@ void run_estimate(const EstimateConfig& c) {
     c.flags.check_used_by(stream.header());
     read_body();
     if (body && pipeline::can_stream(stream.header(), &*body, opt)) return run_streamed(c, stream, *body, opt, progress);
+    const pipeline::FeetOptions feet = pipeline::feet_options(opt);
+    if (pipeline::can_stream_feet(stream.header(), feet)) {
+      pipeline::check_options_fit(stream.header(), opt);
+      const Recording header = stream.header();
+      if (run_feet_streamed(c, input, header, body ? &*body : nullptr, feet)) return;
+    }
   }
   const Recording rec = c.recording.load();
   if (!streamable) {
@@ -126,13 +174,11 @@ void run_estimate(const EstimateConfig& c) {
   const Trajectory& traj = est.trajectory;
   if (est.feet_only) {
     write_trajectory_csv(traj, c.output, WriteOptions{c.force});
-    fmt::print("wrote {} ({} samples, {}: each foot's path from its own start)\n", c.output, traj.size(),
-               describe(est.sensors));
+    std::array<std::optional<Eigen::Vector3d>, 2> end;
     for (Side side : kSides) {
-      if (!traj.has_foot(side)) continue;
-      const Eigen::Vector3d& end = traj.p_W_foot[index(side)].back();
-      fmt::print("  {} ends at [{:.3f}, {:.3f}, {:.3f}] m\n", name(foot(side)), end.x(), end.y(), end.z());
+      if (traj.has_foot(side)) end[index(side)] = traj.p_W_foot[index(side)].back();
     }
+    print_feet_summary(c, traj.size(), est.sensors, end);
     return;
   }
   progress.begin("writing", 0);

@@ -10,8 +10,9 @@ namespace {
 // Means of a series over time windows, by prefix sums (samples may come at an irregular rate).
 class WindowMean {
  public:
-  WindowMean(const std::vector<double>& time_s, const std::vector<double>& x) : t_(time_s) {
-    sum_.assign(x.size() + 1, 0.0);
+  WindowMean(const std::vector<double>& time_s, const std::vector<double>& x, double sum_before)
+      : t_(time_s) {
+    sum_.assign(x.size() + 1, sum_before);
     count_.assign(x.size() + 1, 0);
     for (std::size_t i = 0; i < x.size(); ++i) {
       const bool ok = std::isfinite(x[i]);
@@ -39,18 +40,33 @@ class WindowMean {
 
 }  // namespace
 
+double rolling_rest_statistic(const ImuSample& s, double g_mps2, const RollingRestParams& params) {
+  if (!s.has_inertial()) return NAN;
+  const double w = s.gyr_S.norm() / params.sigma_gyro_rad_s;
+  const double a = (s.acc_S.norm() - g_mps2) / params.sigma_acc_m_s2;
+  return w * w + a * a;
+}
+
+double rolling_rest_margin_s(const RollingRestParams& params) {
+  return std::max({params.swing_search_s, params.min_separation_s, params.instant_search_s}) +
+         std::max(params.cycle_window_s, params.instant_window_s);
+}
+
 std::vector<std::size_t> find_rolling_rest(const std::vector<double>& time_s, const std::vector<ImuSample>& imu,
                                            const std::vector<std::uint8_t>& standing, double g_mps2,
                                            const RollingRestParams& params) {
   const std::size_t n = std::min({time_s.size(), imu.size(), standing.size()});
+  return find_rolling_rest_window(time_s, imu, standing, g_mps2, params, 0.0, 0, n);
+}
+
+std::vector<std::size_t> find_rolling_rest_window(const std::vector<double>& time_s, const std::vector<ImuSample>& imu,
+                                                  const std::vector<std::uint8_t>& standing, double g_mps2,
+                                                  const RollingRestParams& params, double stat_sum_before,
+                                                  std::size_t from, std::size_t to) {
+  const std::size_t n = std::min({time_s.size(), imu.size(), standing.size()});
   std::vector<double> stat(n, NAN);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!imu[i].has_inertial()) continue;
-    const double w = imu[i].gyr_S.norm() / params.sigma_gyro_rad_s;
-    const double a = (imu[i].acc_S.norm() - g_mps2) / params.sigma_acc_m_s2;
-    stat[i] = w * w + a * a;
-  }
-  const WindowMean mean(time_s, stat);
+  for (std::size_t i = 0; i < n; ++i) stat[i] = rolling_rest_statistic(imu[i], g_mps2, params);
+  const WindowMean mean(time_s, stat, stat_sum_before);
   std::vector<double> cycle(n, NAN), instant(n, NAN);
   // The time to the nearest standing sample of the still test, s.
   std::vector<double> to_stance(n, INFINITY);
@@ -65,7 +81,7 @@ std::vector<std::size_t> find_rolling_rest(const std::vector<double>& time_s, co
     to_stance[i] = std::min(to_stance[i], last - time_s[i]);
   }
   std::vector<std::size_t> out;
-  for (std::size_t a = 0; a < n;) {
+  for (std::size_t a = from; a < std::min(to, n);) {
     if (standing[a]) {
       ++a;
       continue;

@@ -50,4 +50,20 @@ std::vector<std::size_t> find_rolling_rest(const std::vector<double>& time_s, co
                                            const std::vector<std::uint8_t>& standing, double g_mps2,
                                            const RollingRestParams& params = {});
 
+// The statistic T of one sample (NaN without accelerometer and gyroscope), as find_rolling_rest takes it.
+double rolling_rest_statistic(const ImuSample& s, double g_mps2, const RollingRestParams& params);
+
+// How far beyond a swing of the still test its search looks (swing_search_s and the windows' half widths), s.
+double rolling_rest_margin_s(const RollingRestParams& params);
+
+// find_rolling_rest over a window of a longer series, to the bit (pipeline/feet_stream.hpp): only the swings
+// that begin at the window's samples [from, to) are searched, each of which the window holds whole with the
+// standing sample before and after it (where the series has one) and rolling_rest_margin_s of samples beyond;
+// `stat_sum_before` is the sum, in order, of the finite statistics of the series' samples before the window (so
+// that the window's means are the whole series'). Indices are the window's.
+std::vector<std::size_t> find_rolling_rest_window(const std::vector<double>& time_s, const std::vector<ImuSample>& imu,
+                                                  const std::vector<std::uint8_t>& standing, double g_mps2,
+                                                  const RollingRestParams& params, double stat_sum_before,
+                                                  std::size_t from, std::size_t to);
+
 }  // namespace mmocap::displacement

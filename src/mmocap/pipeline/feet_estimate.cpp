@@ -234,7 +234,7 @@ FootRun run_foot(const Recording& rec, const SensorSeries& series, const FeetOpt
     pass = FootPass{};  // not held beside the second pass (~120 bytes a sample)
     pass = integrate(rec, series, q_ES, &plan.zupt, options);
   }
-  if (!pass.started) throw InputError(rec.source + ": " + series.name + ": no sample with accelerometer and gyroscope");
+  if (!pass.started) check_foot_ran(rec.source, series.name, false, false, 0, 0, options);
   if (options.zupt_smoother.enabled) filter_foot(rec, series, q_ES, pass, options);
   FootRun out = std::move(pass.run);
   const auto& v = pass.v;
@@ -252,16 +252,7 @@ FootRun run_foot(const Recording& rec, const SensorSeries& series, const FeetOpt
     if (v[best].norm() <= rr.max_stride_end_speed_mps) out.standing[best] = 1;
   }
   const bool moved = std::find(out.standing.begin(), out.standing.end(), 0) != out.standing.end();
-  if (moved && pass.landings == 0) {
-    const auto& p = options.foot_ins;
-    throw InputError(fmt::format(
-        "{}: {}: the foot moves but never stands still ({} swing{} ended, none within {:.1f} s): there is no stance to "
-        "anchor its strapdown on. Still takes |gyr| < {} rad/s and ||acc| - g| < {} m/s^2 for {} s in a row "
-        "(foot_ins.max_gyro_rad_s, max_acc_deviation_m_s2, min_still_s), and no gait cycle (a swing, a contact, a "
-        "swing) was found in its motion either; check the units (rad/s, m/s^2) and that the sensor is on a foot",
-        rec.source, series.name, pass.swings, pass.swings == 1 ? "" : "s", p.max_swing_s, p.max_gyro_rad_s,
-        p.max_acc_deviation_m_s2, p.min_still_s));
-  }
+  check_foot_ran(rec.source, series.name, true, moved, pass.landings, pass.swings, options);
   return out;
 }
 
@@ -281,9 +272,9 @@ double start_heading_E(const FootRun& run, const Eigen::Quaterniond& q_SB, doubl
   return 0.0;
 }
 
-// stand / walk / run: a sample is moving within stand_margin_s of a swing of any foot; a moving sample inside a
-// stride (gait/strides.hpp) at run_min_speed_mps or faster is running, otherwise walking.
-std::vector<Phase> label_phases(const Trajectory& t, const std::vector<gait::Stride>& strides,
+}  // namespace
+
+std::vector<Phase> label_feet_phases(const Trajectory& t, const std::vector<gait::Stride>& strides,
                                 const FeetOptions& options) {
   const std::size_t n = t.size();
   std::vector<std::uint8_t> swinging(n, 0);
@@ -316,7 +307,20 @@ std::vector<Phase> label_phases(const Trajectory& t, const std::vector<gait::Str
   return phase;
 }
 
-}  // namespace
+void check_foot_ran(const std::string& source, const std::string& foot, bool started, bool moved,
+                    std::size_t landings, std::size_t swings, const FeetOptions& options) {
+  if (!started) throw InputError(source + ": " + foot + ": no sample with accelerometer and gyroscope");
+  if (moved && landings == 0) {
+    const auto& p = options.foot_ins;
+    throw InputError(fmt::format(
+        "{}: {}: the foot moves but never stands still ({} swing{} ended, none within {:.1f} s): there is no stance to "
+        "anchor its strapdown on. Still takes |gyr| < {} rad/s and ||acc| - g| < {} m/s^2 for {} s in a row "
+        "(foot_ins.max_gyro_rad_s, max_acc_deviation_m_s2, min_still_s), and no gait cycle (a swing, a contact, a "
+        "swing) was found in its motion either; check the units (rad/s, m/s^2) and that the sensor is on a foot",
+        source, foot, swings, swings == 1 ? "" : "s", p.max_swing_s, p.max_gyro_rad_s,
+        p.max_acc_deviation_m_s2, p.min_still_s));
+  }
+}
 
 FeetOptions feet_options(const EstimateOptions& suit) {
   FeetOptions f;
@@ -375,7 +379,7 @@ FeetEstimate estimate_feet(const Recording& rec, const Body* body, const FeetOpt
     out.feet_apart_known = body != nullptr;
   }
   out.strides = gait::find_strides(t, rec, out.feet_apart_known);
-  t.phase = label_phases(t, out.strides, options);
+  t.phase = label_feet_phases(t, out.strides, options);
   return out;
 }
 

@@ -19,6 +19,7 @@
 // and its smoother (displacement/zupt_smoother.hpp).
 
 #include <optional>
+#include <string>
 
 #include "mmocap/core/body.hpp"
 #include "mmocap/core/recording.hpp"
@@ -73,6 +74,17 @@ struct FeetEstimate {
 // The feet's options from the suit's (the command line's --param foot_ins.*, --smooth-orientation; the filter's
 // parameters): the same strapdown parameters, the magnetometer left out as above.
 FeetOptions feet_options(const EstimateOptions& suit);
+
+// The phase labels of the feet's trajectory (its time and contacts) and strides: stand / walk / run, a sample
+// moving within stand_margin_s of a swing of any foot, a moving sample inside a stride at run_min_speed_mps or
+// faster running, otherwise walking.
+std::vector<Phase> label_feet_phases(const Trajectory& t, const std::vector<gait::Stride>& strides,
+                                     const FeetOptions& options);
+
+// estimate_feet()'s errors for one foot (InputError naming the recording and the foot): no sample with
+// accelerometer and gyroscope (!started), or a foot that moved but never landed (no stance to anchor it on).
+void check_foot_ran(const std::string& source, const std::string& foot, bool started, bool moved,
+                    std::size_t landings, std::size_t swings, const FeetOptions& options);
 
 // Throws InputError naming the recording and the foot: no foot sensor (foot_l / foot_r), or a foot that moves
 // but never stands still (no stance to anchor its strapdown on; the message says what "still" takes).

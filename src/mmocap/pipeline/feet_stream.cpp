@@ -1,0 +1,678 @@
+#include "mmocap/pipeline/feet_stream.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "mmocap/core/error.hpp"
+#include "mmocap/core/physics.hpp"
+#include "mmocap/core/sensor_configuration.hpp"
+#include "mmocap/displacement/foot_ins.hpp"
+#include "mmocap/displacement/rolling_rest.hpp"
+#include "mmocap/displacement/swing_smoother.hpp"
+#include "mmocap/gait/strides.hpp"
+#include "mmocap/orientation/ckf.hpp"
+
+namespace mmocap::pipeline {
+
+namespace {
+
+const Eigen::Quaterniond kNaNQuat(kNaN, kNaN, kNaN, kNaN);
+
+template <typename T>
+void drop_front(std::vector<T>& v, std::size_t count) {
+  v.erase(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(count));
+}
+
+// The orientation filter sample by sample, as estimate_orientation() runs it forward.
+class Orientation {
+ public:
+  explicit Orientation(const OrientationConfig& cfg) : f_(cfg.ckf, cfg.earth, cfg.use_mag) {}
+  Eigen::Quaterniond update(const ImuSample& s, double t) {
+    f_.update(s, started_ ? t - t_prev_ : 0.0);
+    started_ = true;
+    t_prev_ = t;
+    return f_.initialised() ? f_.q_ES() : kNaNQuat;
+  }
+
+ private:
+  CkfFilter f_;
+  bool started_ = false;
+  double t_prev_ = 0.0;
+};
+
+OrientationConfig foot_orientation(const FeetOptions& options, const SensorSeries& series) {
+  OrientationConfig cfg = options.orientation;
+  cfg.use_mag = cfg.use_mag && series.has_mag_channels;
+  return cfg;
+}
+
+// Read 1: the still test's stances of the first strapdown pass (without rolling-rest updates) and the foot's
+// |f| while it stands, as estimate_feet()'s first pass finds them.
+class StillTest {
+ public:
+  StillTest(const OrientationConfig& cfg, const FeetOptions& options) : orientation_(cfg), ins_(options.foot_ins) {}
+  void push(double t, const ImuSample& s) {
+    const Eigen::Quaterniond q = orientation_.update(s, t);
+    std::uint8_t standing = 0;
+    if (s.has_inertial() && q.coeffs().allFinite()) {
+      ins_.update(t, q, s.acc_S, s.gyr_S);
+      if (ins_.standing()) {
+        g_sum_ += s.acc_S.norm();
+        ++g_count_;
+      }
+      standing = ins_.standing() ? 1 : 0;
+    } else if (!standing_.empty()) {
+      standing = standing_.back();
+    }
+    standing_.push_back(standing);
+  }
+  double g_mps2() const { return g_count_ > 0 ? g_sum_ / static_cast<double>(g_count_) : kGravity_mps2; }
+  const std::vector<std::uint8_t>& standing() const { return standing_; }
+
+ private:
+  Orientation orientation_;
+  displacement::FootIns ins_;
+  std::vector<std::uint8_t> standing_;
+  double g_sum_ = 0.0;
+  std::size_t g_count_ = 0;
+};
+
+// Read 2: the rolling-rest instants, each long swing of the still test searched on a window around it
+// (displacement::find_rolling_rest_window), sorted into zero-velocity updates and ends of strides as
+// estimate_feet()'s plan does.
+class RollingPlan {
+ public:
+  RollingPlan(const std::vector<std::uint8_t>& standing, double g_mps2, const FeetOptions& options,
+              const FeetStreamLimits& limits, std::string where)
+      : standing_(standing), g_(g_mps2), params_(*options.rolling_rest), max_swing_s_(options.foot_ins.max_swing_s),
+        margin_s_(displacement::rolling_rest_margin_s(params_)), limits_(limits), where_(std::move(where)) {}
+
+  void push(double t, const ImuSample& s) {
+    const std::size_t i = next_++;
+    time_.push_back(t);
+    imu_.push_back(s);
+    stand_.push_back(standing_[i]);
+    if (!standing_[i] && (i == 0 || standing_[i - 1])) open_ = i;
+    if (standing_[i] && open_) {
+      swings_.push_back({*open_, i});
+      open_.reset();
+    }
+    if (open_ && t - time_[*open_ - base_] > limits_.max_open_swing_s) {
+      throw NeedsWholeRecording(fmt::format("{}: a swing of the still test longer than {:.0f} s", where_,
+                                            limits_.max_open_swing_s));
+    }
+    while (!swings_.empty() && t > time_[swings_.front().second - base_] + margin_s_) search(false);
+    trim();
+  }
+  void finish() {
+    if (open_) swings_.push_back({*open_, next_});
+    open_.reset();
+    while (!swings_.empty()) search(true);
+  }
+  const std::vector<std::size_t>& zupt() const { return zupt_; }
+  const std::vector<std::size_t>& stride_ends() const { return stride_ends_; }
+
+ private:
+  void search(bool at_end) {
+    const auto [a, b] = swings_.front();
+    swings_.erase(swings_.begin());
+    if (time_[b - 1 - base_] - time_[a - base_] < params_.min_swing_s) return;
+    const auto found = displacement::find_rolling_rest_window(time_, imu_, stand_, g_, params_, sum_before_,
+                                                              a - base_, a - base_ + 1);
+    const std::size_t n = at_end ? next_ : std::numeric_limits<std::size_t>::max();
+    for (std::size_t w : found) {
+      const std::size_t i = w + base_;
+      std::size_t s = i, e = i;  // plan_rest's swing around i: (s, e)
+      while (s > 0 && !standing_[s]) --s;
+      while (e < next_ && !standing_[e]) ++e;
+      const bool closed = e < n && e < next_ && time_[e - base_] - time_[s - base_] <= max_swing_s_;
+      (closed ? stride_ends_ : zupt_).push_back(i);
+    }
+  }
+  // Drops the samples that no swing still to be searched needs (in batches: each drop moves the window).
+  void trim() {
+    std::size_t keep = next_;
+    if (!swings_.empty()) keep = swings_.front().first;
+    if (open_) keep = std::min(keep, *open_);
+    const double t_keep = keep < next_ ? time_[keep - base_] : time_.back();
+    std::size_t count = 0;
+    while (count < time_.size() && base_ + count + 1 < keep && time_[count] < t_keep - margin_s_) ++count;
+    if (count < 1024) return;
+    for (std::size_t k = 0; k < count; ++k) {
+      const double x = displacement::rolling_rest_statistic(imu_[k], g_, params_);
+      sum_before_ = sum_before_ + (std::isfinite(x) ? x : 0.0);
+    }
+    drop_front(time_, count);
+    drop_front(imu_, count);
+    drop_front(stand_, count);
+    base_ += count;
+  }
+
+  const std::vector<std::uint8_t>& standing_;  // the still test's, whole series
+  double g_;
+  displacement::RollingRestParams params_;
+  double max_swing_s_, margin_s_;
+  FeetStreamLimits limits_;
+  std::string where_;
+  std::vector<double> time_;
+  std::vector<ImuSample> imu_;
+  std::vector<std::uint8_t> stand_;
+  std::size_t base_ = 0, next_ = 0;  // the window's first sample, the next sample's number
+  double sum_before_ = 0.0;
+  std::optional<std::size_t> open_;
+  std::vector<std::pair<std::size_t, std::size_t>> swings_;  // still to be searched: [a, b)
+  std::vector<std::size_t> zupt_, stride_ends_;
+};
+
+struct FootRow {
+  double t = 0.0;
+  ImuSample imu;
+  Eigen::Quaterniond q_ES = kNaNQuat;
+  Eigen::Vector3d p = Eigen::Vector3d::Zero(), v = Eigen::Vector3d::Zero();
+  double w = 0.0;
+  Eigen::Quaterniond q_nom = Eigen::Quaterniond::Identity();
+  std::uint8_t standing = 1;
+};
+
+struct OutRow {
+  double t = 0.0;
+  ImuSample imu;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();
+  std::uint8_t contact = 0;
+};
+
+// Read 3, one foot: estimate_feet()'s integrate() (with the plan's updates), the ends of strides moved to the
+// least speed near them, and the rotation into W once the first stride is known.
+class FootStream {
+ public:
+  FootStream(const OrientationConfig& cfg, const FeetOptions& options, const std::vector<std::size_t>& zupt,
+             const std::vector<std::size_t>& stride_ends, std::size_t smoother_capacity,
+             const Eigen::Quaterniond& q_SB, const Eigen::Vector3d& start, const FeetStreamLimits& limits,
+             std::string where)
+      : orientation_(cfg), options_(options), fp_(options.foot_ins), ins_(fp_),
+        smoother_(options.swing_smoother, smoother_capacity), zupt_(zupt), stride_ends_(stride_ends), q_SB_(q_SB),
+        start_(start), limits_(limits), where_(std::move(where)) {}
+
+  void push(double t, const ImuSample& s) {
+    const std::size_t i = next_++;
+    FootRow r;
+    r.t = t;
+    r.imu = s;
+    r.q_ES = orientation_.update(s, t);
+    while (zupt_at_ < zupt_.size() && zupt_[zupt_at_] < i) ++zupt_at_;
+    const bool zupt = zupt_at_ < zupt_.size() && zupt_[zupt_at_] == i;
+    if (s.has_inertial() && r.q_ES.coeffs().allFinite()) {
+      const bool was_standing = ins_.standing();
+      const std::uint32_t epoch = ins_.epoch();
+      if (zupt) {
+        ins_.update_at_rest(t, r.q_ES, s.acc_S, s.gyr_S);
+      } else {
+        ins_.update(t, r.q_ES, s.acc_S, s.gyr_S);
+      }
+      if (started_ && ins_.standing() && !was_standing) land(epoch);
+      started_ = true;
+    } else if (i > 0) {
+      const FootRow& prev = rows_.back();
+      r.p = prev.p;
+      r.standing = prev.standing;
+      r.v = prev.v;
+      r.w = prev.w;
+      r.q_nom = prev.q_nom;
+      rows_.push_back(r);
+      return;
+    }
+    r.p = ins_.position() + shift_;
+    r.v = ins_.velocity();
+    r.w = ins_.swing_weight();
+    r.q_nom = ins_.strapdown_orientation();
+    r.standing = ins_.standing() ? 1 : 0;
+    rows_.push_back(r);
+    if (ins_.standing()) {
+      // Everything before this stance is final: a later landing corrects only what follows it.
+      for (std::size_t k = 0; k + 1 < rows_.size(); ++k) post(rows_[k]);
+      drop_front(rows_, rows_.size() - 1);
+      last_stand_ = i;
+    } else if (t - rows_.front().t > limits_.max_open_swing_s) {
+      throw NeedsWholeRecording(fmt::format("{}: a swing longer than {:.0f} s", where_, limits_.max_open_swing_s));
+    }
+  }
+
+  void finish() {
+    for (const FootRow& r : rows_) post(r);
+    rows_.clear();
+    adjust(true);
+    for (const FootRow& r : post_) heading(r);
+    post_.clear();
+    if (!psi_) {
+      psi_ = fallback_heading();
+      release_held();
+    }
+  }
+
+  void check(const std::string& source, const std::string& name) const {
+    check_foot_ran(source, name, started_, moved_, landings_, swings_, options_);
+  }
+  std::vector<OutRow>& out() { return out_; }
+
+ private:
+  // FootRow index j of the open swing: rows_ starts at the last standing sample.
+  FootRow& row(std::size_t j) { return rows_[j - last_stand_]; }
+
+  // integrate()'s landing, over the swing's samples (last_stand_, last].
+  void land(std::uint32_t epoch) {
+    ++swings_;
+    const std::size_t last = next_ - 2;
+    const double t0 = row(last_stand_).t;
+    const double T = row(last).t - t0;
+    if (!(ins_.epoch() == epoch && T > 0)) {
+      for (std::size_t j = last_stand_ + 1; j <= last; ++j) row(j).p = row(last_stand_).p;
+      return;
+    }
+    ++landings_;
+    bool smoothed = false;
+    if (options_.swing_smoother.enabled) {
+      smoother_.begin();
+      Eigen::Vector3d f_prev = row(last_stand_).imu.acc_S;
+      for (std::size_t j = last_stand_ + 1; j <= last; ++j) {
+        const bool measured = row(j).imu.has_inertial() && row(j).q_ES.coeffs().allFinite();
+        const Eigen::Vector3d f = measured ? row(j).imu.acc_S : f_prev;
+        smoother_.propagate(row(j).t - row(j - 1).t, row(j - 1).q_nom, f_prev, row(j).q_nom, f);
+        f_prev = f;
+      }
+      Eigen::Vector3d f_W = Eigen::Vector3d::Zero();
+      for (std::size_t j = last; j > last_stand_ && row(last).t - row(j).t <= fp_.min_still_s; --j) {
+        const ImuSample& sj = row(j).imu;
+        if (!ins_.still_sample(sj.acc_S, sj.gyr_S)) break;
+        f_W += row(j).q_nom * sj.acc_S;
+      }
+      if (smoother_.finish(row(last).v, displacement::tilt_of(f_W))) {
+        smoothed = true;
+        for (std::size_t j = last_stand_ + 1; j <= last; ++j) {
+          const auto& x = smoother_.error(j - last_stand_);
+          row(j).p -= x.segment<3>(6);
+          row(j).v -= x.segment<3>(3);
+        }
+      }
+    }
+    if (!smoothed) {
+      const Eigen::Vector3d rate = row(last).v / row(last).w;
+      double moment = 0.0;
+      for (std::size_t j = last_stand_ + 1; j <= last; ++j) {
+        moment += row(j).w * (row(j).t - row(j - 1).t);
+        row(j).p -= rate * moment;
+        row(j).v -= rate * row(j).w;
+      }
+    }
+    Eigen::Vector3d target = smoothed ? row(last).p : Eigen::Vector3d(ins_.position() + shift_);
+    if (smoothed && fp_.level_ground) target.z() = row(last_stand_).p.z();
+    const Eigen::Vector3d rest = target - row(last).p;
+    for (std::size_t j = last_stand_ + 1; j <= last; ++j) row(j).p += rest * (row(j).t - t0) / T;
+    shift_ = target - ins_.position();
+  }
+
+  // A final row of the strapdown: the ends of strides near it wait for instant_search_s of rows after them.
+  void post(const FootRow& r) {
+    post_.push_back(r);
+    ++posted_;
+    adjust(false);
+    // Rows no end of a stride can reach any more go on.
+    const double reach = options_.rolling_rest ? options_.rolling_rest->instant_search_s : 0.0;
+    const double t_now = post_.back().t;
+    const double t_next = end_at_ < stride_ends_.size() && stride_ends_[end_at_] < posted_
+                              ? post_[stride_ends_[end_at_] - post_base_].t
+                              : t_now;
+    std::size_t count = 0;
+    // (the first row beyond the reach stays: the search back reads it)
+    while (count + 2 < post_.size() && t_now - post_[count + 1].t > reach && t_next - post_[count + 1].t > reach) {
+      ++count;
+    }
+    if (count >= 64) {
+      for (std::size_t k = 0; k < count; ++k) heading(post_[k]);
+      drop_front(post_, count);
+      post_base_ += count;
+    }
+  }
+
+  // run_foot()'s moves of the ends of strides, each once the rows instant_search_s after it are final.
+  void adjust(bool at_end) {
+    if (!options_.rolling_rest) return;
+    const auto& rr = *options_.rolling_rest;
+    while (end_at_ < stride_ends_.size() && stride_ends_[end_at_] < posted_) {
+      const std::size_t i = stride_ends_[end_at_];
+      if (!at_end && !(post_.back().t - post_[i - post_base_].t > rr.instant_search_s)) return;
+      ++end_at_;
+      auto at = [&](std::size_t j) -> FootRow& { return post_[j - post_base_]; };
+      std::size_t best = i;
+      for (std::size_t j = i; j > 0 && !at(j).standing && at(i).t - at(j).t <= rr.instant_search_s; --j) {
+        if (at(j).v.norm() < at(best).v.norm()) best = j;
+      }
+      for (std::size_t j = i; j < posted_ && !at(j).standing && at(j).t - at(i).t <= rr.instant_search_s; ++j) {
+        if (at(j).v.norm() < at(best).v.norm()) best = j;
+      }
+      if (at(best).v.norm() <= rr.max_stride_end_speed_mps) at(best).standing = 1;
+    }
+  }
+
+  // estimate_feet()'s rotation into W: the rows wait for the first stride.
+  void heading(const FootRow& r) {
+    if (!r.standing) moved_ = true;
+    if (!have_p0_) {
+      p0_ = r.p;
+      have_p0_ = true;
+    } else if (!psi_ && r.standing) {
+      const Eigen::Vector3d d = r.p - p0_;
+      if (std::hypot(d.x(), d.y()) >= options_.min_heading_stride_m) psi_ = std::atan2(d.y(), d.x());
+    }
+    held_.push_back(r);
+    if (psi_) {
+      release_held();
+    } else if (held_.back().t - held_.front().t > limits_.max_heading_wait_s) {
+      throw NeedsWholeRecording(fmt::format("{}: no stride of at least {} m in the first {:.0f} s", where_,
+                                            options_.min_heading_stride_m, limits_.max_heading_wait_s));
+    }
+  }
+
+  double fallback_heading() const {
+    for (const FootRow& r : held_) {
+      if (!r.q_ES.coeffs().allFinite()) continue;
+      const Eigen::Vector3d x = r.q_ES * (q_SB_ * Eigen::Vector3d::UnitX());
+      return std::atan2(x.y(), x.x());
+    }
+    return 0.0;
+  }
+
+  void release_held() {
+    const Eigen::Quaterniond q_WE(Eigen::AngleAxisd(-*psi_, Eigen::Vector3d::UnitZ()));
+    for (const FootRow& r : held_) {
+      OutRow o;
+      o.t = r.t;
+      o.imu = r.imu;
+      o.p_W = q_WE * (r.p - p0_) + start_;
+      o.contact = r.standing;
+      // estimate_feet's: a sample without an orientation holds the one before; those before the first take it.
+      if (r.q_ES.coeffs().allFinite()) {
+        o.q_WB = (q_WE * r.q_ES * q_SB_).normalized();
+        if (!first_q_) {
+          first_q_ = true;
+          for (std::size_t k = unfilled_from_; k < out_.size(); ++k) out_[k].q_WB = o.q_WB;
+        }
+      } else {
+        o.q_WB = last_q_;
+        if (!first_q_) unfilled_from_ = std::min(unfilled_from_, out_.size());
+      }
+      last_q_ = o.q_WB;
+      out_.push_back(o);
+    }
+    held_.clear();
+  }
+
+  Orientation orientation_;
+  const FeetOptions& options_;
+  displacement::FootInsParams fp_;
+  displacement::FootIns ins_;
+  displacement::SwingSmoother smoother_;
+  const std::vector<std::size_t>& zupt_;
+  const std::vector<std::size_t>& stride_ends_;
+  Eigen::Quaterniond q_SB_;
+  Eigen::Vector3d start_;
+  FeetStreamLimits limits_;
+  std::string where_;
+  std::size_t next_ = 0, zupt_at_ = 0, end_at_ = 0;
+  bool started_ = false, moved_ = false;
+  std::size_t landings_ = 0, swings_ = 0;
+  Eigen::Vector3d shift_ = Eigen::Vector3d::Zero();
+  std::size_t last_stand_ = 0;
+  std::vector<FootRow> rows_;  // from the last standing sample on
+  std::vector<FootRow> post_;  // final, the ends of strides still to be moved among them
+  std::size_t post_base_ = 0, posted_ = 0;
+  std::vector<FootRow> held_;  // waiting for the heading
+  bool have_p0_ = false;
+  Eigen::Vector3d p0_ = Eigen::Vector3d::Zero();
+  std::optional<double> psi_;
+  bool first_q_ = false;
+  std::size_t unfilled_from_ = std::numeric_limits<std::size_t>::max();
+  Eigen::Quaterniond last_q_ = Eigen::Quaterniond::Identity();
+  std::vector<OutRow> out_;  // rows in W, for the phase labels (the caller takes them)
+};
+
+// The rows of both feet, labelled stand / walk / run on a window whose margins make the labels final.
+class PhaseWindow {
+ public:
+  PhaseWindow(const std::array<bool, 2>& measured, const FeetOptions& options, const FeetStreamLimits& limits,
+              const WriteRows& write)
+      : measured_(measured), options_(options), limits_(limits), write_(write) {
+    const gait::StrideParams sp;
+    margin_s_ = sp.max_stride_s + 1.0 + sp.min_swing_s + options.stand_margin_s + 1.0;
+    for (Side side : kSides) {
+      if (!measured_[index(side)]) continue;
+      SensorSeries s;
+      s.name = name(foot(side));
+      rec_.sensors.push_back(s);
+      series_[index(side)] = rec_.sensors.size() - 1;
+    }
+    both_ = measured_[0] && measured_[1];
+  }
+
+  void push(const std::array<const OutRow*, 2>& rows) {
+    double t = 0.0;
+    std::array<bool, 2> contact{};
+    for (Side side : kSides) {
+      const OutRow* r = rows[index(side)];
+      if (r == nullptr) continue;
+      t = r->t;
+      contact[index(side)] = r->contact != 0;
+      win_.p_W_foot[index(side)].push_back(r->p_W);
+      win_.q_WB[index(foot(side))].push_back(r->q_WB);
+      win_.contact[index(side)].push_back(r->contact);
+      rec_.sensors[series_[index(side)]].samples.push_back(r->imu);
+    }
+    win_.time_s.push_back(t);
+    if (both_) {
+      const bool l = contact[0], r = contact[1];
+      win_.support.push_back(l && r ? Support::both : (l ? Support::left : (r ? Support::right : Support::none)));
+    }
+    if (win_.size() - released_ >= limits_.label_block_rows) label(false);
+  }
+
+  void finish() { label(true); }
+
+ private:
+  void label(bool last) {
+    const std::size_t n = win_.size();
+    if (n == 0) return;
+    std::size_t end = n;
+    if (!last) {
+      const double t_end = win_.time_s.back() - margin_s_;
+      end = static_cast<std::size_t>(std::upper_bound(win_.time_s.begin(), win_.time_s.end(), t_end) -
+                                     win_.time_s.begin());
+      if (end <= released_) return;
+    }
+    rec_.time_s = win_.time_s;
+    const std::vector<gait::Stride> strides = gait::find_strides(win_, rec_, false);
+    const std::vector<Phase> phase = label_feet_phases(win_, strides, options_);
+    out_ = Trajectory{};
+    const auto from = static_cast<std::ptrdiff_t>(released_), to = static_cast<std::ptrdiff_t>(end);
+    auto part = [&](const auto& v, auto& into) { into.assign(v.begin() + from, v.begin() + to); };
+    part(win_.time_s, out_.time_s);
+    part(phase, out_.phase);
+    if (both_) part(win_.support, out_.support);
+    for (Side side : kSides) {
+      if (!measured_[index(side)]) continue;
+      part(win_.p_W_foot[index(side)], out_.p_W_foot[index(side)]);
+      part(win_.q_WB[index(foot(side))], out_.q_WB[index(foot(side))]);
+      part(win_.contact[index(side)], out_.contact[index(side)]);
+    }
+    if (to > from) write_(out_);
+    released_ = end;
+    if (last) return;
+    // The rows before the margin of the next labelling are dropped.
+    const double t_keep = win_.time_s[end - 1] - margin_s_;
+    const auto drop = static_cast<std::size_t>(
+        std::lower_bound(win_.time_s.begin(), win_.time_s.end(), t_keep) - win_.time_s.begin());
+    drop_front(win_.time_s, drop);
+    if (both_) drop_front(win_.support, drop);
+    for (Side side : kSides) {
+      if (!measured_[index(side)]) continue;
+      drop_front(win_.p_W_foot[index(side)], drop);
+      drop_front(win_.q_WB[index(foot(side))], drop);
+      drop_front(win_.contact[index(side)], drop);
+      drop_front(rec_.sensors[series_[index(side)]].samples, drop);
+    }
+    released_ -= drop;
+  }
+
+  std::array<bool, 2> measured_;
+  const FeetOptions& options_;
+  FeetStreamLimits limits_;
+  const WriteRows& write_;
+  double margin_s_ = 0.0;
+  bool both_ = false;
+  Trajectory win_, out_;
+  Recording rec_;
+  std::array<std::size_t, 2> series_{};
+  std::size_t released_ = 0;  // rows of the window already written (the next labelling's context)
+};
+
+using Columns = std::array<std::optional<std::size_t>, 2>;  // each foot's sensor in the chunk, by Side
+
+// One read of the recording, each measured foot's sample to `sample`, each row's time to `row`.
+void feed(const Recording& header, const OpenRecording& open, const Columns& column,
+          const std::function<void(double, Side, const ImuSample&)>& sample, const std::function<void(double)>& row) {
+  const ReadChunk read = open();
+  Recording chunk = header;
+  while (read(chunk)) {
+    for (std::size_t k = 0; k < chunk.size(); ++k) {
+      for (Side side : kSides) {
+        if (column[index(side)]) sample(chunk.time_s[k], side, chunk.sensors[*column[index(side)]].samples[k]);
+      }
+      row(chunk.time_s[k]);
+    }
+  }
+}
+
+}  // namespace
+
+bool can_stream_feet(const Recording& header, const FeetOptions& options) {
+  const SensorConfiguration c = find_sensor_set(header).configuration;
+  return c != SensorConfiguration::full_suit && c != SensorConfiguration::unsupported &&
+         !options.zupt_smoother.enabled && options.orientation.filter == FilterKind::ckf &&
+         !options.orientation.offline;
+}
+
+StreamedFeet estimate_feet_stream(const Recording& header, const OpenRecording& open, const Body* body,
+                                  const FeetOptions& options, const WriteRows& write,
+                                  const FeetStreamLimits& limits) {
+  if (!can_stream_feet(header, options)) {
+    throw InputError(header.source + ": this feet estimate needs the whole recording (pipeline::can_stream_feet)");
+  }
+  StreamedFeet result;
+  std::array<std::optional<std::size_t>, 2> column;
+  std::array<OrientationConfig, 2> cfg;
+  for (Side side : kSides) {
+    const SensorSeries* s = header.find(name(foot(side)));
+    if (s == nullptr) continue;
+    column[index(side)] = static_cast<std::size_t>(s - header.sensors.data());
+    cfg[index(side)] = foot_orientation(options, *s);
+    result.measured[index(side)] = true;
+  }
+  if (!column[0] && !column[1]) {
+    throw InputError(header.source + ": no foot sensor: the feet's estimate needs a sensor named foot_l or foot_r");
+  }
+  const auto where = [&](Side side) { return header.source + ": " + std::string(name(foot(side))); };
+
+  // 1. The still test's stances and the feet's |f| at rest; the recording's rate.
+  std::array<std::unique_ptr<StillTest>, 2> still;
+  for (Side side : kSides) {
+    if (column[index(side)]) still[index(side)] = std::make_unique<StillTest>(cfg[index(side)], options);
+  }
+  double t_first = 0.0, t_last = 0.0;
+  std::size_t n = 0;
+  feed(header, open, column, [&](double t, Side side, const ImuSample& s) { still[index(side)]->push(t, s); },
+       [&](double t) {
+         if (n++ == 0) t_first = t;
+         t_last = t;
+       });
+  result.samples = n;
+
+  // 2. The rolling-rest plan of each foot.
+  std::array<std::vector<std::size_t>, 2> zupt, stride_ends;
+  if (options.rolling_rest) {
+    std::array<std::unique_ptr<RollingPlan>, 2> plan;
+    for (Side side : kSides) {
+      if (!column[index(side)]) continue;
+      const StillTest& st = *still[index(side)];
+      plan[index(side)] = std::make_unique<RollingPlan>(st.standing(), st.g_mps2(), options, limits, where(side));
+    }
+    feed(header, open, column, [&](double t, Side side, const ImuSample& s) { plan[index(side)]->push(t, s); },
+         [](double) {});
+    for (Side side : kSides) {
+      if (!column[index(side)]) continue;
+      plan[index(side)]->finish();
+      zupt[index(side)] = plan[index(side)]->zupt();
+      stride_ends[index(side)] = plan[index(side)]->stride_ends();
+    }
+  }
+  for (auto& s : still) s.reset();
+
+  // 3. The estimate.
+  const double rate_hz = n > 1 ? static_cast<double>(n - 1) / std::max(t_last - t_first, 1e-9) : 1.0;
+  const std::size_t capacity =
+      options.swing_smoother.enabled
+          ? static_cast<std::size_t>(std::ceil(options.foot_ins.max_swing_s * rate_hz * 1.5)) + 2
+          : 0;
+  std::array<std::unique_ptr<FootStream>, 2> feet;
+  for (Side side : kSides) {
+    if (!column[index(side)]) continue;
+    Eigen::Quaterniond q_SB = Eigen::Quaterniond::Identity();
+    if (body != nullptr && body->sensor(foot(side)).q_BS) q_SB = body->sensor(foot(side)).q_BS->normalized().conjugate();
+    const double y0 = body != nullptr ? (side == Side::left ? 0.5 : -0.5) * body->hip_width_m : 0.0;
+    feet[index(side)] = std::make_unique<FootStream>(cfg[index(side)], options, zupt[index(side)],
+                                                     stride_ends[index(side)], capacity, q_SB,
+                                                     Eigen::Vector3d(0.0, y0, 0.0), limits, where(side));
+  }
+  result.feet_apart_known = column[0] && column[1] && body != nullptr;
+  PhaseWindow window(result.measured, options, limits, write);
+  std::array<std::size_t, 2> taken{};  // rows of each foot's out() already in the window
+  const auto drain = [&] {
+    for (;;) {
+      std::array<const OutRow*, 2> rows{};
+      for (Side side : kSides) {
+        if (!feet[index(side)]) continue;
+        auto& out = feet[index(side)]->out();
+        if (taken[index(side)] == out.size()) {
+          rows = {};
+          break;
+        }
+        rows[index(side)] = &out[taken[index(side)]];
+      }
+      if (rows[0] == nullptr && rows[1] == nullptr) break;
+      window.push(rows);
+      for (Side side : kSides) {
+        if (rows[index(side)] != nullptr) result.p_W_end[index(side)] = rows[index(side)]->p_W;
+        if (rows[index(side)] != nullptr) ++taken[index(side)];
+      }
+    }
+    for (Side side : kSides) {
+      if (!feet[index(side)] || taken[index(side)] < 1024) continue;
+      drop_front(feet[index(side)]->out(), taken[index(side)]);
+      taken[index(side)] = 0;
+    }
+  };
+  feed(header, open, column, [&](double t, Side side, const ImuSample& s) { feet[index(side)]->push(t, s); },
+       [&](double) { drain(); });
+  for (Side side : kSides) {
+    if (feet[index(side)]) feet[index(side)]->finish();
+  }
+  for (Side side : kSides) {
+    if (feet[index(side)]) feet[index(side)]->check(header.source, std::string(name(foot(side))));
+  }
+  drain();
+  window.finish();
+  return result;
+}
+
+}  // namespace mmocap::pipeline

@@ -1,0 +1,192 @@
+// The feet's streamed estimate (pipeline/feet_stream.hpp) is estimate_feet()'s to the bit, whatever the chunks
+// and however often the phase window is labelled: simulated walks and runs (lost samples, the rolling-rest
+// updates, the swing smoother) and a real foot set (gaitmap's 2 x 20 m walk).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "mmocap/core/error.hpp"
+#include "mmocap/io/recording_input.hpp"
+#include "mmocap/pipeline/feet_stream.hpp"
+#include "mmocap/simulation/simulate.hpp"
+#include "test_paths.hpp"
+
+namespace mmocap::pipeline {
+namespace {
+
+// The recording's foot sensors alone (and the pelvis, which the feet's estimate does not use, with_pelvis).
+Recording feet_of(const Recording& rec, bool with_pelvis) {
+  Recording out = rec;
+  out.sensors.clear();
+  for (const SensorSeries& s : rec.sensors) {
+    if (s.name == "foot_l" || s.name == "foot_r" || (with_pelvis && s.name == "pelvis")) out.sensors.push_back(s);
+  }
+  return out;
+}
+
+Recording rows(const Recording& rec, std::size_t begin, std::size_t end) {
+  Recording out = rec;
+  const auto b = static_cast<std::ptrdiff_t>(begin), e = static_cast<std::ptrdiff_t>(end);
+  out.time_s.assign(rec.time_s.begin() + b, rec.time_s.begin() + e);
+  for (std::size_t s = 0; s < rec.sensors.size(); ++s) {
+    out.sensors[s].samples.assign(rec.sensors[s].samples.begin() + b, rec.sensors[s].samples.begin() + e);
+  }
+  return out;
+}
+
+Trajectory streamed(const Recording& rec, const Body* body, const FeetOptions& options, std::size_t chunk_rows,
+                    std::size_t block_rows, StreamedFeet* summary = nullptr) {
+  const OpenRecording open = [&] {
+    auto next = std::make_shared<std::size_t>(0);
+    return ReadChunk([&rec, chunk_rows, next](Recording& chunk) {
+      if (*next >= rec.size()) return false;
+      const std::size_t end = std::min(rec.size(), *next + chunk_rows);
+      chunk = rows(rec, *next, end);
+      *next = end;
+      return true;
+    });
+  };
+  Trajectory t;
+  const WriteRows write = [&](const Trajectory& part) {
+    auto append = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
+    append(t.time_s, part.time_s);
+    append(t.phase, part.phase);
+    append(t.support, part.support);
+    for (std::size_t s = 0; s < kSegmentCount; ++s) append(t.q_WB[s], part.q_WB[s]);
+    for (std::size_t f = 0; f < 2; ++f) {
+      append(t.p_W_foot[f], part.p_W_foot[f]);
+      append(t.contact[f], part.contact[f]);
+    }
+  };
+  FeetStreamLimits limits;
+  limits.label_block_rows = block_rows;
+  const Recording header = rows(rec, 0, 0);
+  EXPECT_TRUE(can_stream_feet(header, options));
+  const StreamedFeet s = estimate_feet_stream(header, open, body, options, write, limits);
+  if (summary != nullptr) *summary = s;
+  return t;
+}
+
+void expect_same(const Trajectory& a, const Trajectory& b) {
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(a.time_s, b.time_s);
+  EXPECT_EQ(a.phase, b.phase);
+  EXPECT_EQ(a.support, b.support);
+  for (std::size_t f = 0; f < 2; ++f) {
+    EXPECT_EQ(a.p_W_foot[f], b.p_W_foot[f]);  // bit for bit
+    EXPECT_EQ(a.contact[f], b.contact[f]);
+  }
+  for (std::size_t s = 0; s < kSegmentCount; ++s) {
+    ASSERT_EQ(a.q_WB[s].size(), b.q_WB[s].size());
+    for (std::size_t i = 0; i < a.q_WB[s].size(); ++i) ASSERT_EQ(a.q_WB[s][i].coeffs(), b.q_WB[s][i].coeffs());
+  }
+}
+
+sim::Simulation simulated(sim::Scenario scenario, double drop_rate, std::uint64_t seed) {
+  sim::SimulationConfig cfg;
+  cfg.scenario = scenario;
+  cfg.seed = seed;
+  cfg.noise = sim::NoisePreset::mems;
+  cfg.drop_rate = drop_rate;
+  return sim::simulate(cfg);
+}
+
+TEST(FeetStream, IsTheWholeRecordingEstimateToTheBitOnSimulatedWalksAndRuns) {
+  std::size_t runs = 0, walks = 0, contacts = 0;
+  for (const auto& [scenario, drop] : std::vector<std::pair<sim::Scenario, double>>{
+           {sim::Scenario::walk_line, 0.02}, {sim::Scenario::walk_circle, 0.0}, {sim::Scenario::run, 0.0}}) {
+    const sim::Simulation s = simulated(scenario, drop, 5);
+    for (const int variant : {0, 1, 2}) {
+      const bool smoother = variant == 1;
+      FeetOptions options;
+      options.swing_smoother.enabled = smoother;
+      // A still test too strict for a running foot: swings over max_swing_s, closed by the rolling-rest updates.
+      if (variant == 2) {
+        options.foot_ins.max_acc_deviation_m_s2 = 0.01;
+        options.foot_ins.max_gyro_rad_s = 0.05;
+      }
+      const Recording rec = feet_of(s.recording, scenario == sim::Scenario::walk_circle);
+      const FeetEstimate whole = estimate_feet(rec, &s.measured_body, options);
+      for (const Phase p : whole.trajectory.phase) {
+        runs += p == Phase::run ? 1 : 0;
+        walks += p == Phase::walk ? 1 : 0;
+      }
+      for (std::size_t f = 0; f < 2; ++f) {
+        for (std::uint8_t c : whole.trajectory.contact[f]) contacts += c;
+      }
+      for (const auto& [chunk, block] : std::vector<std::pair<std::size_t, std::size_t>>{{1, 300}, {977, 4096}}) {
+        SCOPED_TRACE(::testing::Message() << "scenario " << static_cast<int>(scenario) << " smoother " << smoother
+                                          << " chunk " << chunk << " block " << block);
+        StreamedFeet summary;
+        expect_same(streamed(rec, &s.measured_body, options, chunk, block, &summary), whole.trajectory);
+        EXPECT_EQ(summary.samples, rec.size());
+        EXPECT_TRUE(summary.feet_apart_known);
+        EXPECT_EQ(summary.p_W_end[0], whole.trajectory.p_W_foot[0].back());
+      }
+    }
+  }
+  EXPECT_GT(runs, 0u);  // the run's phases were compared where they are `run`
+  EXPECT_GT(walks, 0u);
+  EXPECT_GT(contacts, 0u);
+}
+
+TEST(FeetStream, IsTheWholeRecordingEstimateOnARealFootSet) {
+  MMOCAP_NEEDS_SHARED_DATA();
+  RecordingInput in;
+  in.paths = {test::shared_data("feet/gaitmap/imu_sample.csv")};
+  in.format = guess_recording_format(in.paths);
+  const Recording rec = read_recording_input(in);
+  const FeetOptions options;
+  const FeetEstimate whole = estimate_feet(rec, nullptr, options);
+  expect_same(streamed(rec, nullptr, options, 4096, 4096), whole.trajectory);
+}
+
+// CMU runs driving the simulator: feet that roll through their contacts, where the rolling-rest instants take
+// zero-velocity updates and end strides.
+TEST(FeetStream, IsTheWholeRecordingEstimateOnBvhDrivenRuns) {
+  MMOCAP_NEEDS_SHARED_DATA();
+  for (const char* clip : {"cmu_09_03_run", "cmu_16_35_run"}) {
+    SCOPED_TRACE(clip);
+    sim::SimulationConfig cfg;
+    cfg.bvh_path = test::shared_data(std::string("bvh/") + clip + ".bvh");
+    cfg.seed = 1;
+    cfg.noise = sim::NoisePreset::mems;
+    cfg.rate_hz = 200.0;
+    const sim::Simulation s = sim::simulate(cfg);
+    const Recording rec = feet_of(s.recording, false);
+    const FeetOptions options;
+    FeetEstimate whole;
+    try {
+      whole = estimate_feet(rec, &s.measured_body, options);
+    } catch (const InputError& e) {
+      EXPECT_THROW(streamed(rec, &s.measured_body, options, 1000, 512), InputError);
+      continue;
+    }
+    expect_same(streamed(rec, &s.measured_body, options, 1000, 512), whole.trajectory);
+  }
+}
+
+TEST(FeetStream, ThrowsNeedsWholeRecordingWhenTheFirstStrideComesTooLate) {
+  const sim::Simulation s = simulated(sim::Scenario::walk_line, 0.0, 5);
+  const Recording rec = feet_of(s.recording, false);
+  const OpenRecording open = [&] {
+    auto done = std::make_shared<bool>(false);
+    return ReadChunk([&rec, done](Recording& chunk) {
+      if (*done) return false;
+      chunk = rec;
+      *done = true;
+      return true;
+    });
+  };
+  FeetStreamLimits limits;
+  limits.max_heading_wait_s = 0.5;  // the walk's first stride ends later
+  std::size_t written = 0;
+  EXPECT_THROW(estimate_feet_stream(rows(rec, 0, 0), open, nullptr, FeetOptions{},
+                                    [&](const Trajectory& t) { written += t.size(); }, limits),
+               NeedsWholeRecording);
+  EXPECT_EQ(written, 0u);
+}
+
+}  // namespace
+}  // namespace mmocap::pipeline
