@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "body_option.hpp"
 #include "commands.hpp"
@@ -46,6 +48,10 @@ struct EstimateConfig {
 constexpr std::size_t kChunkRows = 8192;
 constexpr std::size_t kQueueChunks = 3;
 
+void print_warnings(const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) fmt::print(stderr, "mmocap: warning: {}\n", w);
+}
+
 void print_root_summary(const EstimateConfig& c, std::size_t samples, const Eigen::Vector3d& end,
                         std::size_t flights) {
   fmt::print("wrote {} ({} samples, method {}): end at [{:.3f}, {:.3f}, {:.3f}] m, {} jumps\n", c.output, samples,
@@ -68,7 +74,7 @@ void run_streamed(const EstimateConfig& c, RecordingInputStream& stream, const B
       },
       kQueueChunks);
   const auto warn = [&] {
-    for (const std::string& w : stream.warnings()) fmt::print(stderr, "mmocap: warning: {}\n", w);
+    print_warnings(stream.warnings());
   };
   pipeline::StreamedEstimate est;
   try {
@@ -98,27 +104,49 @@ void print_feet_summary(const EstimateConfig& c, std::size_t samples, const Sens
 }
 
 // The feet alone from the project's CSV or HDF5: the recording read three times in chunks, the trajectory written
-// as it is final (pipeline/feet_stream.hpp). False, with nothing written, where the stream needs the whole
-// recording after all (a swing or a wait for the first stride too long to hold).
+// as it is final (pipeline/feet_stream.hpp), each read and the writing on a thread of their own (overlap.hpp).
+// False, with nothing written, where the stream needs the whole recording after all (a swing or a wait for the
+// first stride too long to hold).
 bool run_feet_streamed(const EstimateConfig& c, const RecordingInput& input, const Recording& header,
                        const Body* body, const pipeline::FeetOptions& feet) {
-  std::shared_ptr<RecordingInputStream> last;
+  struct Read {
+    explicit Read(const RecordingInput& input)
+        : stream(input), ahead([this](Recording& chunk) { return stream.next(chunk, kChunkRows); }, kQueueChunks) {}
+    RecordingInputStream stream;
+    ReadAhead<Recording> ahead;
+  };
+  std::shared_ptr<Read> last;
   const pipeline::OpenRecording open = [&] {
-    last = std::make_shared<RecordingInputStream>(input);
-    return pipeline::ReadChunk([s = last](Recording& chunk) { return s->next(chunk, kChunkRows); });
+    last.reset();  // the read before ends first
+    last = std::make_shared<Read>(input);
+    return pipeline::ReadChunk([r = last](Recording& chunk) { return r->ahead.next(chunk); });
   };
   std::unique_ptr<TrajectoryCsvWriter> writer;
+  WriteBehind<Trajectory> behind(
+      [&](const Trajectory& rows) {
+        if (!writer) {
+          writer = std::make_unique<TrajectoryCsvWriter>(c.output, TrajectoryColumns::of(rows), WriteOptions{c.force});
+        }
+        writer->write(rows);
+      },
+      kQueueChunks);
   pipeline::StreamedFeet est;
   try {
-    est = pipeline::estimate_feet_stream(header, open, body, feet, [&](const Trajectory& rows) {
-      if (!writer) writer = std::make_unique<TrajectoryCsvWriter>(c.output, TrajectoryColumns::of(rows), WriteOptions{c.force});
-      writer->write(rows);
-    });
+    est = pipeline::estimate_feet_stream(header, open, body, feet, [&](const Trajectory& rows) { behind.put(rows); });
+    behind.finish();
   } catch (const pipeline::NeedsWholeRecording& e) {
+    behind.finish();
+    writer.reset();  // not committed: nothing is left behind
     fmt::print(stderr, "mmocap: note: {}: the recording is estimated whole\n", e.what());
     return false;
+  } catch (const InputError&) {
+    // As the recording's warnings come before the estimate's error when read whole.
+    if (last && last->stream.finished()) {
+      print_warnings(last->stream.warnings());
+    }
+    throw;
   }
-  for (const std::string& w : last->warnings()) fmt::print(stderr, "mmocap: warning: {}\n", w);
+  print_warnings(last->stream.warnings());
   writer->commit();
   std::array<std::optional<Eigen::Vector3d>, 2> end;
   for (Side side : kSides) {
@@ -170,7 +198,7 @@ void run_estimate(const EstimateConfig& c) {
   // A body file without some mountings: its mountings are calibrated from the recording (its still start and
   // first steps); the feet alone need no body.
   const pipeline::RecordingEstimate est = pipeline::estimate_recording(rec, body ? &*body : nullptr, opt);
-  for (const std::string& w : est.warnings) fmt::print(stderr, "mmocap: warning: {}\n", w);
+  print_warnings(est.warnings);
   const Trajectory& traj = est.trajectory;
   if (est.feet_only) {
     write_trajectory_csv(traj, c.output, WriteOptions{c.force});
