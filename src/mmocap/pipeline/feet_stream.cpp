@@ -68,7 +68,16 @@ class StillTest {
       standing = standing_.back();
     }
     standing_.push_back(standing);
+    if (standing) {
+      swing_start_.reset();
+    } else {
+      if (!swing_start_) swing_start_ = t;
+      longest_swing_s_ = std::max(longest_swing_s_, t - *swing_start_);
+    }
   }
+  // From the first sample of the still test's longest swing to its last, s (the rolling rest searches only swings
+  // of at least min_swing_s).
+  double longest_swing_s() const { return longest_swing_s_; }
   double g_mps2() const { return g_count_ > 0 ? g_sum_ / static_cast<double>(g_count_) : kGravity_mps2; }
   const std::vector<std::uint8_t>& standing() const { return standing_; }
 
@@ -78,6 +87,8 @@ class StillTest {
   std::vector<std::uint8_t> standing_;
   double g_sum_ = 0.0;
   std::size_t g_count_ = 0;
+  std::optional<double> swing_start_;
+  double longest_swing_s_ = 0.0;
 };
 
 // Read 2: the rolling-rest instants, each long swing of the still test searched on a window around it
@@ -600,7 +611,11 @@ StreamedFeet estimate_feet_stream(const Recording& header, const OpenRecording& 
 
   // 2. The rolling-rest plan of each foot.
   std::array<std::vector<std::size_t>, 2> zupt, stride_ends;
-  if (options.rolling_rest) {
+  bool searched = false;  // a swing long enough for the rolling-rest search (walks with flat stances have none)
+  for (const auto& st : still) {
+    searched = searched || (st && options.rolling_rest && st->longest_swing_s() >= options.rolling_rest->min_swing_s);
+  }
+  if (searched) {
     std::array<std::unique_ptr<RollingPlan>, 2> plan;
     for (Side side : kSides) {
       if (!column[index(side)]) continue;
