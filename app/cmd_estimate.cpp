@@ -182,7 +182,6 @@ void run_estimate(const EstimateConfig& c) {
     if (body && pipeline::can_stream(stream.header(), &*body, opt)) return run_streamed(c, stream, *body, opt, progress);
     const pipeline::FeetOptions feet = pipeline::feet_options(opt);
     if (pipeline::can_stream_feet(stream.header(), feet)) {
-      pipeline::check_options_fit(stream.header(), opt);
       const Recording header = stream.header();
       if (run_feet_streamed(c, input, header, body ? &*body : nullptr, feet)) return;
     }

@@ -13,7 +13,8 @@
 // its frames until it ends (a frame costs ~60 bytes there, ~290 with orientations).
 //
 // What needs the whole recording and so is not streamed (can_stream() is false; the caller reads the recording
-// and calls estimate_recording()): the feet alone, a body without every mounting (calibrated from the recording),
+// and calls estimate_recording()): the feet alone (they stream by pipeline/feet_stream.hpp), a body without every
+// mounting (calibrated from the recording),
 // the offline orientation smoother and the Madgwick filter (run per sensor over the recording first),
 // `--heading pelvis` with magnetometers (falls back to per-sensor if any magnetometer is silent anywhere).
 

@@ -16,7 +16,8 @@
 // same correction foot_ins.hpp applies at landing), or, with swing_smoother.enabled, by the per-stride
 // error-state smoother (displacement/swing_smoother.hpp), so the written path has no jump at the landings; or,
 // with zupt_smoother.enabled, every sample's position and velocity come from the stance-long zero-velocity filter
-// and its smoother (displacement/zupt_smoother.hpp).
+// and its smoother (displacement/zupt_smoother.hpp). pipeline/feet_stream.hpp gives the same answer from a recording
+// read in chunks (all but the zero-velocity smoother).
 
 #include <optional>
 #include <string>
