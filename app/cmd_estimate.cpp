@@ -103,7 +103,7 @@ void print_feet_summary(const EstimateConfig& c, std::size_t samples, const Sens
   }
 }
 
-// The feet alone from the project's CSV or HDF5: the recording read three times in chunks, the trajectory written
+// The feet alone from the project's CSV or HDF5: the recording read twice in chunks, the trajectory written
 // as it is final (pipeline/feet_stream.hpp), each read and the writing on a thread of their own (overlap.hpp).
 // False, with nothing written, where the stream needs the whole recording after all (a swing or a wait for the
 // first stride too long to hold).

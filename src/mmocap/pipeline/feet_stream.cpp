@@ -106,6 +106,9 @@ class RollingPlan {
     time_.push_back(t);
     imu_.push_back(s);
     stand_.push_back(standing_[i]);
+    prefix_.push_back(sum_);
+    const double x = displacement::rolling_rest_statistic(s, g_, params_);
+    sum_ = sum_ + (std::isfinite(x) ? x : 0.0);  // in the order find_rolling_rest's prefix sums add them
     if (!standing_[i] && (i == 0 || standing_[i - 1])) open_ = i;
     if (standing_[i] && open_) {
       swings_.push_back({*open_, i});
@@ -116,12 +119,19 @@ class RollingPlan {
                                             limits_.max_open_swing_s));
     }
     while (!swings_.empty() && t > time_[swings_.front().second - base_] + margin_s_) search(false);
-    trim();
+    if (time_.size() >= 2048 && next_ % 512 == 0) trim();
   }
   void finish() {
     if (open_) swings_.push_back({*open_, next_});
     open_.reset();
     while (!swings_.empty()) search(true);
+  }
+  // The samples before this one are in no swing still to be searched: their updates are known.
+  std::size_t final_before() const {
+    std::size_t k = next_;
+    if (!swings_.empty()) k = swings_.front().first;
+    if (open_) k = std::min(k, *open_);
+    return k;
   }
   const std::vector<std::size_t>& zupt() const { return zupt_; }
   const std::vector<std::size_t>& stride_ends() const { return stride_ends_; }
@@ -131,11 +141,23 @@ class RollingPlan {
     const auto [a, b] = swings_.front();
     swings_.erase(swings_.begin());
     if (time_[b - 1 - base_] - time_[a - base_] < params_.min_swing_s) return;
-    const auto found = displacement::find_rolling_rest_window(time_, imu_, stand_, g_, params_, sum_before_,
-                                                              a - base_, a - base_ + 1);
+    // The part of the window the search reads: the swing, the standing samples on either side, margin_s_ beyond.
+    const std::size_t a_w = a - base_, last_w = b - 1 - base_;
+    std::size_t lo = a_w > 0 ? a_w - 1 : 0;
+    while (lo > 0 && time_[lo - 1] >= time_[a_w] - margin_s_) --lo;
+    std::size_t hi = std::min(last_w + 2, time_.size());
+    while (hi < time_.size() && time_[hi] <= time_[last_w] + margin_s_) ++hi;
+    const auto part = [&](const auto& from, auto& to) {
+      to.assign(from.begin() + static_cast<std::ptrdiff_t>(lo), from.begin() + static_cast<std::ptrdiff_t>(hi));
+    };
+    part(time_, part_time_);
+    part(imu_, part_imu_);
+    part(stand_, part_stand_);
+    const auto found = displacement::find_rolling_rest_window(part_time_, part_imu_, part_stand_, g_, params_,
+                                                              prefix_[lo], a_w - lo, a_w - lo + 1);
     const std::size_t n = at_end ? next_ : std::numeric_limits<std::size_t>::max();
     for (std::size_t w : found) {
-      const std::size_t i = w + base_;
+      const std::size_t i = w + lo + base_;
       std::size_t s = i, e = i;  // plan_rest's swing around i: (s, e)
       while (s > 0 && !standing_[s]) --s;
       while (e < next_ && !standing_[e]) ++e;
@@ -151,14 +173,11 @@ class RollingPlan {
     const double t_keep = keep < next_ ? time_[keep - base_] : time_.back();
     std::size_t count = 0;
     while (count < time_.size() && base_ + count + 1 < keep && time_[count] < t_keep - margin_s_) ++count;
-    if (count < 1024) return;
-    for (std::size_t k = 0; k < count; ++k) {
-      const double x = displacement::rolling_rest_statistic(imu_[k], g_, params_);
-      sum_before_ = sum_before_ + (std::isfinite(x) ? x : 0.0);
-    }
+    if (count < 1024) return;  // the window moves in batches
     drop_front(time_, count);
     drop_front(imu_, count);
     drop_front(stand_, count);
+    drop_front(prefix_, count);
     base_ += count;
   }
 
@@ -172,7 +191,11 @@ class RollingPlan {
   std::vector<ImuSample> imu_;
   std::vector<std::uint8_t> stand_;
   std::size_t base_ = 0, next_ = 0;  // the window's first sample, the next sample's number
-  double sum_before_ = 0.0;
+  std::vector<double> prefix_;  // the sum of the series' finite statistics before each sample of the window
+  double sum_ = 0.0;            // ... and before the next sample
+  std::vector<double> part_time_;  // the part of the window one search reads (reused)
+  std::vector<ImuSample> part_imu_;
+  std::vector<std::uint8_t> part_stand_;
   std::optional<std::size_t> open_;
   std::vector<std::pair<std::size_t, std::size_t>> swings_;  // still to be searched: [a, b)
   std::vector<std::size_t> zupt_, stride_ends_;
@@ -609,29 +632,19 @@ StreamedFeet estimate_feet_stream(const Recording& header, const OpenRecording& 
        });
   result.samples = n;
 
-  // 2. The rolling-rest plan of each foot.
-  std::array<std::vector<std::size_t>, 2> zupt, stride_ends;
+  // 2. The rolling-rest plan of each foot, running ahead of the estimate in the same read: a sample goes on to the
+  // estimate once no swing of the still test still to be searched holds it (its update is known).
   bool searched = false;  // a swing long enough for the rolling-rest search (walks with flat stances have none)
   for (const auto& st : still) {
     searched = searched || (st && options.rolling_rest && st->longest_swing_s() >= options.rolling_rest->min_swing_s);
   }
-  if (searched) {
-    std::array<std::unique_ptr<RollingPlan>, 2> plan;
-    for (Side side : kSides) {
-      if (!column[index(side)]) continue;
-      const StillTest& st = *still[index(side)];
-      plan[index(side)] = std::make_unique<RollingPlan>(st.standing(), st.g_mps2(), options, limits, where(side));
-    }
-    feed(header, open, column, [&](double t, Side side, const ImuSample& s) { plan[index(side)]->push(t, s); },
-         [](double) {});
-    for (Side side : kSides) {
-      if (!column[index(side)]) continue;
-      plan[index(side)]->finish();
-      zupt[index(side)] = plan[index(side)]->zupt();
-      stride_ends[index(side)] = plan[index(side)]->stride_ends();
-    }
+  const std::vector<std::size_t> none;
+  std::array<std::unique_ptr<RollingPlan>, 2> plan;
+  for (Side side : kSides) {
+    if (!column[index(side)] || !searched) continue;
+    const StillTest& st = *still[index(side)];
+    plan[index(side)] = std::make_unique<RollingPlan>(st.standing(), st.g_mps2(), options, limits, where(side));
   }
-  for (auto& s : still) s.reset();
 
   // 3. The estimate.
   const double rate_hz = n > 1 ? static_cast<double>(n - 1) / std::max(t_last - t_first, 1e-9) : 1.0;
@@ -645,10 +658,33 @@ StreamedFeet estimate_feet_stream(const Recording& header, const OpenRecording& 
     Eigen::Quaterniond q_SB = Eigen::Quaterniond::Identity();
     if (body != nullptr && body->sensor(foot(side)).q_BS) q_SB = body->sensor(foot(side)).q_BS->normalized().conjugate();
     const double y0 = body != nullptr ? (side == Side::left ? 0.5 : -0.5) * body->hip_width_m : 0.0;
-    feet[index(side)] = std::make_unique<FootStream>(cfg[index(side)], options, zupt[index(side)],
-                                                     stride_ends[index(side)], capacity, q_SB,
+    const RollingPlan* p = plan[index(side)].get();
+    feet[index(side)] = std::make_unique<FootStream>(cfg[index(side)], options, p ? p->zupt() : none,
+                                                     p ? p->stride_ends() : none, capacity, q_SB,
                                                      Eigen::Vector3d(0.0, y0, 0.0), limits, where(side));
   }
+  // The samples read but not yet estimated (the plan's open swings), and how many each foot has estimated.
+  std::array<std::vector<std::pair<double, ImuSample>>, 2> waiting;
+  std::array<std::size_t, 2> waiting_base{}, estimated{};
+  const auto estimate_up_to = [&](Side side, std::size_t end) {
+    auto& w = waiting[index(side)];
+    for (; estimated[index(side)] < end; ++estimated[index(side)]) {
+      const auto& [t, s] = w[estimated[index(side)] - waiting_base[index(side)]];
+      feet[index(side)]->push(t, s);
+    }
+    const std::size_t used = estimated[index(side)] - waiting_base[index(side)];
+    if (used >= 1024 || used == w.size()) {
+      drop_front(w, used);
+      waiting_base[index(side)] += used;
+    }
+  };
+  const auto sample = [&](double t, Side side, const ImuSample& s) {
+    RollingPlan* p = plan[index(side)].get();
+    if (p == nullptr) return feet[index(side)]->push(t, s);
+    p->push(t, s);
+    waiting[index(side)].emplace_back(t, s);
+    estimate_up_to(side, p->final_before());
+  };
   result.feet_apart_known = column[0] && column[1] && body != nullptr;
   PhaseWindow window(result.measured, options, limits, write);
   std::array<std::size_t, 2> taken{};  // rows of each foot's out() already in the window
@@ -677,8 +713,12 @@ StreamedFeet estimate_feet_stream(const Recording& header, const OpenRecording& 
       taken[index(side)] = 0;
     }
   };
-  feed(header, open, column, [&](double t, Side side, const ImuSample& s) { feet[index(side)]->push(t, s); },
-       [&](double) { drain(); });
+  feed(header, open, column, sample, [&](double) { drain(); });
+  for (Side side : kSides) {
+    if (!plan[index(side)]) continue;
+    plan[index(side)]->finish();
+    estimate_up_to(side, waiting_base[index(side)] + waiting[index(side)].size());
+  }
   for (Side side : kSides) {
     if (feet[index(side)]) feet[index(side)]->finish();
   }

@@ -4,19 +4,20 @@
 // for the phase labels, not the recording. The trajectory is estimate_feet()'s to the bit (tested on a simulated
 // walk and a real foot set). Frames and units as there: W of the first stride, metres, seconds.
 //
-// The recording is read three times (`open` starts a new read from its first row), because estimate_feet() has
-// three answers that need the whole series before the first row can be final:
-//   1. each foot's |f| while it stands (the still test's stances over the whole series), which the rolling-rest
-//      statistic subtracts (displacement/rolling_rest.hpp); the still test's stances are kept, 1 byte a sample a
-//      foot (an hour at 100 Hz: 0.7 MB for both feet), and the recording's rate (the swing smoother's buffer);
-//   2. the rolling-rest instants: each long swing of the still test searched on a window around it, the
-//      statistic's running sum carried so that the window's means are the whole series' to the bit; kept as
-//      two sorted lists of sample numbers (a zero-velocity update, or the end of a stride);
-//   3. the estimate: each foot's orientation filter and strapdown sample by sample; a swing's samples leave once
-//      it lands (its velocity error spread over it, or the per-stride smoother's correction); the end of a stride
-//      at a rolling instant once instant_search_s has passed; the rows wait for the foot's first stride (W's
-//      X) and leave rotated into W; the phase labels come from gait::find_strides and label_feet_phases on a
-//      sliding window of rows whose margins (max_stride_s, the stances' edges, stand_margin_s) make them final.
+// The recording is read twice (`open` starts a new read from its first row):
+//   1. each foot's |f| while it stands (over the still test's stances of the whole series), which the rolling-rest
+//      statistic subtracts (displacement/rolling_rest.hpp), so that nothing can be final before the end of this
+//      read; kept from it: the still test's stances, 1 byte a sample a foot (an hour at 100 Hz: 0.7 MB for both
+//      feet), and the recording's rate (the swing smoother's buffer);
+//   2. the rolling-rest plan running ahead of the estimate: each long swing of the still test searched on a window
+//      around it once rolling_rest_margin_s has passed its end, the statistic's running sum carried so that the
+//      window's means are the whole series' to the bit, its instants a zero-velocity update or the end of a
+//      stride; a sample goes on once no swing still to be searched holds it. Then each foot's orientation filter
+//      and strapdown sample by sample; a swing's samples leave once it lands (its velocity error spread over it,
+//      or the per-stride smoother's correction); the end of a stride at a rolling instant once instant_search_s
+//      has passed; the rows wait for the foot's first stride (W's X) and leave rotated into W; the phase labels
+//      come from gait::find_strides and label_feet_phases on a sliding window of rows whose margins
+//      (max_stride_s, the stances' edges, stand_margin_s) make them final.
 // Where a foot swings longer than max_open_swing_s (no stance: the open swing's samples wait) or finds no first
 // stride within max_heading_wait_s, NeedsWholeRecording is thrown before anything is committed (the caller
 // estimates the recording whole, estimate_feet()).
