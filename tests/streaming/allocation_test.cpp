@@ -3,11 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <cstdlib>
 #include <new>
 #include <vector>
 
+#include "mmocap/pipeline/feet_stream.hpp"
 #include "streaming/frames.hpp"
 
 namespace {
@@ -56,6 +59,59 @@ TEST(StreamingEstimatorAllocation, UpdateAllocatesNothingOnAWalkWithDroppedSampl
   g_counting = false;
   EXPECT_GT(g_allocations.load(), 0u);
   EXPECT_EQ(v.size(), 1000u);
+}
+
+
+// The feet's stream (pipeline/feet_stream.hpp) allocates per chunk, per labelling of the phase window and while
+// its buffers grow to their working size, not per sample: four minutes of walking allocate hardly more than two.
+std::size_t feet_stream_allocations(double duration_s) {
+  sim::SimulationConfig cfg;
+  cfg.scenario = sim::Scenario::walk_line;
+  cfg.seed = 3;
+  cfg.noise = sim::NoisePreset::mems;
+  cfg.options.duration_s = duration_s;
+  cfg.drop_rate = 0.02;
+  const sim::Simulation s = sim::simulate(cfg);
+  Recording rec = s.recording;
+  std::erase_if(rec.sensors, [](const SensorSeries& x) { return x.name != "foot_l" && x.name != "foot_r"; });
+  Recording header = rec;
+  header.time_s.clear();
+  for (auto& x : header.sensors) x.samples.clear();
+  const std::size_t chunk_rows = 4096;
+  std::vector<Recording> chunks;  // made before counting
+  for (std::size_t b = 0; b < rec.size(); b += chunk_rows) {
+    const auto from = static_cast<std::ptrdiff_t>(b), to = static_cast<std::ptrdiff_t>(std::min(rec.size(), b + chunk_rows));
+    Recording c = header;
+    c.time_s.assign(rec.time_s.begin() + from, rec.time_s.begin() + to);
+    for (std::size_t k = 0; k < rec.sensors.size(); ++k) {
+      c.sensors[k].samples.assign(rec.sensors[k].samples.begin() + from, rec.sensors[k].samples.begin() + to);
+    }
+    chunks.push_back(std::move(c));
+  }
+  Recording chunk_in = header;  // the reader's chunk, its capacity kept between calls
+  const OpenRecording open = [&] {
+    return ReadChunk([&chunks, next = std::size_t{0}](Recording& chunk) mutable {
+      if (next == chunks.size()) return false;
+      chunk.time_s = chunks[next].time_s;
+      for (std::size_t k = 0; k < chunk.sensors.size(); ++k) chunk.sensors[k].samples = chunks[next].sensors[k].samples;
+      ++next;
+      return true;
+    });
+  };
+  std::size_t rows = 0;
+  g_allocations = 0;
+  g_counting = true;
+  estimate_feet_stream(header, open, &s.measured_body, FeetOptions{}, [&](const Trajectory& t) { rows += t.size(); });
+  g_counting = false;
+  EXPECT_EQ(rows, rec.size());
+  return g_allocations.load();
+}
+
+TEST(FeetStreamAllocation, AllocatesPerChunkAndBlockNotPerSample) {
+  const std::size_t two = feet_stream_allocations(120.0), four = feet_stream_allocations(240.0);
+  std::printf("feet stream: %zu allocations for 2 minutes, %zu for 4\n", two, four);
+  EXPECT_GT(two, 0u);
+  EXPECT_LT(four - std::min(four, two), 24000u / 100);  // the second two minutes: 24,000 samples
 }
 
 }  // namespace

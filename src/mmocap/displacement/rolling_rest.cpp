@@ -10,8 +10,9 @@ namespace {
 // Means of a series over time windows, by prefix sums (samples may come at an irregular rate).
 class WindowMean {
  public:
-  WindowMean(const std::vector<double>& time_s, const std::vector<double>& x, double sum_before)
-      : t_(time_s) {
+  WindowMean(const std::vector<double>& time_s, const std::vector<double>& x, double sum_before,
+             std::vector<double>& sum, std::vector<std::size_t>& count)
+      : t_(time_s), sum_(sum), count_(count) {
     sum_.assign(x.size() + 1, sum_before);
     count_.assign(x.size() + 1, 0);
     for (std::size_t i = 0; i < x.size(); ++i) {
@@ -34,8 +35,8 @@ class WindowMean {
 
  private:
   const std::vector<double>& t_;
-  std::vector<double> sum_;
-  std::vector<std::size_t> count_;
+  std::vector<double>& sum_;
+  std::vector<std::size_t>& count_;
 };
 
 }  // namespace
@@ -56,20 +57,28 @@ std::vector<std::size_t> find_rolling_rest(const std::vector<double>& time_s, co
                                            const std::vector<std::uint8_t>& standing, double g_mps2,
                                            const RollingRestParams& params) {
   const std::size_t n = std::min({time_s.size(), imu.size(), standing.size()});
-  return find_rolling_rest_window(time_s, imu, standing, g_mps2, params, 0.0, 0, n);
+  RollingRestWork work;
+  find_rolling_rest_window(time_s, imu, standing, g_mps2, params, 0.0, 0, n, work);
+  return std::move(work.out);
 }
 
-std::vector<std::size_t> find_rolling_rest_window(const std::vector<double>& time_s, const std::vector<ImuSample>& imu,
-                                                  const std::vector<std::uint8_t>& standing, double g_mps2,
-                                                  const RollingRestParams& params, double stat_sum_before,
-                                                  std::size_t from, std::size_t to) {
+const std::vector<std::size_t>& find_rolling_rest_window(const std::vector<double>& time_s,
+                                                         const std::vector<ImuSample>& imu,
+                                                         const std::vector<std::uint8_t>& standing, double g_mps2,
+                                                         const RollingRestParams& params, double stat_sum_before,
+                                                         std::size_t from, std::size_t to, RollingRestWork& work) {
   const std::size_t n = std::min({time_s.size(), imu.size(), standing.size()});
-  std::vector<double> stat(n, NAN);
+  std::vector<double>& stat = work.stat;
+  stat.resize(n);
   for (std::size_t i = 0; i < n; ++i) stat[i] = rolling_rest_statistic(imu[i], g_mps2, params);
-  const WindowMean mean(time_s, stat, stat_sum_before);
-  std::vector<double> cycle(n, NAN), instant(n, NAN);
+  const WindowMean mean(time_s, stat, stat_sum_before, work.sum, work.count);
+  std::vector<double>& cycle = work.cycle;
+  std::vector<double>& instant = work.instant;
+  cycle.assign(n, NAN);
+  instant.assign(n, NAN);
   // The time to the nearest standing sample of the still test, s.
-  std::vector<double> to_stance(n, INFINITY);
+  std::vector<double>& to_stance = work.to_stance;
+  to_stance.assign(n, INFINITY);
   double last = -INFINITY;
   for (std::size_t i = 0; i < n; ++i) {
     if (standing[i]) last = time_s[i];
@@ -80,7 +89,8 @@ std::vector<std::size_t> find_rolling_rest_window(const std::vector<double>& tim
     if (standing[i]) last = time_s[i];
     to_stance[i] = std::min(to_stance[i], last - time_s[i]);
   }
-  std::vector<std::size_t> out;
+  std::vector<std::size_t>& out = work.out;
+  out.clear();
   for (std::size_t a = from; a < std::min(to, n);) {
     if (standing[a]) {
       ++a;

@@ -60,10 +60,16 @@ double rolling_rest_margin_s(const RollingRestParams& params);
 // that begin at the window's samples [from, to) are searched, each of which the window holds whole with the
 // standing sample before and after it (where the series has one) and rolling_rest_margin_s of samples beyond;
 // `stat_sum_before` is the sum, in order, of the finite statistics of the series' samples before the window (so
-// that the window's means are the whole series'). Indices are the window's.
-std::vector<std::size_t> find_rolling_rest_window(const std::vector<double>& time_s, const std::vector<ImuSample>& imu,
-                                                  const std::vector<std::uint8_t>& standing, double g_mps2,
-                                                  const RollingRestParams& params, double stat_sum_before,
-                                                  std::size_t from, std::size_t to);
+// that the window's means are the whole series'). Indices are the window's; the buffers (and the answer, `out`)
+// are `work`'s, reused from call to call.
+struct RollingRestWork {
+  std::vector<double> stat, cycle, instant, to_stance, sum;
+  std::vector<std::size_t> count, out;
+};
+const std::vector<std::size_t>& find_rolling_rest_window(const std::vector<double>& time_s,
+                                                         const std::vector<ImuSample>& imu,
+                                                         const std::vector<std::uint8_t>& standing, double g_mps2,
+                                                         const RollingRestParams& params, double stat_sum_before,
+                                                         std::size_t from, std::size_t to, RollingRestWork& work);
 
 }  // namespace mmocap::displacement

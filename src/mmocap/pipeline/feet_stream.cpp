@@ -153,8 +153,8 @@ class RollingPlan {
     part(time_, part_time_);
     part(imu_, part_imu_);
     part(stand_, part_stand_);
-    const auto found = displacement::find_rolling_rest_window(part_time_, part_imu_, part_stand_, g_, params_,
-                                                              prefix_[lo], a_w - lo, a_w - lo + 1);
+    const auto& found = displacement::find_rolling_rest_window(part_time_, part_imu_, part_stand_, g_, params_,
+                                                               prefix_[lo], a_w - lo, a_w - lo + 1, work_);
     const std::size_t n = at_end ? next_ : std::numeric_limits<std::size_t>::max();
     for (std::size_t w : found) {
       const std::size_t i = w + lo + base_;
@@ -196,6 +196,7 @@ class RollingPlan {
   std::vector<double> part_time_;  // the part of the window one search reads (reused)
   std::vector<ImuSample> part_imu_;
   std::vector<std::uint8_t> part_stand_;
+  displacement::RollingRestWork work_;
   std::optional<std::size_t> open_;
   std::vector<std::pair<std::size_t, std::size_t>> swings_;  // still to be searched: [a, b)
   std::vector<std::size_t> zupt_, stride_ends_;
