@@ -3,6 +3,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
+#include "mmocap/io/recording_csv.hpp"
 #include "run_cli.hpp"
 #include "temp_dir.hpp"
 #include "test_paths.hpp"
@@ -13,6 +17,7 @@ namespace {
 using test::fixture;
 using test::run_cli;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 TEST(Cli, HelpAndVersion) {
   const auto help = run_cli("--help");
@@ -132,6 +137,39 @@ TEST(Cli, GaitTakesTheZuptFilterAloneNotWithLevelGround) {
   const auto r = run_cli(args + " --force --zupt-filter causal --level-ground");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_THAT(r.output, HasSubstr("--zupt-filter replaces the feet's per-swing corrections"));
+}
+
+// `estimate` streams the feet alone (pipeline/feet_stream.hpp); `gait --trajectory` writes estimate_feet()'s
+// trajectory of the recording read whole: the two files are the same to the byte, with and without the pelvis.
+TEST(Cli, EstimateStreamsTheFeetAloneToTheWholeRecordingsBytes) {
+  test::TempDir dir;
+  const std::string w = dir.file("w");
+  ASSERT_EQ(run_cli("simulate walk-line --duration 30 --noise mems --drop-rate 0.01 -o " + w).exit_code, 0);
+  const Recording suit = read_recording_csv(w + ".csv");
+  for (const bool pelvis : {false, true}) {
+    Recording rec = suit;
+    std::erase_if(rec.sensors, [&](const SensorSeries& x) {
+      return x.name != "foot_l" && x.name != "foot_r" && !(pelvis && x.name == "pelvis");
+    });
+    const std::string feet = dir.file(pelvis ? "pf.csv" : "f.csv");
+    write_recording_csv(rec, feet, WriteOptions{true});
+    const std::string body = " --body " + w + ".body.json";
+    const auto streamed = run_cli("estimate " + feet + body + " --force -o " + dir.file("a.traj.csv"));
+    ASSERT_EQ(streamed.exit_code, 0) << streamed.output;
+    EXPECT_THAT(streamed.output, HasSubstr("foot_r ends at"));
+    EXPECT_THAT(streamed.output, Not(HasSubstr("estimated whole")));  // streamed, not the fallback
+    const auto whole = run_cli("gait " + feet + body + " --force -o " + dir.file("s.csv") + " --trajectory " +
+                               dir.file("b.traj.csv"));
+    ASSERT_EQ(whole.exit_code, 0) << whole.output;
+    const auto text = [](const std::string& path) {
+      std::ostringstream out;
+      out << std::ifstream(path, std::ios::binary).rdbuf();
+      return out.str();
+    };
+    const std::string a = text(dir.file("a.traj.csv")), b = text(dir.file("b.traj.csv"));
+    EXPECT_GT(a.size(), 100000u);
+    EXPECT_TRUE(a == b) << "pelvis " << pelvis;
+  }
 }
 
 }  // namespace
