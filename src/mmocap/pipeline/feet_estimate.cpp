@@ -241,7 +241,7 @@ FootRun run_foot(const Recording& rec, const SensorSeries& series, double sensor
     pass = FootPass{};  // not held beside the second pass (~120 bytes a sample)
     pass = integrate(rec, series, q_ES, &plan.zupt, sensor_height_m, options);
   }
-  if (!pass.started) throw InputError(rec.source + ": " + series.name + ": no sample with accelerometer and gyroscope");
+  if (!pass.started) check_foot_ran(rec.source, series.name, false, false, 0, 0, options);
   if (options.zupt_smoother.enabled) filter_foot(rec, series, q_ES, plan.zupt, sensor_height_m, pass, options);
   FootRun out = std::move(pass.run);
   const auto& v = pass.v;
@@ -259,16 +259,7 @@ FootRun run_foot(const Recording& rec, const SensorSeries& series, double sensor
     if (v[best].norm() <= rr.max_stride_end_speed_mps) out.standing[best] = 1;
   }
   const bool moved = std::find(out.standing.begin(), out.standing.end(), 0) != out.standing.end();
-  if (moved && pass.landings == 0) {
-    const auto& p = options.foot_ins;
-    throw InputError(fmt::format(
-        "{}: {}: the foot moves but never stands still ({} swing{} ended, none within {:.1f} s): there is no stance to "
-        "anchor its strapdown on. Still takes |gyr| < {} rad/s and ||acc| - g| < {} m/s^2 for {} s in a row "
-        "(foot_ins.max_gyro_rad_s, max_acc_deviation_m_s2, min_still_s), and no gait cycle (a swing, a contact, a "
-        "swing) was found in its motion either; check the units (rad/s, m/s^2) and that the sensor is on a foot",
-        rec.source, series.name, pass.swings, pass.swings == 1 ? "" : "s", p.max_swing_s, p.max_gyro_rad_s,
-        p.max_acc_deviation_m_s2, p.min_still_s));
-  }
+  check_foot_ran(rec.source, series.name, true, moved, pass.landings, pass.swings, options);
   return out;
 }
 
@@ -288,9 +279,9 @@ double start_heading_E(const FootRun& run, const Eigen::Quaterniond& q_SB, doubl
   return 0.0;
 }
 
-// stand / walk / run: a sample is moving within stand_margin_s of a swing of any foot; a moving sample inside a
-// stride (gait/strides.hpp) at run_min_speed_mps or faster is running, otherwise walking.
-std::vector<Phase> label_phases(const Trajectory& t, const std::vector<gait::Stride>& strides,
+}  // namespace
+
+std::vector<Phase> label_feet_phases(const Trajectory& t, const std::vector<gait::Stride>& strides,
                                 const FeetOptions& options) {
   const std::size_t n = t.size();
   std::vector<std::uint8_t> swinging(n, 0);
@@ -323,7 +314,25 @@ std::vector<Phase> label_phases(const Trajectory& t, const std::vector<gait::Str
   return phase;
 }
 
-}  // namespace
+double foot_sensor_height_m(const Body* body, Side side, const FeetOptions& options) {
+  if (body == nullptr) return options.foot_ins.sensor_height_m;
+  return std::max(0.0, body->leg(side).foot.ankle_height_m + sensor_position(*body, foot(side)).z());
+}
+
+void check_foot_ran(const std::string& source, const std::string& foot, bool started, bool moved,
+                    std::size_t landings, std::size_t swings, const FeetOptions& options) {
+  if (!started) throw InputError(source + ": " + foot + ": no sample with accelerometer and gyroscope");
+  if (moved && landings == 0) {
+    const auto& p = options.foot_ins;
+    throw InputError(fmt::format(
+        "{}: {}: the foot moves but never stands still ({} swing{} ended, none within {:.1f} s): there is no stance to "
+        "anchor its strapdown on. Still takes |gyr| < {} rad/s and ||acc| - g| < {} m/s^2 for {} s in a row "
+        "(foot_ins.max_gyro_rad_s, max_acc_deviation_m_s2, min_still_s), and no gait cycle (a swing, a contact, a "
+        "swing) was found in its motion either; check the units (rad/s, m/s^2) and that the sensor is on a foot",
+        source, foot, swings, swings == 1 ? "" : "s", p.max_swing_s, p.max_gyro_rad_s,
+        p.max_acc_deviation_m_s2, p.min_still_s));
+  }
+}
 
 FeetOptions feet_options(const EstimateOptions& suit) {
   FeetOptions f;
@@ -345,12 +354,7 @@ FeetEstimate estimate_feet(const Recording& rec, const Body* body, const FeetOpt
     const SensorSeries* series = rec.find(name(foot(side)));
     if (series == nullptr) continue;
     ++feet;
-    // The sensor above the sole: the body file's (the foot's ankle height and the sensor's height in B).
-    double sensor_height_m = options.foot_ins.sensor_height_m;
-    if (body != nullptr) {
-      sensor_height_m = std::max(0.0, body->leg(side).foot.ankle_height_m + sensor_position(*body, foot(side)).z());
-    }
-    const FootRun run = run_foot(rec, *series, sensor_height_m, options);
+    const FootRun run = run_foot(rec, *series, foot_sensor_height_m(body, side, options), options);
     Eigen::Quaterniond q_SB = Eigen::Quaterniond::Identity();
     if (body != nullptr && body->sensor(foot(side)).q_BS) q_SB = body->sensor(foot(side)).q_BS->normalized().conjugate();
     const double psi = start_heading_E(run, q_SB, options.min_heading_stride_m);
@@ -387,7 +391,7 @@ FeetEstimate estimate_feet(const Recording& rec, const Body* body, const FeetOpt
     out.feet_apart_known = body != nullptr;
   }
   out.strides = gait::find_strides(t, rec, out.feet_apart_known);
-  t.phase = label_phases(t, out.strides, options);
+  t.phase = label_feet_phases(t, out.strides, options);
   return out;
 }
 
