@@ -184,7 +184,9 @@ TEST(FeetAlone, AContactTheFootNeverLeftMakesNoStride) {
   for (const TrueStride& t : truth) {
     if (t.foot != Side::right || std::abs(t.ic_s - 7.165) > 0.01) continue;
     bool found = false;
-    for (const gait::Stride& st : feet.strides) found = found || (st.foot == Side::right && std::abs(st.ic_s - t.ic_s) < 0.15);
+    for (const gait::Stride& st : feet.strides) {
+      found = found || (st.foot == Side::right && std::abs(st.ic_s - t.ic_s) < 0.15);
+    }
     EXPECT_TRUE(found);
   }
 }

@@ -46,8 +46,8 @@ struct RollingRestParams {
 
 // The velocity of a foot sensor at a least-motion instant, m/s in W (or any frame with Z up): the foot turns at
 // omega about its contact with the ground, a point sensor_height_m (FootInsParams) below the sensor, so the
-// sensor moves at omega_W x (h e_z) = h (omega_y, -omega_x, 0). Only the horizontal part is known this way: where along the sole
-// the contact is (heel or forefoot) sets the vertical part, which is taken as zero.
+// sensor moves at omega_W x (h e_z) = h (omega_y, -omega_x, 0). Only the horizontal part is known this way:
+// where along the sole the contact is (heel or forefoot) sets the vertical part, which is taken as zero.
 Eigen::Vector3d rolling_velocity(const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& omega_S,
                                  double sensor_height_m);
 
