@@ -91,8 +91,8 @@ class StillTest {
   double longest_swing_s_ = 0.0;
 };
 
-// Read 2: the rolling-rest instants, each long swing of the still test searched on a window around it
-// (displacement::find_rolling_rest_window), sorted into zero-velocity updates and ends of strides as
+// Read 2, ahead of the estimate: the rolling-rest instants, each long swing of the still test searched on a window
+// around it (displacement::find_rolling_rest_window), sorted into zero-velocity updates and ends of strides as
 // estimate_feet()'s plan does.
 class RollingPlan {
  public:
@@ -220,7 +220,7 @@ struct OutRow {
   std::uint8_t contact = 0;
 };
 
-// Read 3, one foot: estimate_feet()'s integrate() (with the plan's updates), the ends of strides moved to the
+// Read 2, one foot: estimate_feet()'s integrate() (with the plan's updates), the ends of strides moved to the
 // least speed near them, and the rotation into W once the first stride is known.
 class FootStream {
  public:
@@ -605,7 +605,7 @@ StreamedFeet estimate_feet_stream(const Recording& header, const OpenRecording& 
     throw InputError(header.source + ": this feet estimate needs the whole recording (pipeline::can_stream_feet)");
   }
   StreamedFeet result;
-  std::array<std::optional<std::size_t>, 2> column;
+  Columns column;
   std::array<OrientationConfig, 2> cfg;
   for (Side side : kSides) {
     const SensorSeries* s = header.find(name(foot(side)));
