@@ -275,7 +275,7 @@ double start_heading_E(const FootRun& run, const Eigen::Quaterniond& q_SB, doubl
 }  // namespace
 
 std::vector<Phase> label_feet_phases(const Trajectory& t, const std::vector<gait::Stride>& strides,
-                                const FeetOptions& options) {
+                                     const FeetOptions& options) {
   const std::size_t n = t.size();
   std::vector<std::uint8_t> swinging(n, 0);
   for (Side side : kSides) {
