@@ -1,6 +1,6 @@
 // The feet's streamed estimate (pipeline/feet_stream.hpp) is estimate_feet()'s to the bit, whatever the chunks
 // and however often the phase window is labelled: simulated walks and runs (lost samples, the rolling-rest
-// updates, the swing smoother) and a real foot set (gaitmap's 2 x 20 m walk).
+// updates, the swing smoother), real foot sets (gaitmap, x-io) and CMU runs driving the simulator.
 
 #include <gtest/gtest.h>
 
@@ -131,15 +131,22 @@ TEST(FeetStream, IsTheWholeRecordingEstimateToTheBitOnSimulatedWalksAndRuns) {
   EXPECT_GT(contacts, 0u);
 }
 
-TEST(FeetStream, IsTheWholeRecordingEstimateOnARealFootSet) {
+// gaitmap's 2 x 20 m walk (both feet) and x-io's long loop (one foot, 1.1 % of its samples missing).
+TEST(FeetStream, IsTheWholeRecordingEstimateOnRealFootSets) {
   MMOCAP_NEEDS_SHARED_DATA();
-  RecordingInput in;
-  in.paths = {test::shared_data("feet/gaitmap/imu_sample.csv")};
-  in.format = guess_recording_format(in.paths);
-  const Recording rec = read_recording_input(in);
-  const FeetOptions options;
-  const FeetEstimate whole = estimate_feet(rec, nullptr, options);
-  expect_same(streamed(rec, nullptr, options, 4096, 4096), whole.trajectory);
+  for (const char* path : {"feet/gaitmap/imu_sample.csv", "feet/xio-gait-tracking/long_walk.csv"}) {
+    RecordingInput in;
+    in.paths = {test::shared_data(path)};
+    in.format = guess_recording_format(in.paths);
+    const Recording rec = read_recording_input(in);
+    const FeetOptions options;
+    const FeetEstimate whole = estimate_feet(rec, nullptr, options);
+    const std::size_t small = rec.size() < 10000 ? 200 : 1500;  // labelled often, on a window of a few seconds
+    for (const auto& [chunk, block] : std::vector<std::pair<std::size_t, std::size_t>>{{4096, 4096}, {333, small}}) {
+      SCOPED_TRACE(::testing::Message() << path << " chunk " << chunk << " block " << block);
+      expect_same(streamed(rec, nullptr, options, chunk, block), whole.trajectory);
+    }
+  }
 }
 
 // CMU runs driving the simulator: feet that roll through their contacts, where the rolling-rest instants take
