@@ -421,7 +421,8 @@ class FootStream {
   }
 
   void release_held() {
-    const Eigen::Quaterniond q_WE(Eigen::AngleAxisd(-*psi_, Eigen::Vector3d::UnitZ()));
+    if (!q_WE_) q_WE_ = Eigen::Quaterniond(Eigen::AngleAxisd(-*psi_, Eigen::Vector3d::UnitZ()));
+    const Eigen::Quaterniond& q_WE = *q_WE_;
     for (const FootRow& r : held_) {
       OutRow o;
       o.t = r.t;
@@ -468,6 +469,7 @@ class FootStream {
   bool have_p0_ = false;
   Eigen::Vector3d p0_ = Eigen::Vector3d::Zero();
   std::optional<double> psi_;
+  std::optional<Eigen::Quaterniond> q_WE_;  // W from the filter's frame, once psi_ is known
   bool first_q_ = false;
   std::size_t unfilled_from_ = std::numeric_limits<std::size_t>::max();
   Eigen::Quaterniond last_q_ = Eigen::Quaterniond::Identity();
