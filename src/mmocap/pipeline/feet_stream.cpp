@@ -91,8 +91,8 @@ class StillTest {
   double longest_swing_s_ = 0.0;
 };
 
-// Read 2: the rolling-rest instants, each long swing of the still test searched on a window around it
-// (displacement::find_rolling_rest_window), sorted into zero-velocity updates and ends of strides as
+// Read 2, ahead of the estimate: the rolling-rest instants, each long swing of the still test searched on a window
+// around it (displacement::find_rolling_rest_window), sorted into zero-velocity updates and ends of strides as
 // estimate_feet()'s plan does.
 class RollingPlan {
  public:
@@ -220,7 +220,7 @@ struct OutRow {
   std::uint8_t contact = 0;
 };
 
-// Read 3, one foot: estimate_feet()'s integrate() (with the plan's updates), the ends of strides moved to the
+// Read 2, one foot: estimate_feet()'s integrate() (with the plan's updates), the ends of strides moved to the
 // least speed near them, and the rotation into W once the first stride is known.
 class FootStream {
  public:
@@ -422,7 +422,8 @@ class FootStream {
   }
 
   void release_held() {
-    const Eigen::Quaterniond q_WE(Eigen::AngleAxisd(-*psi_, Eigen::Vector3d::UnitZ()));
+    if (!q_WE_) q_WE_ = Eigen::Quaterniond(Eigen::AngleAxisd(-*psi_, Eigen::Vector3d::UnitZ()));
+    const Eigen::Quaterniond& q_WE = *q_WE_;
     for (const FootRow& r : held_) {
       OutRow o;
       o.t = r.t;
@@ -471,6 +472,7 @@ class FootStream {
   bool have_p0_ = false;
   Eigen::Vector3d p0_ = Eigen::Vector3d::Zero();
   std::optional<double> psi_;
+  std::optional<Eigen::Quaterniond> q_WE_;  // W from the filter's frame, once psi_ is known
   bool first_q_ = false;
   std::size_t unfilled_from_ = std::numeric_limits<std::size_t>::max();
   Eigen::Quaterniond last_q_ = Eigen::Quaterniond::Identity();
@@ -608,7 +610,7 @@ StreamedFeet estimate_feet_stream(const Recording& header, const OpenRecording& 
     throw InputError(header.source + ": this feet estimate needs the whole recording (pipeline::can_stream_feet)");
   }
   StreamedFeet result;
-  std::array<std::optional<std::size_t>, 2> column;
+  Columns column;
   std::array<OrientationConfig, 2> cfg;
   for (Side side : kSides) {
     const SensorSeries* s = header.find(name(foot(side)));
