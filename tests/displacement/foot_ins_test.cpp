@@ -162,6 +162,7 @@ TEST(FootIns, AClippedRunsLostImpulseIsRestoredFromTheChain) {
   const double L = 1.5, T = 0.6;
   FootInsParams p;
   p.saturation_mps2 = 20.0;  // the step's |a_x| peaks at 24 m/s^2: clipped early and late; |f_z| stays below
+  p.clip_chain_noise_mps = 0.0;  // the chain here is exact
   double landed[2] = {0.0, 0.0};
   for (const bool with_chain : {false, true}) {
     FootIns ins(p);
@@ -189,6 +190,59 @@ TEST(FootIns, AClippedRunsLostImpulseIsRestoredFromTheChain) {
   }
   EXPECT_LT(landed[0], L - 0.03);  // the plain strapdown: centimetres short
   EXPECT_NEAR(landed[1], L, 0.01);  // restored from the chain
+}
+
+// A swing at a constant 4 m/s^2 along x with spikes of +-50 m/s^2 in the x reading (one sample each, at the
+// given sample indices), clipped at 20 m/s^2. The chain is the strapdown of the unclipped readings (exact at every
+// unclipped sample) whose velocity is off by chain_error_mps from the first spike on. Returns how much the clipped
+// strapdown's velocity falls short of the unclipped one's after the spikes, m/s.
+double shortfall_after_spikes(const FootInsParams& p, const std::vector<std::pair<int, double>>& spikes,
+                              double chain_error_mps) {
+  FootIns ins(p), unclipped(p);
+  double t = 0.0;
+  for (; t < 0.5 - 1e-9; t += 0.01) {
+    const Eigen::Vector3d f(0, 0, kG);
+    ins.update_with_chain(t, Eigen::Quaterniond::Identity(), f, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    unclipped.update(t, Eigen::Quaterniond::Identity(), f, Eigen::Vector3d::Zero());
+  }
+  const double t_spike = t + 0.01 * spikes.front().first;
+  for (int k = 0; k < 20; ++k, t += 0.01) {
+    Eigen::Vector3d f(4.0, 0.0, kG);
+    for (const auto& [at, a] : spikes) {
+      if (k == at) f.x() = a;
+    }
+    unclipped.update(t, Eigen::Quaterniond::Identity(), f, Eigen::Vector3d::Zero());
+    const Eigen::Vector3d chain =
+        unclipped.position() + Eigen::Vector3d(chain_error_mps * std::max(0.0, t - t_spike + 1e-9), 0, 0);
+    ins.update_with_chain(t, Eigen::Quaterniond::Identity(), f.cwiseMax(-p.saturation_mps2).cwiseMin(p.saturation_mps2),
+                          Eigen::Vector3d::Zero(), chain);
+  }
+  EXPECT_FALSE(ins.standing());
+  return unclipped.velocity().x() - ins.velocity().x();
+}
+
+TEST(FootIns, ARestoredImpulseIsAtMostWhatTheClippedSamplesCouldHide) {
+  FootInsParams p;
+  p.saturation_mps2 = 20.0;
+  p.clip_chain_noise_mps = 0.0;
+  // One spike: it lost (50 - 20) x 0.01 = 0.3 m/s. An exact chain restores it all.
+  EXPECT_NEAR(shortfall_after_spikes(p, {{5, 50.0}}, 0.0), 0.0, 1e-9);
+  // A chain 1 m/s over restores no more than the sample could hide below clip_peak_max_mps2 = 30: 0.1 m/s.
+  p.clip_peak_max_mps2 = 30.0;
+  EXPECT_NEAR(shortfall_after_spikes(p, {{5, 50.0}}, 1.0), 0.3 - 0.1, 1e-9);
+  // A run clipped at +20 and then at -20 (lost +0.3 and -0.3) may restore either way, by what each side hid: a
+  // chain 0.25 m/s under gets -0.1 (the last clip's sign alone allowed -0.25).
+  EXPECT_NEAR(shortfall_after_spikes(p, {{5, 50.0}, {6, -50.0}}, -0.25), 0.0 - -0.1, 1e-9);
+}
+
+TEST(FootIns, TheChainsNoiseIsTakenOffARestoredImpulse) {
+  FootInsParams p;
+  p.saturation_mps2 = 20.0;
+  p.clip_chain_noise_mps = 0.2;
+  // Lost 0.3 m/s; the chain says 0.45; 0.25 is restored.
+  EXPECT_NEAR(shortfall_after_spikes(p, {{5, 50.0}}, 0.15), 0.05, 1e-9);
+  // A chain that says less than its noise restores nothing.
+  EXPECT_NEAR(shortfall_after_spikes(p, {{5, 50.0}}, -0.15), 0.3, 1e-9);
 }
 
 TEST(FootIns, AFootHeldUpThroughAHopIsStillIntegrated) {

@@ -109,12 +109,16 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
     if (clipped_sample) {
       if (clip_samples_ == 0) {
         clip_dv_before_ = dv_chain_;
-        clip_sign_S_.setZero();
+        clip_room_up_S_.setZero();
+        clip_room_down_S_.setZero();
         clip_q_ = q_swing_;
         clip_time_sum_ = 0.0;
       }
       for (Eigen::Index j = 0; j < 3; ++j) {
-        if (std::abs(f_S(j)) >= params_.saturation_mps2) clip_sign_S_(j) = f_S(j) > 0 ? 1.0 : -1.0;
+        if (std::abs(f_S(j)) < params_.saturation_mps2) continue;
+        // The trapezoid takes a sample's reading over dt in all (half a step either side).
+        const double room = std::max(0.0, params_.clip_peak_max_mps2 - std::abs(f_S(j))) * dt;
+        (f_S(j) > 0 ? clip_room_up_S_ : clip_room_down_S_)(j) += room;
       }
       clip_time_sum_ += time_s;
       ++clip_samples_;
@@ -133,11 +137,15 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
 
 void FootIns::restore_clipped_impulse(double time_s, double dt, const Eigen::Vector3d& p_W_chain) {
   // The strapdown's velocity lost across the run: how much more the chain's velocity changed than the
-  // strapdown's, kept only along the clipped axes and only with the clip's sign (a clipped reading is the
-  // range, the true one was beyond it).
+  // strapdown's, less the chain's own noise, kept only along the clipped axes, only with the signs they clipped
+  // with (a clipped reading is the range, the true one was beyond it) and at most what those samples could have
+  // hidden (a spike one sample wide cannot have lost more than (peak - range) dt).
   const Eigen::Vector3d dv_after = (p_W_chain - p_chain_prev_) / dt - v_;
   Eigen::Vector3d lost_S = clip_q_.conjugate() * (dv_after - clip_dv_before_);
-  for (Eigen::Index j = 0; j < 3; ++j) lost_S(j) = std::max(0.0, lost_S(j) * clip_sign_S_(j)) * clip_sign_S_(j);
+  for (Eigen::Index j = 0; j < 3; ++j) {
+    const double beyond_noise = std::max(0.0, std::abs(lost_S(j)) - params_.clip_chain_noise_mps);
+    lost_S(j) = std::clamp(std::copysign(beyond_noise, lost_S(j)), -clip_room_down_S_(j), clip_room_up_S_(j));
+  }
   const Eigen::Vector3d lost_W = clip_q_ * lost_S;
   // The impulse entered the trapezoidal velocity half at the clipped sample and half at the next, so the
   // position lacks it from half a step after the run's mean time.

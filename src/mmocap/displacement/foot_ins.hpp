@@ -32,7 +32,9 @@
 // error is taken as growing with the foot's rotation as well as with time (W(t) below instead of t - t0).
 // A clipped run (an axis at saturation_mps2) loses part of an impulse; where the caller gives the chain's position
 // of the sensor (update_with_chain), the lost part is restored when the run ends: the chain's velocity change
-// across the run less the strapdown's, along the clipped axes, with their sign (docs/METHOD.md, "A clipped swing").
+// across the run less the strapdown's, less the chain's own noise (clip_chain_noise_mps), along the clipped axes,
+// with their signs and at most what the run's samples could have hidden, (clip_peak_max_mps2 - |f|) dt each
+// (docs/METHOD.md, "A clipped run's lost impulse").
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -54,6 +56,14 @@ struct FootInsParams {
   double saturation_mps2 = 150.0;
   // A clipped swing whose horizontal end velocity error exceeds this is not trusted (swing_untrusted()), m/s.
   double clipped_max_end_error_mps = 0.5;
+  // The largest specific force a clipped sample is taken to have hidden on its axis: one sample read |f| at the
+  // range can have lost at most (clip_peak_max_mps2 - |f|) dt of velocity (the simulated scenarios' unclipped
+  // foot readings peak at 336 m/s^2; 300 ~ 31 g), m/s^2.
+  double clip_peak_max_mps2 = 300.0;
+  // The chain's own noise in the velocity change a restore compares (one frame before a clipped run to the first
+  // after it; 0.17-0.18 m/s rms along the sensor's z in the simulated rope swings' unclipped samples): taken off
+  // the chain's estimate of a lost impulse before it is restored, m/s.
+  double clip_chain_noise_mps = 0.2;
   // How the swing's velocity error is taken to grow between its two zero-velocity updates: at the rate
   // 1 + error_growth_per_rad * theta(t), theta the foot's rotation since the swing began (the integral of
   // |omega|, rad): 0 (the default) is linear in time; > 0 says the error comes from the tilt that the gyroscope
@@ -139,14 +149,16 @@ class FootIns {
   Eigen::Vector3d p_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_stand_ = Eigen::Vector3d::Zero();  // where it last stood
   // A clipped run and the chain (update_with_chain): the chain's sensor position at the last sample, the chain's
-  // velocity less the strapdown's there, and while a run is open that difference before it, the clipped axes'
-  // signs in S (0: not clipped), the orientation and the summed time of its clipped samples.
+  // velocity less the strapdown's there, and while a run is open that difference before it, what its samples
+  // clipped at +range and at -range could have hidden on each axis of S (clip_peak_max_mps2; 0: none clipped
+  // that way), the orientation and the summed time of its clipped samples.
   bool chain_valid_ = false;
   Eigen::Vector3d p_chain_prev_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d dv_chain_ = Eigen::Vector3d::Zero();
   int clip_samples_ = 0;  // clipped samples in the open run; 0: none open
   Eigen::Vector3d clip_dv_before_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d clip_sign_S_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d clip_room_up_S_ = Eigen::Vector3d::Zero();    // m/s, >= 0
+  Eigen::Vector3d clip_room_down_S_ = Eigen::Vector3d::Zero();  // m/s, >= 0
   Eigen::Quaterniond clip_q_ = Eigen::Quaterniond::Identity();
   double clip_time_sum_ = 0.0;
   Eigen::Vector3d restored_ = Eigen::Vector3d::Zero();  // the impulses restored in this swing, m/s
