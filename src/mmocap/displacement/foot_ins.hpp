@@ -57,8 +57,8 @@ struct FootInsParams {
   // A clipped swing whose horizontal end velocity error exceeds this is not trusted (swing_untrusted()), m/s.
   double clipped_max_end_error_mps = 0.5;
   // The largest specific force a clipped sample is taken to have hidden on its axis: one sample read |f| at the
-  // range can have lost at most (clip_peak_max_mps2 - |f|) dt of velocity (the simulated scenarios' unclipped
-  // foot readings peak at 336 m/s^2; 300 ~ 31 g), m/s^2.
+  // range can have lost at most (clip_peak_max_mps2 - |f|) dt of velocity (the simulated rope, hop-one-leg and
+  // jacks' unclipped foot readings peak at 336 m/s^2, seeds 1-5; 300 ~ 31 g), m/s^2.
   double clip_peak_max_mps2 = 300.0;
   // The chain's own noise in the velocity change a restore compares (one frame before a clipped run to the first
   // after it; 0.17-0.18 m/s rms along the sensor's z in the simulated rope swings' unclipped samples): taken off
