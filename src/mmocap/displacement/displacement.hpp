@@ -29,7 +29,7 @@
 namespace mmocap::displacement {
 
 struct DisplacementParams {
-  double floor_time_constant_s = 0.5;   // vertical pull towards the floor; <= 0 turns it off, s
+  double floor_time_constant_s = 0.2;   // vertical pull towards the floor; <= 0 turns it off, s (docs/METHOD.md)
   // Complementary filter that gives the take-off velocity, Hz: below it the chain's velocity, above it the
   // integrated acceleration. The chain's velocity is as long as the body file's legs (a 1 cm tape-measure error
   // is 2 % of a 1.5 m/s take-off), the acceleration's error over a 0.5 s push-off is smaller; at 1 Hz the
