@@ -422,7 +422,6 @@ py::dict feet_of(const Trajectory& t) {
   return d;
 }
 
-
 // What `repr` shows: the source, the sensors or what was estimated, the samples and their span (a user's first
 // look at an object in the interpreter; the arrays are the properties).
 std::string span_of(const std::vector<double>& time_s) {
@@ -449,6 +448,7 @@ std::string contents_of(const Trajectory& t) {
   if (t.has_orientations()) what += (what.empty() ? "" : ", ") + std::string("orientations");
   return span_of(t.time_s) + (what.empty() ? "" : "; " + what);
 }
+
 }  // namespace
 
 PYBIND11_MODULE(_mmocap, m) {

@@ -195,5 +195,79 @@ TEST(FeetStream, ThrowsNeedsWholeRecordingWhenTheFirstStrideComesTooLate) {
   EXPECT_EQ(written, 0u);
 }
 
+// One read of `rec` in chunks of `chunk_rows`: the recording as `open` gives it, each call a new read.
+ReadChunk read_of(const Recording& rec, std::size_t chunk_rows) {
+  auto next = std::make_shared<std::size_t>(0);
+  return ReadChunk([&rec, chunk_rows, next](Recording& chunk) {
+    if (*next >= rec.size()) return false;
+    const std::size_t end = std::min(rec.size(), *next + chunk_rows);
+    chunk = rows(rec, *next, end);
+    *next = end;
+    return true;
+  });
+}
+
+TEST(FeetStream, LabelsThePhasesOncePerBlockAtAnyRate) {
+  // At 1 kHz the phase window's margin (~6 s) holds more rows than a block: a labelling must still come once per
+  // block of new rows, not on every row once the margin's rows alone fill a block.
+  sim::SimulationConfig cfg;
+  cfg.scenario = sim::Scenario::walk_line;
+  cfg.seed = 5;
+  cfg.noise = sim::NoisePreset::mems;
+  cfg.rate_hz = 1000.0;
+  cfg.options.duration_s = 15.0;
+  const sim::Simulation s = sim::simulate(cfg);
+  const Recording rec = feet_of(s.recording, false);
+  std::size_t writes = 0;
+  Trajectory t;
+  FeetStreamLimits limits;
+  estimate_feet_stream(rows(rec, 0, 0), [&] { return read_of(rec, 1000); }, nullptr, FeetOptions{},
+                       [&](const Trajectory& part) {
+                         ++writes;
+                         t.time_s.insert(t.time_s.end(), part.time_s.begin(), part.time_s.end());
+                       },
+                       limits);
+  EXPECT_EQ(t.time_s, rec.time_s);
+  EXPECT_LE(writes, rec.size() / limits.label_block_rows + 2);
+}
+
+TEST(FeetStream, AFootGoneSilentIsHeldNoLongerThanAnOpenSwing) {
+  // foot_r's sensor stops 4 s into a 15 s walk: its rows carry the last position and wait as an open swing does,
+  // so the limit applies to them too (they would otherwise pile up to the end, and foot_l's with them).
+  const sim::Simulation s = simulated(sim::Scenario::walk_line, 0.0, 5);
+  Recording rec = feet_of(s.recording, false);
+  ASSERT_GT(rec.time_s.back(), 14.0);
+  SensorSeries& right = rec.sensors[rec.sensors[0].name == "foot_r" ? 0 : 1];
+  ASSERT_EQ(right.name, "foot_r");
+  for (std::size_t i = 0; i < rec.size(); ++i) {
+    if (rec.time_s[i] > 4.0) right.samples[i] = ImuSample{};
+  }
+  ASSERT_FALSE(right.samples.back().has_inertial());
+  FeetStreamLimits limits;
+  limits.max_open_swing_s = 5.0;
+  FeetOptions options;
+  options.rolling_rest.reset();  // no rolling-rest plan, whose own open-swing limit could catch it first
+  EXPECT_THROW(estimate_feet_stream(rows(rec, 0, 0), [&] { return read_of(rec, 500); }, nullptr, options,
+                                    [](const Trajectory&) {}, limits),
+               NeedsWholeRecording);
+}
+
+TEST(FeetStream, ARecordingThatChangesBetweenItsTwoReadsIsRefused) {
+  // A logger still appending to the file: the second read is longer (or shorter) than the first.
+  const sim::Simulation s = simulated(sim::Scenario::run, 0.0, 5);
+  const Recording rec = feet_of(s.recording, false);
+  const Recording shorter = rows(rec, 0, rec.size() - 300);
+  for (const auto& [first, second] : {std::pair{&shorter, &rec}, std::pair{&rec, &shorter}}) {
+    auto reads = std::make_shared<int>(0);
+    const OpenRecording open = [&, reads] { return read_of((*reads)++ == 0 ? *first : *second, 700); };
+    try {
+      estimate_feet_stream(rows(rec, 0, 0), open, nullptr, FeetOptions{}, [](const Trajectory&) {});
+      ADD_FAILURE() << "not refused";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("changed between its two reads"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mmocap::pipeline

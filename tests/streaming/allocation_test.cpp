@@ -88,7 +88,6 @@ std::size_t feet_stream_allocations(double duration_s) {
     }
     chunks.push_back(std::move(c));
   }
-  Recording chunk_in = header;  // the reader's chunk, its capacity kept between calls
   const OpenRecording open = [&] {
     return ReadChunk([&chunks, next = std::size_t{0}](Recording& chunk) mutable {
       if (next == chunks.size()) return false;

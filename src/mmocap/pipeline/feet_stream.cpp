@@ -103,6 +103,11 @@ class RollingPlan {
 
   void push(double t, const ImuSample& s) {
     const std::size_t i = next_++;
+    if (i >= standing_.size()) {
+      throw InputError(fmt::format("{}: the recording changed between its two reads (more than the first read's {} "
+                                   "rows): estimate a finished file",
+                                   where_, standing_.size()));
+    }
     time_.push_back(t);
     imu_.push_back(s);
     stand_.push_back(standing_[i]);
@@ -258,6 +263,7 @@ class FootStream {
       r.w = prev.w;
       r.q_nom = prev.q_nom;
       rows_.push_back(r);
+      check_open_swing(t);  // a foot gone silent holds its rows as an open swing does
       return;
     }
     r.p = ins_.position() + shift_;
@@ -271,8 +277,8 @@ class FootStream {
       for (std::size_t k = 0; k + 1 < rows_.size(); ++k) post(rows_[k]);
       drop_front(rows_, rows_.size() - 1);
       last_stand_ = i;
-    } else if (t - rows_.front().t > limits_.max_open_swing_s) {
-      throw NeedsWholeRecording(fmt::format("{}: a swing longer than {:.0f} s", where_, limits_.max_open_swing_s));
+    } else {
+      check_open_swing(t);
     }
   }
 
@@ -294,6 +300,13 @@ class FootStream {
   std::vector<OutRow>& out() { return out_; }
 
  private:
+  void check_open_swing(double t) const {
+    if (t - rows_.front().t > limits_.max_open_swing_s) {
+      throw NeedsWholeRecording(fmt::format("{}: a swing (or no samples) longer than {:.0f} s", where_,
+                                            limits_.max_open_swing_s));
+    }
+  }
+
   // FootRow index j of the open swing: rows_ starts at the last standing sample.
   FootRow& row(std::size_t j) { return rows_[j - last_stand_]; }
 
@@ -512,13 +525,14 @@ class PhaseWindow {
       const bool l = contact[0], r = contact[1];
       win_.support.push_back(l && r ? Support::both : (l ? Support::left : (r ? Support::right : Support::none)));
     }
-    if (win_.size() - released_ >= limits_.label_block_rows) label(false);
+    if (++pushed_ >= limits_.label_block_rows) label(false);
   }
 
   void finish() { label(true); }
 
  private:
   void label(bool last) {
+    pushed_ = 0;
     const std::size_t n = win_.size();
     if (n == 0) return;
     std::size_t end = n;
@@ -572,6 +586,7 @@ class PhaseWindow {
   Recording rec_;
   std::array<std::size_t, 2> series_{};
   std::size_t released_ = 0;  // rows of the window already written (the next labelling's context)
+  std::size_t pushed_ = 0;    // rows pushed since the last labelling: a labelling per block, at any rate
 };
 
 using Columns = std::array<std::optional<std::size_t>, 2>;  // each foot's sensor in the chunk, by Side
@@ -597,7 +612,10 @@ bool can_stream_feet(const Recording& header, const FeetOptions& options) {
   const SensorConfiguration c = find_sensor_set(header).configuration;
   return c != SensorConfiguration::full_suit && c != SensorConfiguration::unsupported &&
          !options.zupt_smoother.enabled && options.orientation.filter == FilterKind::ckf &&
-         !options.orientation.offline;
+         !options.orientation.offline &&
+         // Instants of two swings are then at least 2 edge_s apart, so the whole series' search never merges
+         // them, and the windowed search (one swing at a time) cannot.
+         (!options.rolling_rest || options.rolling_rest->min_separation_s < 2.0 * options.rolling_rest->edge_s);
 }
 
 StreamedFeet estimate_feet_stream(const Recording& header, const OpenRecording& open, const Body* body,
@@ -716,7 +734,16 @@ StreamedFeet estimate_feet_stream(const Recording& header, const OpenRecording& 
       taken[index(side)] = 0;
     }
   };
-  feed(header, open, column, sample, [&](double) { drain(); });
+  std::size_t rows_read = 0;
+  feed(header, open, column, sample, [&](double) {
+    ++rows_read;
+    drain();
+  });
+  if (rows_read != n) {
+    throw InputError(fmt::format("{}: the recording changed between its two reads ({} rows, then {}): estimate a "
+                                 "finished file",
+                                 header.source, n, rows_read));
+  }
   for (Side side : kSides) {
     if (!plan[index(side)]) continue;
     plan[index(side)]->finish();

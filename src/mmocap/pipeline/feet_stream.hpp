@@ -18,14 +18,17 @@
 //      has passed; the rows wait for the foot's first stride (W's X) and leave rotated into W; the phase labels
 //      come from gait::find_strides and label_feet_phases on a sliding window of rows whose margins
 //      (max_stride_s, the stances' edges, stand_margin_s) make them final.
-// Where a foot swings longer than max_open_swing_s (no stance: the open swing's samples wait) or finds no first
-// stride within max_heading_wait_s, NeedsWholeRecording is thrown before anything is committed (the caller
-// estimates the recording whole, estimate_feet()).
+// Where a foot swings (or has no samples) longer than max_open_swing_s (no stance: the open swing's rows wait) or
+// finds no first stride within max_heading_wait_s, NeedsWholeRecording is thrown, possibly after rows were given
+// to `write`: the caller discards them and estimates the recording whole (estimate_feet(); `estimate` commits
+// its file only at the end). A recording that changes between the two reads (a file still being written) is
+// refused with InputError.
 //
 // What is not streamed (can_stream_feet() false): the zero-velocity filter's smoother (zupt_smoother, its
 // backward pass needs the whole series), the offline orientation smoother and the Madgwick filter, and a
 // recording that is not the feet alone (one or both feet, with or without the pelvis, which the feet's estimate
-// does not use).
+// does not use), and a rolling-rest search whose instants of two swings could merge (min_separation_s at least
+// 2 edge_s: the windowed search takes one swing at a time).
 
 #include <Eigen/Core>
 #include <array>
