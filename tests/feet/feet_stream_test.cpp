@@ -35,18 +35,21 @@ Recording rows(const Recording& rec, std::size_t begin, std::size_t end) {
   return out;
 }
 
+// One read of `rec` in chunks of `chunk_rows`: the recording as `open` gives it, each call a new read.
+ReadChunk read_of(const Recording& rec, std::size_t chunk_rows) {
+  auto next = std::make_shared<std::size_t>(0);
+  return ReadChunk([&rec, chunk_rows, next](Recording& chunk) {
+    if (*next >= rec.size()) return false;
+    const std::size_t end = std::min(rec.size(), *next + chunk_rows);
+    chunk = rows(rec, *next, end);
+    *next = end;
+    return true;
+  });
+}
+
 Trajectory streamed(const Recording& rec, const Body* body, const FeetOptions& options, std::size_t chunk_rows,
                     std::size_t block_rows, StreamedFeet* summary = nullptr) {
-  const OpenRecording open = [&] {
-    auto next = std::make_shared<std::size_t>(0);
-    return ReadChunk([&rec, chunk_rows, next](Recording& chunk) {
-      if (*next >= rec.size()) return false;
-      const std::size_t end = std::min(rec.size(), *next + chunk_rows);
-      chunk = rows(rec, *next, end);
-      *next = end;
-      return true;
-    });
-  };
+  const OpenRecording open = [&] { return read_of(rec, chunk_rows); };
   Trajectory t;
   const WriteRows write = [&](const Trajectory& part) {
     auto append = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
@@ -193,18 +196,6 @@ TEST(FeetStream, ThrowsNeedsWholeRecordingWhenTheFirstStrideComesTooLate) {
                                     [&](const Trajectory& t) { written += t.size(); }, limits),
                NeedsWholeRecording);
   EXPECT_EQ(written, 0u);
-}
-
-// One read of `rec` in chunks of `chunk_rows`: the recording as `open` gives it, each call a new read.
-ReadChunk read_of(const Recording& rec, std::size_t chunk_rows) {
-  auto next = std::make_shared<std::size_t>(0);
-  return ReadChunk([&rec, chunk_rows, next](Recording& chunk) {
-    if (*next >= rec.size()) return false;
-    const std::size_t end = std::min(rec.size(), *next + chunk_rows);
-    chunk = rows(rec, *next, end);
-    *next = end;
-    return true;
-  });
 }
 
 TEST(FeetStream, LabelsThePhasesOncePerBlockAtAnyRate) {
