@@ -11,6 +11,7 @@
 #include "mmocap/displacement/rolling_rest.hpp"
 #include "mmocap/displacement/swing_smoother.hpp"
 #include "mmocap/displacement/zupt_smoother.hpp"
+#include "mmocap/pipeline/feet_steps.hpp"
 
 namespace mmocap::pipeline {
 
@@ -41,6 +42,24 @@ struct FootPass {
   double g_mps2 = kGravity_mps2;   // the foot's mean |f| while standing
   std::size_t landings = 0, swings = 0;
   bool started = false;
+};
+
+// The whole series' rows, for correct_landing().
+struct SeriesRows {
+  const Recording& rec;
+  const SensorSeries& series;
+  const std::vector<Eigen::Quaterniond>& q_ES;
+  const std::vector<double>& weight;
+  const std::vector<Eigen::Quaterniond>& q_strapdown;
+  std::vector<Eigen::Vector3d>& p_E;
+  std::vector<Eigen::Vector3d>& v_E;
+  double t(std::size_t j) const { return rec.time_s[j]; }
+  const ImuSample& imu(std::size_t j) const { return series.samples[j]; }
+  bool measured(std::size_t j) const { return series.samples[j].has_inertial() && q_ES[j].coeffs().allFinite(); }
+  const Eigen::Quaterniond& q_nom(std::size_t j) const { return q_strapdown[j]; }
+  double w(std::size_t j) const { return weight[j]; }
+  Eigen::Vector3d& p(std::size_t j) { return p_E[j]; }
+  Eigen::Vector3d& v(std::size_t j) { return v_E[j]; }
 };
 
 FootPass integrate(const Recording& rec, const SensorSeries& series, const std::vector<Eigen::Quaterniond>& q_ES,
@@ -84,61 +103,8 @@ FootPass integrate(const Recording& rec, const SensorSeries& series, const std::
       }
       if (out.started && ins.standing() && !was_standing) {
         ++out.swings;
-        const std::size_t last = i - 1;
-        const double t0 = rec.time_s[last_stand];
-        const double T = rec.time_s[last] - t0;
-        auto& p = out.run.p_E;
-        auto& v = out.v;
-        if (ins.epoch() == epoch && T > 0) {
-          ++out.landings;
-          bool smoothed = false;
-          if (options.swing_smoother.enabled) {
-            // The forward pass over the swing's samples (last_stand, last], then the backward one.
-            // A dropped sample (no sample, or no orientation: the strapdown skipped it) holds the one before it,
-            // as the strapdown's integration steps over it.
-            smoother.begin();
-            Eigen::Vector3d f_prev = series.samples[last_stand].acc_S;
-            for (std::size_t j = last_stand + 1; j <= last; ++j) {
-              const bool measured = series.samples[j].has_inertial() && q_ES[j].coeffs().allFinite();
-              const Eigen::Vector3d f = measured ? series.samples[j].acc_S : f_prev;
-              smoother.propagate(rec.time_s[j] - rec.time_s[j - 1], q_nom[j - 1], f_prev, q_nom[j], f);
-              f_prev = f;
-            }
-            // The landing's tilt: the still samples just before it (within min_still_s), their f turned to E.
-            Eigen::Vector3d f_W = Eigen::Vector3d::Zero();
-            for (std::size_t j = last; j > last_stand && rec.time_s[last] - rec.time_s[j] <= fp.min_still_s; --j) {
-              const ImuSample& sj = series.samples[j];
-              if (!ins.still_sample(sj.acc_S, sj.gyr_S)) break;
-              f_W += q_nom[j] * sj.acc_S;
-            }
-            if (smoother.finish(v[last] - v_rest, displacement::tilt_of(f_W))) {
-              smoothed = true;
-              for (std::size_t j = last_stand + 1; j <= last; ++j) {
-                const auto& x = smoother.error(j - last_stand);
-                p[j] -= x.segment<3>(6);
-                v[j] -= x.segment<3>(3);
-              }
-            }
-          }
-          if (!smoothed) {
-            // Linear in time by default (FootIns::swing_weight), as the strapdown's own landing.
-            const Eigen::Vector3d rate = (v[last] - v_rest) / w[last];
-            double moment = 0.0;
-            for (std::size_t j = last_stand + 1; j <= last; ++j) {
-              moment += w[j] * (rec.time_s[j] - rec.time_s[j - 1]);
-              p[j] -= rate * moment;
-              v[j] -= rate * w[j];
-            }
-          }
-          // Where the landing goes beyond that: foot_ins.level_ground's height, spread linearly in time.
-          Eigen::Vector3d target = smoothed ? p[last] : Eigen::Vector3d(ins.position() + shift);
-          if (smoothed && fp.level_ground) target.z() = p[last_stand].z();
-          const Eigen::Vector3d rest = target - p[last];
-          for (std::size_t j = last_stand + 1; j <= last; ++j) p[j] += rest * (rec.time_s[j] - t0) / T;
-          shift = target - ins.position();
-        } else {
-          for (std::size_t j = last_stand + 1; j <= last; ++j) p[j] = p[last_stand];
-        }
+        SeriesRows rows{rec, series, q_ES, w, q_nom, out.run.p_E, out.v};
+        if (correct_landing(rows, last_stand, i - 1, epoch, ins, v_rest, smoother, options, shift)) ++out.landings;
       }
       out.started = true;
     } else if (i > 0) {
@@ -167,12 +133,9 @@ RestPlan plan_rest(const Recording& rec, const SensorSeries& series, const std::
   plan.zupt.assign(n, 0);
   if (!options.rolling_rest) return plan;
   const auto instants = displacement::find_rolling_rest(rec.time_s, series.samples, standing, g_mps2, *options.rolling_rest);
+  const auto time = [&](std::size_t j) { return rec.time_s[j]; };
   for (std::size_t i : instants) {
-    std::size_t a = i, b = i;  // the still test's swing around i: (a, b)
-    while (a > 0 && !standing[a]) --a;
-    while (b < n && !standing[b]) ++b;
-    const bool closed = b < n && rec.time_s[b] - rec.time_s[a] <= options.foot_ins.max_swing_s;
-    if (closed) {
+    if (swing_closed(standing, i, n, time, options.foot_ins.max_swing_s)) {
       plan.stride_ends.push_back(i);
     } else {
       plan.zupt[i] = 1;
@@ -244,20 +207,16 @@ FootRun run_foot(const Recording& rec, const SensorSeries& series, double sensor
   if (!pass.started) check_foot_ran(rec.source, series.name, false, false, 0, 0, options);
   if (options.zupt_smoother.enabled) filter_foot(rec, series, q_ES, plan.zupt, sensor_height_m, pass, options);
   FootRun out = std::move(pass.run);
-  const auto& v = pass.v;
-  // An instant that only ends a stride moves to the least speed of the corrected strapdown near it (the foot's
-  // zero-velocity point), and is dropped where even that is not slow (a swing's turning point).
-  for (std::size_t i : plan.stride_ends) {
-    const auto& rr = *options.rolling_rest;  // stride_ends come from it
-    std::size_t best = i;
-    for (std::size_t j = i; j > 0 && !out.standing[j] && rec.time_s[i] - rec.time_s[j] <= rr.instant_search_s; --j) {
-      if (v[j].norm() < v[best].norm()) best = j;
-    }
-    for (std::size_t j = i; j < n && !out.standing[j] && rec.time_s[j] - rec.time_s[i] <= rr.instant_search_s; ++j) {
-      if (v[j].norm() < v[best].norm()) best = j;
-    }
-    if (v[best].norm() <= rr.max_stride_end_speed_mps) out.standing[best] = 1;
-  }
+  // An instant that only ends a stride moves to the least speed of the corrected strapdown near it.
+  struct Rows {
+    const Recording& rec;
+    FootRun& run;
+    const std::vector<Eigen::Vector3d>& v_E;
+    double t(std::size_t j) const { return rec.time_s[j]; }
+    std::uint8_t& standing(std::size_t j) { return run.standing[j]; }
+    const Eigen::Vector3d& v(std::size_t j) const { return v_E[j]; }
+  } rows{rec, out, pass.v};
+  for (std::size_t i : plan.stride_ends) move_stride_end(rows, i, n, *options.rolling_rest);  // they come from it
   const bool moved = std::find(out.standing.begin(), out.standing.end(), 0) != out.standing.end();
   check_foot_ran(rec.source, series.name, true, moved, pass.landings, pass.swings, options);
   return out;
@@ -268,13 +227,10 @@ double start_heading_E(const FootRun& run, const Eigen::Quaterniond& q_SB, doubl
   const std::size_t n = run.standing.size();
   for (std::size_t i = 1; i < n; ++i) {
     if (!run.standing[i]) continue;
-    const Eigen::Vector3d d = run.p_E[i] - run.p_E[0];
-    if (std::hypot(d.x(), d.y()) >= min_stride_m) return std::atan2(d.y(), d.x());
+    if (const auto psi = stride_heading_E(run.p_E[i] - run.p_E[0], min_stride_m)) return *psi;
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!run.q_ES[i].coeffs().allFinite()) continue;
-    const Eigen::Vector3d x = run.q_ES[i] * (q_SB * Eigen::Vector3d::UnitX());
-    return std::atan2(x.y(), x.x());
+  for (const Eigen::Quaterniond& q : run.q_ES) {
+    if (const auto psi = forward_heading_E(q, q_SB)) return *psi;
   }
   return 0.0;
 }
@@ -312,6 +268,17 @@ std::vector<Phase> label_feet_phases(const Trajectory& t, const std::vector<gait
     }
   }
   return phase;
+}
+
+std::optional<double> stride_heading_E(const Eigen::Vector3d& d_E, double min_stride_m) {
+  if (!(std::hypot(d_E.x(), d_E.y()) >= min_stride_m)) return std::nullopt;
+  return std::atan2(d_E.y(), d_E.x());
+}
+
+std::optional<double> forward_heading_E(const Eigen::Quaterniond& q_ES, const Eigen::Quaterniond& q_SB) {
+  if (!q_ES.coeffs().allFinite()) return std::nullopt;
+  const Eigen::Vector3d x = q_ES * (q_SB * Eigen::Vector3d::UnitX());
+  return std::atan2(x.y(), x.x());
 }
 
 double foot_sensor_height_m(const Body* body, Side side, const FeetOptions& options) {

@@ -87,6 +87,14 @@ std::vector<Phase> label_feet_phases(const Trajectory& t, const std::vector<gait
 // options.foot_ins.sensor_height_m, m.
 double foot_sensor_height_m(const Body* body, Side side, const FeetOptions& options);
 
+// The heading in E of the foot's first stride (rad about Z from E's X), both paths': d_E is a standing sample's
+// position from the foot's first; none while it is shorter than min_stride_m on the ground.
+std::optional<double> stride_heading_E(const Eigen::Vector3d& d_E, double min_stride_m);
+
+// Without a first stride: the heading in E of the foot's forward axis (B's X; q_SB the sensor's mounting) at the
+// orientation q_ES, rad; none where q_ES is not finite (no orientation yet).
+std::optional<double> forward_heading_E(const Eigen::Quaterniond& q_ES, const Eigen::Quaterniond& q_SB);
+
 // estimate_feet()'s errors for one foot (InputError naming the recording and the foot): no sample with
 // accelerometer and gyroscope (!started), or a foot that moved but never landed (no stance to anchor it on).
 void check_foot_ran(const std::string& source, const std::string& foot, bool started, bool moved,

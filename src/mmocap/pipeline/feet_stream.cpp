@@ -13,6 +13,7 @@
 #include "mmocap/displacement/rolling_rest.hpp"
 #include "mmocap/displacement/swing_smoother.hpp"
 #include "mmocap/gait/strides.hpp"
+#include "mmocap/pipeline/feet_steps.hpp"
 #include "mmocap/orientation/ckf.hpp"
 
 namespace mmocap::pipeline {
@@ -123,13 +124,13 @@ class RollingPlan {
       throw NeedsWholeRecording(fmt::format("{}: a swing of the still test longer than {:.0f} s", where_,
                                             limits_.max_open_swing_s));
     }
-    while (!swings_.empty() && t > time_[swings_.front().second - base_] + margin_s_) search(false);
+    while (!swings_.empty() && t > time_[swings_.front().second - base_] + margin_s_) search();
     if (time_.size() >= 2048 && next_ % 512 == 0) trim();
   }
   void finish() {
     if (open_) swings_.push_back({*open_, next_});
     open_.reset();
-    while (!swings_.empty()) search(true);
+    while (!swings_.empty()) search();
   }
   // The samples before this one are in no swing still to be searched: their updates are known.
   std::size_t final_before() const {
@@ -142,7 +143,7 @@ class RollingPlan {
   const std::vector<std::size_t>& stride_ends() const { return stride_ends_; }
 
  private:
-  void search(bool at_end) {
+  void search() {
     const auto [a, b] = swings_.front();
     swings_.erase(swings_.begin());
     if (time_[b - 1 - base_] - time_[a - base_] < params_.min_swing_s) return;
@@ -160,14 +161,10 @@ class RollingPlan {
     part(stand_, part_stand_);
     const auto& found = displacement::find_rolling_rest_window(part_time_, part_imu_, part_stand_, g_, params_,
                                                                prefix_[lo], a_w - lo, a_w - lo + 1, work_);
-    const std::size_t n = at_end ? next_ : std::numeric_limits<std::size_t>::max();
+    const auto time = [&](std::size_t j) { return time_[j - base_]; };
     for (std::size_t w : found) {
       const std::size_t i = w + lo + base_;
-      std::size_t s = i, e = i;  // plan_rest's swing around i: (s, e)
-      while (s > 0 && !standing_[s]) --s;
-      while (e < next_ && !standing_[e]) ++e;
-      const bool closed = e < n && e < next_ && time_[e - base_] - time_[s - base_] <= max_swing_s_;
-      (closed ? stride_ends_ : zupt_).push_back(i);
+      (swing_closed(standing_, i, next_, time, max_swing_s_) ? stride_ends_ : zupt_).push_back(i);
     }
   }
   // Drops the samples that no swing still to be searched needs (in batches: each drop moves the window).
@@ -308,59 +305,26 @@ class FootStream {
     }
   }
 
-  // FootRow index j of the open swing: rows_ starts at the last standing sample.
-  FootRow& row(std::size_t j) { return rows_[j - last_stand_]; }
+  // rows_ or post_ for feet_steps.hpp, by the series' sample number: `base` is the vector's first.
+  struct Rows {
+    std::vector<FootRow>& rows;
+    std::size_t base;
+    FootRow& at(std::size_t j) const { return rows[j - base]; }
+    double t(std::size_t j) const { return at(j).t; }
+    const ImuSample& imu(std::size_t j) const { return at(j).imu; }
+    bool measured(std::size_t j) const { return at(j).imu.has_inertial() && at(j).q_ES.coeffs().allFinite(); }
+    const Eigen::Quaterniond& q_nom(std::size_t j) const { return at(j).q_nom; }
+    double w(std::size_t j) const { return at(j).w; }
+    Eigen::Vector3d& p(std::size_t j) const { return at(j).p; }
+    Eigen::Vector3d& v(std::size_t j) const { return at(j).v; }
+    std::uint8_t& standing(std::size_t j) const { return at(j).standing; }
+  };
 
   // integrate()'s landing, over the swing's samples (last_stand_, last].
   void land(std::uint32_t epoch) {
     ++swings_;
-    const std::size_t last = next_ - 2;
-    const double t0 = row(last_stand_).t;
-    const double T = row(last).t - t0;
-    if (!(ins_.epoch() == epoch && T > 0)) {
-      for (std::size_t j = last_stand_ + 1; j <= last; ++j) row(j).p = row(last_stand_).p;
-      return;
-    }
-    ++landings_;
-    bool smoothed = false;
-    if (options_.swing_smoother.enabled) {
-      smoother_.begin();
-      Eigen::Vector3d f_prev = row(last_stand_).imu.acc_S;
-      for (std::size_t j = last_stand_ + 1; j <= last; ++j) {
-        const bool measured = row(j).imu.has_inertial() && row(j).q_ES.coeffs().allFinite();
-        const Eigen::Vector3d f = measured ? row(j).imu.acc_S : f_prev;
-        smoother_.propagate(row(j).t - row(j - 1).t, row(j - 1).q_nom, f_prev, row(j).q_nom, f);
-        f_prev = f;
-      }
-      Eigen::Vector3d f_W = Eigen::Vector3d::Zero();
-      for (std::size_t j = last; j > last_stand_ && row(last).t - row(j).t <= fp_.min_still_s; --j) {
-        const ImuSample& sj = row(j).imu;
-        if (!ins_.still_sample(sj.acc_S, sj.gyr_S)) break;
-        f_W += row(j).q_nom * sj.acc_S;
-      }
-      if (smoother_.finish(row(last).v - v_rest_, displacement::tilt_of(f_W))) {
-        smoothed = true;
-        for (std::size_t j = last_stand_ + 1; j <= last; ++j) {
-          const auto& x = smoother_.error(j - last_stand_);
-          row(j).p -= x.segment<3>(6);
-          row(j).v -= x.segment<3>(3);
-        }
-      }
-    }
-    if (!smoothed) {
-      const Eigen::Vector3d rate = (row(last).v - v_rest_) / row(last).w;
-      double moment = 0.0;
-      for (std::size_t j = last_stand_ + 1; j <= last; ++j) {
-        moment += row(j).w * (row(j).t - row(j - 1).t);
-        row(j).p -= rate * moment;
-        row(j).v -= rate * row(j).w;
-      }
-    }
-    Eigen::Vector3d target = smoothed ? row(last).p : Eigen::Vector3d(ins_.position() + shift_);
-    if (smoothed && fp_.level_ground) target.z() = row(last_stand_).p.z();
-    const Eigen::Vector3d rest = target - row(last).p;
-    for (std::size_t j = last_stand_ + 1; j <= last; ++j) row(j).p += rest * (row(j).t - t0) / T;
-    shift_ = target - ins_.position();
+    Rows rows{rows_, last_stand_};  // rows_ starts at the last standing sample
+    if (correct_landing(rows, last_stand_, next_ - 2, epoch, ins_, v_rest_, smoother_, options_, shift_)) ++landings_;
   }
 
   // A final row of the strapdown: the ends of strides near it wait for instant_search_s of rows after them.
@@ -394,15 +358,8 @@ class FootStream {
       const std::size_t i = stride_ends_[end_at_];
       if (!at_end && !(post_.back().t - post_[i - post_base_].t > rr.instant_search_s)) return;
       ++end_at_;
-      auto at = [&](std::size_t j) -> FootRow& { return post_[j - post_base_]; };
-      std::size_t best = i;
-      for (std::size_t j = i; j > 0 && !at(j).standing && at(i).t - at(j).t <= rr.instant_search_s; --j) {
-        if (at(j).v.norm() < at(best).v.norm()) best = j;
-      }
-      for (std::size_t j = i; j < posted_ && !at(j).standing && at(j).t - at(i).t <= rr.instant_search_s; ++j) {
-        if (at(j).v.norm() < at(best).v.norm()) best = j;
-      }
-      if (at(best).v.norm() <= rr.max_stride_end_speed_mps) at(best).standing = 1;
+      Rows rows{post_, post_base_};
+      move_stride_end(rows, i, posted_, rr);
     }
   }
 
@@ -413,8 +370,7 @@ class FootStream {
       p0_ = r.p;
       have_p0_ = true;
     } else if (!psi_ && r.standing) {
-      const Eigen::Vector3d d = r.p - p0_;
-      if (std::hypot(d.x(), d.y()) >= options_.min_heading_stride_m) psi_ = std::atan2(d.y(), d.x());
+      psi_ = stride_heading_E(r.p - p0_, options_.min_heading_stride_m);
     }
     held_.push_back(r);
     if (psi_) {
@@ -427,9 +383,7 @@ class FootStream {
 
   double fallback_heading() const {
     for (const FootRow& r : held_) {
-      if (!r.q_ES.coeffs().allFinite()) continue;
-      const Eigen::Vector3d x = r.q_ES * (q_SB_ * Eigen::Vector3d::UnitX());
-      return std::atan2(x.y(), x.x());
+      if (const auto psi = forward_heading_E(r.q_ES, q_SB_)) return *psi;
     }
     return 0.0;
   }

@@ -1,0 +1,128 @@
+#pragma once
+// The steps of a foot's estimate over its rows (the landing correction of each swing, the sorting of a
+// rolling-rest instant into a zero-velocity update or a stride's end, the move of a stride's end to the least speed
+// near it), shared by the feet's whole-recording estimate (pipeline/feet_estimate.cpp) and the streamed one
+// (pipeline/feet_stream.cpp) over a small row accessor, so that both run the same arithmetic in the same order
+// (the streamed estimate equals the whole one to the bit).
+//
+// Frames and units: the filter's frame E (Z up), positions in m, velocities in m/s, times in s, headings in rad
+// about Z from E's X.
+//
+// A row accessor `rows` for the samples j (by the series' sample number) it reads gives (each function uses some):
+//   rows.t(j)          the sample's time, s
+//   rows.imu(j)        its ImuSample (const ImuSample&)
+//   rows.measured(j)   it has accelerometer and gyroscope and an orientation (the strapdown ran on it)
+//   rows.q_nom(j)      FootIns::strapdown_orientation() after it
+//   rows.w(j)          FootIns::swing_weight() after it
+//   rows.p(j), rows.v(j)  the strapdown's position and velocity in E after it (Eigen::Vector3d&, corrected in place)
+//   rows.standing(j)   the still test's stance flag (std::uint8_t&, set in place)
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "mmocap/core/recording.hpp"
+#include "mmocap/displacement/foot_ins.hpp"
+#include "mmocap/displacement/rolling_rest.hpp"
+#include "mmocap/displacement/swing_smoother.hpp"
+#include "mmocap/pipeline/feet_estimate.hpp"
+
+namespace mmocap::pipeline {
+
+// The landing of the swing (last_stand, last] that `ins` has just ended (ins.standing(), it was swinging before
+// the sample after `last`): its velocity error at landing (against v_rest, the true velocity there: zero, or the
+// rolling foot's) spread over the swing's samples, by the per-stride smoother (options.swing_smoother.enabled) or
+// linear in FootIns::swing_weight, then what the landing moves beyond that (the strapdown's own landing, or
+// foot_ins.level_ground's height) linear in time. epoch: ins.epoch() before the sample that ended the swing; a
+// swing the strapdown restarted after (no trusted landing) holds the last standing position instead. shift: where
+// the corrected landings lie beyond the strapdown's positions, updated. Returns whether the swing landed.
+template <typename Rows>
+bool correct_landing(Rows& rows, std::size_t last_stand, std::size_t last, std::uint32_t epoch,
+                     const displacement::FootIns& ins, const Eigen::Vector3d& v_rest,
+                     displacement::SwingSmoother& smoother, const FeetOptions& options, Eigen::Vector3d& shift) {
+  const auto& fp = options.foot_ins;
+  const double t0 = rows.t(last_stand);
+  const double T = rows.t(last) - t0;
+  if (!(ins.epoch() == epoch && T > 0)) {
+    for (std::size_t j = last_stand + 1; j <= last; ++j) rows.p(j) = rows.p(last_stand);
+    return false;
+  }
+  bool smoothed = false;
+  if (options.swing_smoother.enabled) {
+    // The forward pass over the swing's samples, then the backward one. A dropped sample (no sample, or no
+    // orientation: the strapdown skipped it) holds the one before it, as the strapdown's integration steps over it.
+    smoother.begin();
+    Eigen::Vector3d f_prev = rows.imu(last_stand).acc_S;
+    for (std::size_t j = last_stand + 1; j <= last; ++j) {
+      const Eigen::Vector3d f = rows.measured(j) ? rows.imu(j).acc_S : f_prev;
+      smoother.propagate(rows.t(j) - rows.t(j - 1), rows.q_nom(j - 1), f_prev, rows.q_nom(j), f);
+      f_prev = f;
+    }
+    // The landing's tilt: the still samples just before it (within min_still_s), their f turned to E.
+    Eigen::Vector3d f_W = Eigen::Vector3d::Zero();
+    for (std::size_t j = last; j > last_stand && rows.t(last) - rows.t(j) <= fp.min_still_s; --j) {
+      const ImuSample& sj = rows.imu(j);
+      if (!ins.still_sample(sj.acc_S, sj.gyr_S)) break;
+      f_W += rows.q_nom(j) * sj.acc_S;
+    }
+    if (smoother.finish(rows.v(last) - v_rest, displacement::tilt_of(f_W))) {
+      smoothed = true;
+      for (std::size_t j = last_stand + 1; j <= last; ++j) {
+        const auto& x = smoother.error(j - last_stand);
+        rows.p(j) -= x.segment<3>(6);
+        rows.v(j) -= x.segment<3>(3);
+      }
+    }
+  }
+  if (!smoothed) {
+    // Linear in time by default (FootIns::swing_weight), as the strapdown's own landing.
+    const Eigen::Vector3d rate = (rows.v(last) - v_rest) / rows.w(last);
+    double moment = 0.0;
+    for (std::size_t j = last_stand + 1; j <= last; ++j) {
+      moment += rows.w(j) * (rows.t(j) - rows.t(j - 1));
+      rows.p(j) -= rate * moment;
+      rows.v(j) -= rate * rows.w(j);
+    }
+  }
+  // Where the landing goes beyond that: foot_ins.level_ground's height, spread linearly in time.
+  Eigen::Vector3d target = smoothed ? rows.p(last) : Eigen::Vector3d(ins.position() + shift);
+  if (smoothed && fp.level_ground) target.z() = rows.p(last_stand).z();
+  const Eigen::Vector3d rest = target - rows.p(last);
+  for (std::size_t j = last_stand + 1; j <= last; ++j) rows.p(j) += rest * (rows.t(j) - t0) / T;
+  shift = target - ins.position();
+  return true;
+}
+
+// Whether the still test's swing around the rolling-rest instant i (a sample where !standing[i]) is closed: it
+// ends at a standing sample before `end` (one past the last sample known) within max_swing_s (FootInsParams) of
+// the standing sample before it, so the strapdown integrates through the instant and it only ends a stride; else
+// the instant takes a zero-velocity update. time(j): sample j's time, s.
+template <typename Time>
+bool swing_closed(const std::vector<std::uint8_t>& standing, std::size_t i, std::size_t end, const Time& time,
+                  double max_swing_s) {
+  std::size_t a = i, b = i;  // the swing around i: (a, b)
+  while (a > 0 && !standing[a]) --a;
+  while (b < end && !standing[b]) ++b;
+  return b < end && time(b) - time(a) <= max_swing_s;
+}
+
+// An instant of the rolling rest that only ends a stride (sample i, in a swing the still test's stances close)
+// moves to the least speed of the corrected strapdown within rr.instant_search_s of it in its swing (the foot's
+// zero-velocity point), which then stands; it is dropped where even that is faster than rr.max_stride_end_speed_mps
+// (a swing's turning point). end: one past the last row the accessor holds.
+template <typename Rows>
+void move_stride_end(Rows& rows, std::size_t i, std::size_t end, const displacement::RollingRestParams& rr) {
+  std::size_t best = i;
+  for (std::size_t j = i; j > 0 && !rows.standing(j) && rows.t(i) - rows.t(j) <= rr.instant_search_s; --j) {
+    if (rows.v(j).norm() < rows.v(best).norm()) best = j;
+  }
+  for (std::size_t j = i; j < end && !rows.standing(j) && rows.t(j) - rows.t(i) <= rr.instant_search_s; ++j) {
+    if (rows.v(j).norm() < rows.v(best).norm()) best = j;
+  }
+  if (rows.v(best).norm() <= rr.max_stride_end_speed_mps) rows.standing(best) = 1;
+}
+
+}  // namespace mmocap::pipeline
