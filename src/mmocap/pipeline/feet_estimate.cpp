@@ -81,30 +81,19 @@ FootPass integrate(const Recording& rec, const SensorSeries& series, const std::
   displacement::FootIns ins(fp);
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // where the smoother put the landings, beyond the strapdown's
   std::size_t last_stand = 0;                        // the last standing sample
-  double g_sum = 0.0;
-  std::size_t g_count = 0;
+  StanceGravity g;
   for (std::size_t i = 0; i < n; ++i) {
     const ImuSample& s = series.samples[i];
     const Eigen::Quaterniond& q = q_ES[i];
     if (s.has_inertial() && q.coeffs().allFinite()) {
-      const bool was_standing = ins.standing();
-      const std::uint32_t epoch = ins.epoch();
-      const bool at_rest = zupt != nullptr && (*zupt)[i];
-      const Eigen::Vector3d v_rest =
-          at_rest ? displacement::rolling_velocity(q, s.gyr_S, sensor_height_m) : Eigen::Vector3d::Zero();
-      if (at_rest) {
-        ins.update_at_rest(rec.time_s[i], q, s.acc_S, s.gyr_S, v_rest);
-      } else {
-        ins.update(rec.time_s[i], q, s.acc_S, s.gyr_S);
-      }
-      if (ins.standing()) {
-        g_sum += s.acc_S.norm();
-        ++g_count;
-      }
-      if (out.started && ins.standing() && !was_standing) {
+      const FootStep step = step_foot(ins, rec.time_s[i], q, s, zupt != nullptr && (*zupt)[i], sensor_height_m);
+      g.add(ins, s);
+      if (out.started && step.landed) {
         ++out.swings;
         SeriesRows rows{rec, series, q_ES, w, q_nom, out.run.p_E, out.v};
-        if (correct_landing(rows, last_stand, i - 1, epoch, ins, v_rest, smoother, options, shift)) ++out.landings;
+        if (correct_landing(rows, last_stand, i - 1, step.epoch, ins, step.v_rest, smoother, options, shift)) {
+          ++out.landings;
+        }
       }
       out.started = true;
     } else if (i > 0) {
@@ -122,7 +111,7 @@ FootPass integrate(const Recording& rec, const SensorSeries& series, const std::
     out.run.standing[i] = ins.standing() ? 1 : 0;
     if (ins.standing()) last_stand = i;
   }
-  if (g_count > 0) out.g_mps2 = g_sum / static_cast<double>(g_count);
+  out.g_mps2 = g.g_mps2();
   return out;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// The steps of a foot's estimate over its rows (the landing correction of each swing, the sorting of a
+// The steps of a foot's estimate over its rows (the strapdown's step at one sample, the landing correction of each swing, the sorting of a
 // rolling-rest instant into a zero-velocity update or a stride's end, the move of a stride's end to the least speed
 // near it), shared by the feet's whole-recording estimate (pipeline/feet_estimate.cpp) and the streamed one
 // (pipeline/feet_stream.cpp) over a small row accessor, so that both run the same arithmetic in the same order
@@ -24,6 +24,7 @@
 #include <optional>
 #include <vector>
 
+#include "mmocap/core/physics.hpp"
 #include "mmocap/core/recording.hpp"
 #include "mmocap/displacement/foot_ins.hpp"
 #include "mmocap/displacement/rolling_rest.hpp"
@@ -31,6 +32,45 @@
 #include "mmocap/pipeline/feet_estimate.hpp"
 
 namespace mmocap::pipeline {
+
+// One sample of the foot's strapdown, which has accelerometer, gyroscope and an orientation q_ES: a zero-velocity
+// update at the rolling foot's velocity (displacement::rolling_velocity, sensor_height_m above the sole) where
+// at_rest (a rolling-rest instant of the plan), else the still test's own. Says whether it ended a swing (the
+// foot stands again after swinging), ins.epoch() before it, and the velocity at rest it took (zero without).
+struct FootStep {
+  bool landed = false;
+  std::uint32_t epoch = 0;
+  Eigen::Vector3d v_rest = Eigen::Vector3d::Zero();
+};
+inline FootStep step_foot(displacement::FootIns& ins, double t, const Eigen::Quaterniond& q_ES, const ImuSample& s,
+                          bool at_rest, double sensor_height_m) {
+  FootStep out;
+  const bool was_standing = ins.standing();
+  out.epoch = ins.epoch();
+  if (at_rest) {
+    out.v_rest = displacement::rolling_velocity(q_ES, s.gyr_S, sensor_height_m);
+    ins.update_at_rest(t, q_ES, s.acc_S, s.gyr_S, out.v_rest);
+  } else {
+    ins.update(t, q_ES, s.acc_S, s.gyr_S);
+  }
+  out.landed = ins.standing() && !was_standing;
+  return out;
+}
+
+// The foot's mean |f| while the still test has it standing (its g, m/s^2; kGravity_mps2 before any stance).
+class StanceGravity {
+ public:
+  void add(const displacement::FootIns& ins, const ImuSample& s) {
+    if (!ins.standing()) return;
+    sum_ += s.acc_S.norm();
+    ++count_;
+  }
+  double g_mps2() const { return count_ > 0 ? sum_ / static_cast<double>(count_) : kGravity_mps2; }
+
+ private:
+  double sum_ = 0.0;
+  std::size_t count_ = 0;
+};
 
 // The landing of the swing (last_stand, last] that `ins` has just ended (ins.standing(), it was swinging before
 // the sample after `last`): its velocity error at landing (against v_rest, the true velocity there: zero, or the

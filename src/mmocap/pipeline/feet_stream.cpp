@@ -59,11 +59,8 @@ class StillTest {
     const Eigen::Quaterniond q = orientation_.update(s, t);
     std::uint8_t standing = 0;
     if (s.has_inertial() && q.coeffs().allFinite()) {
-      ins_.update(t, q, s.acc_S, s.gyr_S);
-      if (ins_.standing()) {
-        g_sum_ += s.acc_S.norm();
-        ++g_count_;
-      }
+      step_foot(ins_, t, q, s, false, 0.0);
+      g_.add(ins_, s);
       standing = ins_.standing() ? 1 : 0;
     } else if (!standing_.empty()) {
       standing = standing_.back();
@@ -79,15 +76,14 @@ class StillTest {
   // From the first sample of the still test's longest swing to its last, s (the rolling rest searches only swings
   // of at least min_swing_s).
   double longest_swing_s() const { return longest_swing_s_; }
-  double g_mps2() const { return g_count_ > 0 ? g_sum_ / static_cast<double>(g_count_) : kGravity_mps2; }
+  double g_mps2() const { return g_.g_mps2(); }
   const std::vector<std::uint8_t>& standing() const { return standing_; }
 
  private:
   Orientation orientation_;
   displacement::FootIns ins_;
   std::vector<std::uint8_t> standing_;
-  double g_sum_ = 0.0;
-  std::size_t g_count_ = 0;
+  StanceGravity g_;
   std::optional<double> swing_start_;
   double longest_swing_s_ = 0.0;
 };
@@ -243,15 +239,8 @@ class FootStream {
     while (zupt_at_ < zupt_.size() && zupt_[zupt_at_] < i) ++zupt_at_;
     const bool zupt = zupt_at_ < zupt_.size() && zupt_[zupt_at_] == i;
     if (s.has_inertial() && r.q_ES.coeffs().allFinite()) {
-      const bool was_standing = ins_.standing();
-      const std::uint32_t epoch = ins_.epoch();
-      v_rest_ = zupt ? displacement::rolling_velocity(r.q_ES, s.gyr_S, sensor_height_m_) : Eigen::Vector3d::Zero();
-      if (zupt) {
-        ins_.update_at_rest(t, r.q_ES, s.acc_S, s.gyr_S, v_rest_);
-      } else {
-        ins_.update(t, r.q_ES, s.acc_S, s.gyr_S);
-      }
-      if (started_ && ins_.standing() && !was_standing) land(epoch);
+      const FootStep step = step_foot(ins_, t, r.q_ES, s, zupt, sensor_height_m_);
+      if (started_ && step.landed) land(step);
       started_ = true;
     } else if (i > 0) {
       const FootRow& prev = rows_.back();
@@ -321,10 +310,12 @@ class FootStream {
   };
 
   // integrate()'s landing, over the swing's samples (last_stand_, last].
-  void land(std::uint32_t epoch) {
+  void land(const FootStep& step) {
     ++swings_;
     Rows rows{rows_, last_stand_};  // rows_ starts at the last standing sample
-    if (correct_landing(rows, last_stand_, next_ - 2, epoch, ins_, v_rest_, smoother_, options_, shift_)) ++landings_;
+    if (correct_landing(rows, last_stand_, next_ - 2, step.epoch, ins_, step.v_rest, smoother_, options_, shift_)) {
+      ++landings_;
+    }
   }
 
   // A final row of the strapdown: the ends of strides near it wait for instant_search_s of rows after them.
@@ -419,7 +410,6 @@ class FootStream {
   displacement::FootInsParams fp_;
   displacement::FootIns ins_;
   double sensor_height_m_;  // foot_sensor_height_m(): a rolling instant's velocity
-  Eigen::Vector3d v_rest_ = Eigen::Vector3d::Zero();  // the true velocity at the last sample (its rolling_velocity)
   displacement::SwingSmoother smoother_;
   const std::vector<std::size_t>& zupt_;
   const std::vector<std::size_t>& stride_ends_;
