@@ -73,11 +73,9 @@ FootPass integrate(const Recording& rec, const SensorSeries& series, const std::
   std::vector<double> w(n, 0.0);  // FootIns::swing_weight
   std::vector<Eigen::Quaterniond> q_nom(n, Eigen::Quaterniond::Identity());  // FootIns::strapdown_orientation
   const auto& fp = options.foot_ins;
-  const double rate_hz = n > 1 ? static_cast<double>(n - 1) / std::max(rec.time_s[n - 1] - rec.time_s[0], 1e-9) : 1.0;
   // Its buffers only where it runs (a swing's steps at the recording's rate: ~1 MB at 100 Hz, 100 MB at 10 kHz).
-  displacement::SwingSmoother smoother(
-      options.swing_smoother,
-      options.swing_smoother.enabled ? static_cast<std::size_t>(std::ceil(fp.max_swing_s * rate_hz * 1.5)) + 2 : 0);
+  const double t_first = n > 0 ? rec.time_s.front() : 0.0, t_last = n > 0 ? rec.time_s.back() : 0.0;
+  displacement::SwingSmoother smoother(options.swing_smoother, swing_smoother_steps(options, n, t_first, t_last));
   displacement::FootIns ins(fp);
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // where the smoother put the landings, beyond the strapdown's
   std::size_t last_stand = 0;                        // the last standing sample
@@ -259,6 +257,22 @@ std::vector<Phase> label_feet_phases(const Trajectory& t, const std::vector<gait
   return phase;
 }
 
+std::size_t swing_smoother_steps(const FeetOptions& options, std::size_t n, double t_first_s, double t_last_s) {
+  if (!options.swing_smoother.enabled) return 0;
+  const double rate_hz = n > 1 ? static_cast<double>(n - 1) / std::max(t_last_s - t_first_s, 1e-9) : 1.0;
+  return static_cast<std::size_t>(std::ceil(options.foot_ins.max_swing_s * rate_hz * 1.5)) + 2;
+}
+
+Eigen::Quaterniond foot_q_SB(const Body* body, Side side) {
+  if (body == nullptr || !body->sensor(foot(side)).q_BS) return Eigen::Quaterniond::Identity();
+  return body->sensor(foot(side)).q_BS->normalized().conjugate();
+}
+
+Eigen::Vector3d foot_start_W(const Body* body, Side side) {
+  const double y0 = body != nullptr ? (side == Side::left ? 0.5 : -0.5) * body->hip_width_m : 0.0;
+  return {0.0, y0, 0.0};
+}
+
 std::optional<double> stride_heading_E(const Eigen::Vector3d& d_E, double min_stride_m) {
   if (!(std::hypot(d_E.x(), d_E.y()) >= min_stride_m)) return std::nullopt;
   return std::atan2(d_E.y(), d_E.x());
@@ -311,12 +325,10 @@ FeetEstimate estimate_feet(const Recording& rec, const Body* body, const FeetOpt
     if (series == nullptr) continue;
     ++feet;
     const FootRun run = run_foot(rec, *series, foot_sensor_height_m(body, side, options), options);
-    Eigen::Quaterniond q_SB = Eigen::Quaterniond::Identity();
-    if (body != nullptr && body->sensor(foot(side)).q_BS) q_SB = body->sensor(foot(side)).q_BS->normalized().conjugate();
+    const Eigen::Quaterniond q_SB = foot_q_SB(body, side);
     const double psi = start_heading_E(run, q_SB, options.min_heading_stride_m);
     const Eigen::Quaterniond q_WE(Eigen::AngleAxisd(-psi, Eigen::Vector3d::UnitZ()));
-    const double y0 = body != nullptr ? (side == Side::left ? 0.5 : -0.5) * body->hip_width_m : 0.0;
-    const Eigen::Vector3d start(0.0, y0, 0.0);
+    const Eigen::Vector3d start = foot_start_W(body, side);
     auto& p = t.p_W_foot[index(side)];
     auto& q = t.q_WB[index(foot(side))];
     p.resize(rec.size());

@@ -87,6 +87,16 @@ std::vector<Phase> label_feet_phases(const Trajectory& t, const std::vector<gait
 // options.foot_ins.sensor_height_m, m.
 double foot_sensor_height_m(const Body* body, Side side, const FeetOptions& options);
 
+// The per-stride smoother's capacity for a series of n samples from t_first_s to t_last_s: the steps of its longest
+// swing (foot_ins.max_swing_s at 1.5 times the series' mean rate, and two), 0 where swing_smoother is off.
+std::size_t swing_smoother_steps(const FeetOptions& options, std::size_t n, double t_first_s, double t_last_s);
+
+// The foot sensor's mounting q_SB (the body file's q_BS inverted; identity without a body file or a q_BS).
+Eigen::Quaterniond foot_q_SB(const Body* body, Side side);
+
+// Where the foot starts in W, m: the origin, or with a body file +-hip_width/2 on Y (left +, right -).
+Eigen::Vector3d foot_start_W(const Body* body, Side side);
+
 // The heading in E of the foot's first stride (rad about Z from E's X), both paths': d_E is a standing sample's
 // position from the foot's first; none while it is shorter than min_stride_m on the ground.
 std::optional<double> stride_heading_E(const Eigen::Vector3d& d_E, double min_stride_m);

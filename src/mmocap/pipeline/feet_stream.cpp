@@ -615,21 +615,14 @@ StreamedFeet estimate_feet_stream(const Recording& header, const OpenRecording& 
   }
 
   // 3. The estimate.
-  const double rate_hz = n > 1 ? static_cast<double>(n - 1) / std::max(t_last - t_first, 1e-9) : 1.0;
-  const std::size_t capacity =
-      options.swing_smoother.enabled
-          ? static_cast<std::size_t>(std::ceil(options.foot_ins.max_swing_s * rate_hz * 1.5)) + 2
-          : 0;
+  const std::size_t capacity = swing_smoother_steps(options, n, t_first, t_last);
   std::array<std::unique_ptr<FootStream>, 2> feet;
   for (Side side : kSides) {
     if (!column[index(side)]) continue;
-    Eigen::Quaterniond q_SB = Eigen::Quaterniond::Identity();
-    if (body != nullptr && body->sensor(foot(side)).q_BS) q_SB = body->sensor(foot(side)).q_BS->normalized().conjugate();
-    const double y0 = body != nullptr ? (side == Side::left ? 0.5 : -0.5) * body->hip_width_m : 0.0;
     const RollingPlan* p = plan[index(side)].get();
     feet[index(side)] = std::make_unique<FootStream>(cfg[index(side)], options, p ? p->zupt() : none,
-                                                     p ? p->stride_ends() : none, capacity, q_SB,
-                                                     Eigen::Vector3d(0.0, y0, 0.0),
+                                                     p ? p->stride_ends() : none, capacity, foot_q_SB(body, side),
+                                                     foot_start_W(body, side),
                                                      foot_sensor_height_m(body, side, options), limits, where(side));
   }
   // The samples read but not yet estimated (the plan's open swings), and how many each foot has estimated.
