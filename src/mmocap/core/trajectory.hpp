@@ -33,6 +33,12 @@ inline constexpr std::size_t kPhaseCount = 7;
 // Which leg carries the body (paper II.B.2). "double" in files.
 enum class Support : std::uint8_t { none, left, right, both };
 
+// The support from each foot's contact.
+constexpr Support support_of(bool left_contact, bool right_contact) {
+  if (left_contact && right_contact) return Support::both;
+  return left_contact ? Support::left : (right_contact ? Support::right : Support::none);
+}
+
 std::string_view name(Phase p);
 std::string_view name(Support s);
 std::optional<Phase> find_phase(std::string_view text);

@@ -353,8 +353,7 @@ FeetEstimate estimate_feet(const Recording& rec, const Body* body, const FeetOpt
   if (feet == 2) {
     t.support.resize(rec.size());
     for (std::size_t i = 0; i < rec.size(); ++i) {
-      const bool l = t.contact[0][i] != 0, r = t.contact[1][i] != 0;
-      t.support[i] = l && r ? Support::both : (l ? Support::left : (r ? Support::right : Support::none));
+      t.support[i] = support_of(t.contact[0][i] != 0, t.contact[1][i] != 0);
     }
     out.feet_apart_known = body != nullptr;
   }

@@ -468,10 +468,7 @@ class PhaseWindow {
       rec_.sensors[series_[index(side)]].samples.push_back(r->imu);
     }
     win_.time_s.push_back(t);
-    if (both_) {
-      const bool l = contact[0], r = contact[1];
-      win_.support.push_back(l && r ? Support::both : (l ? Support::left : (r ? Support::right : Support::none)));
-    }
+    if (both_) win_.support.push_back(support_of(contact[0], contact[1]));
     if (++pushed_ >= limits_.label_block_rows) label(false);
   }
 

@@ -198,9 +198,7 @@ std::vector<Support> support_labels(const Trajectory& t) {
   const auto& cr = t.contact[index(Side::right)];
   if (cl.size() != n || cr.size() != n || n == 0) return {};
   std::vector<Support> s(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    s[i] = cl[i] && cr[i] ? Support::both : cl[i] ? Support::left : cr[i] ? Support::right : Support::none;
-  }
+  for (std::size_t i = 0; i < n; ++i) s[i] = support_of(cl[i] != 0, cr[i] != 0);
   return s;
 }
 

@@ -293,7 +293,7 @@ Simulation simulate(const SimulationConfig& cfg) {
     tr.contact[0][i] = l ? 1 : 0;
     tr.contact[1][i] = r ? 1 : 0;
     for (Side side : kSides) tr.p_W_foot[index(side)][i] = block_sensors[index(foot(side))][i % kBlock].p_W - root0;
-    tr.support[i] = l && r ? Support::both : (l ? Support::left : (r ? Support::right : Support::none));
+    tr.support[i] = support_of(l, r);
     for (std::size_t k = 0; k < kSegmentCount; ++k) {
       Eigen::Quaterniond q = st.q_WB[k];
       if (i > 0 && q.coeffs().dot(tr.q_WB[k][i - 1].coeffs()) < 0.0) q.coeffs() = -q.coeffs();
