@@ -86,6 +86,26 @@ TEST(HostileJson, DuplicateKeyIsAnError) {
               HasSubstr("S.json: key 'sensors' given twice"));
 }
 
+TEST(HostileBody, AFootSensorUnderTheSoleOrOffTheFootIsRefusedUnlessAllowed) {
+  // Its height above the sole is a rolling foot's lever arm (feet alone): a sign or unit slip must not pass.
+  const std::string segments = R"({"segments": {"pelvis": {"hip_width": 0.22}, "thigh_l": {"length": 0.45},
+      "thigh_r": {"length": 0.45}, "shank_l": {"length": 0.43}, "shank_r": {"length": 0.43},
+      "foot_l": {"ankle_height": 0.08, "length": 0.25}, "foot_r": {"ankle_height": 0.08, "length": 0.25}},
+      "sensors": {"foot_l": {"position": [0.05, 0.0, Z]}}})";
+  const auto body_with_z = [&](const std::string& z) {
+    std::string b = segments;
+    b.replace(b.find('Z'), 1, z);
+    return b;
+  };
+  EXPECT_NO_THROW(parse_body_json(body_with_z("0.02"), "b.json"));
+  EXPECT_NO_THROW(parse_body_json(body_with_z("-0.05"), "b.json"));  // behind the heel's top, still above the sole
+  EXPECT_THAT(input_error_of([&] { parse_body_json(body_with_z("-0.12"), "b.json"); }),
+              HasSubstr("b.json: 'sensors.foot_l.position': -0.04 m above the sole"));
+  EXPECT_THAT(input_error_of([&] { parse_body_json(body_with_z("0.5"), "b.json"); }),
+              HasSubstr("expected 0 to 0.3 m, a sensor on the foot"));
+  EXPECT_NO_THROW(parse_body_json(body_with_z("0.5"), "b.json", {.allow_any_lengths = true}));
+}
+
 TEST(HostileBody, LengthsOutsideAHumansAreRefusedUnlessAllowed) {
   const std::string body_100m_thigh = R"({"segments": {"pelvis": {"hip_width": 0.22}, "thigh_l": {"length": 100},
       "thigh_r": {"length": 0.45}, "shank_l": {"length": 0.43}, "shank_r": {"length": 0.43},

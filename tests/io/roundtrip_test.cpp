@@ -144,6 +144,9 @@ TEST(RoundTrip, BodyJsonIsExact) {
       b.sensor(seg).q_BS = random_unit(rng);
       b.sensor(seg).p_B_sensor = Eigen::Vector3d(pos(rng), pos(rng), pos(rng));
     }
+    for (Side s : kSides) {  // a foot sensor on the foot: above the sole, below 0.3 m (the reader refuses others)
+      b.sensor(foot(s)).p_B_sensor->z() = -0.04 + 0.18 * u(rng);
+    }
     write_body_json(b, dir.file("b.json"));
     const Body back = read_body_json(dir.file("b.json"));
     EXPECT_EQ(back.hip_width_m, b.hip_width_m);

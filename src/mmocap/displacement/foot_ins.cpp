@@ -72,7 +72,7 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
     if (!standing_) {
       // Judged on the end error before the restored impulses: how much the clipping lost, not how well the
       // chain's estimate of it closed the gap.
-      swing_untrusted_ = clipped_ && (v_ - restored_).head<2>().norm() > params_.clipped_max_end_error_mps;
+      swing_untrusted_ = clipped_ && (v_ - v_W_rest - restored_).head<2>().norm() > params_.clipped_max_end_error_mps;
       // Landing: the swing's velocity error (its end velocity less the true one, zero or v_W_rest), taken as
       // growing linearly in time from t0 to its last sample, comes off its path.
       const double T = t_last - swing_t0_;

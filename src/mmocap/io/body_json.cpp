@@ -29,6 +29,7 @@ constexpr HumanRange kHumanShank{0.20, 0.70};
 constexpr HumanRange kHumanAnkleHeight{0.02, 0.20};
 constexpr HumanRange kHumanFoot{0.01, 0.40};  // foot length and heel_to_ankle
 constexpr double kHumanSensorReach_m = 1.0;   // a sensor's position from its segment's origin
+constexpr double kFootSensorMaxHeight_m = 0.3; // a foot sensor above the sole (ankle height + its z)
 
 class BodyParser {
  public:
@@ -116,6 +117,18 @@ class BodyParser {
                              m.p_B_sensor->norm(), kHumanSensorReach_m));
           }
         }
+      }
+    }
+    // A foot sensor's height above the sole is the lever arm of a rolling foot's velocity (feet alone,
+    // pipeline/feet_estimate.hpp): under the sole or far above the foot is a wrong position or unit.
+    for (Side side : kSides) {
+      const auto& p = body.sensor(foot(side)).p_B_sensor;
+      const double h = p ? body.leg(side).foot.ankle_height_m + p->z() : 0.0;
+      if (p && !options_.allow_any_lengths && !(h >= 0.0 && h <= kFootSensorMaxHeight_m)) {
+        fail("sensors." + std::string(name(foot(side))) + ".position",
+             fmt::format("{:.3g} m above the sole (the foot's ankle_height {:.3g} m + the sensor's z {:.3g} m): "
+                         "expected 0 to {:g} m, a sensor on the foot (--allow-any-body accepts it)",
+                         h, body.leg(side).foot.ankle_height_m, p->z(), kFootSensorMaxHeight_m));
       }
     }
     return body;
