@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "mmocap/core/rotation_math.hpp"
+#include "mmocap/displacement/rolling_rest.hpp"
 #include "mmocap/displacement/strapdown_error.hpp"
 #include "mmocap/displacement/swing_smoother.hpp"
 
@@ -85,7 +86,7 @@ void ZuptSmoother::scalar_update(const State& h, double z, double r) {
 }
 
 void ZuptSmoother::step(double dt, const Eigen::Vector3d& f_S, const Eigen::Vector3d& omega_S, bool at_rest,
-                        bool still, const Eigen::Vector3d& v_rest_W) {
+                        bool still, double rolling_height_m) {
   if (q_.empty()) throw std::logic_error("ZuptSmoother::step before begin");
   if (q_.size() >= capacity_) throw std::logic_error("ZuptSmoother: more samples than its capacity");
   const Eigen::Vector3d e_z = Eigen::Vector3d::UnitZ();
@@ -111,6 +112,9 @@ void ZuptSmoother::step(double dt, const Eigen::Vector3d& f_S, const Eigen::Vect
   bool updated = false;
   if (at_rest) {
     const double r = params_.zero_velocity_mps * params_.zero_velocity_mps;
+    // The rolling foot's velocity in this filter's own W, from its nominal orientation and bias-corrected rate.
+    const Eigen::Vector3d v_rest_W =
+        rolling_height_m > 0 ? rolling_velocity(q1, omega_S - b, rolling_height_m) : Eigen::Vector3d::Zero();
     for (int i = 0; i < 3; ++i) scalar_update(unit(3 + i), v1(i) - v_rest_W(i), r);
     updated = true;
   }

@@ -70,10 +70,11 @@ class ZuptSmoother {
   // The series' first sample: the nominal at rest at p = 0 with orientation q_WS; g the foot's |f| at rest, m/s^2.
   void begin(const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S, const Eigen::Vector3d& omega_S, double g_mps2);
   // The next sample, dt s after the one before: propagate, then the stance's measurements where `at_rest`
-  // (the velocity is v_rest_W: zero, or a rolling foot's omega x lever arm, rolling_rest.hpp) and `still` (a
-  // still sample: zero rate, gravity's direction).
+  // (the velocity zero, or with rolling_height_m > 0 a rolling foot's omega x that lever arm, rolling_rest.hpp,
+  // turned with this filter's own orientation and bias) and `still` (a still sample: zero rate, gravity's
+  // direction).
   void step(double dt, const Eigen::Vector3d& f_S, const Eigen::Vector3d& omega_S, bool at_rest, bool still,
-            const Eigen::Vector3d& v_rest_W = Eigen::Vector3d::Zero());
+            double rolling_height_m = 0.0);
   // The backward pass over the samples so far (ZuptSmootherParams::smooth; without it the filtered states stay).
   void smooth();
 

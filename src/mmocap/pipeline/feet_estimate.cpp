@@ -215,7 +215,7 @@ void filter_foot(const Recording& rec, const SensorSeries& series, const std::ve
       const ImuSample& s = series.samples[i];
       zs.step(rec.time_s[i] - rec.time_s[prev], s.acc_S, s.gyr_S, pass.run.standing[i] != 0,
               displacement::still_sample(options.foot_ins, pass.g_mps2, s.acc_S, s.gyr_S),
-              zupt[i] ? displacement::rolling_velocity(q_ES[i], s.gyr_S, sensor_height_m) : Eigen::Vector3d::Zero());
+              zupt[i] ? sensor_height_m : 0.0);
       prev = i;
     }
     at[i] = zs.size() - 1;
