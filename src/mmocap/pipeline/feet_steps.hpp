@@ -1,12 +1,11 @@
 #pragma once
-// The steps of a foot's estimate over its rows (the strapdown's step at one sample, the landing correction of each swing, the sorting of a
-// rolling-rest instant into a zero-velocity update or a stride's end, the move of a stride's end to the least speed
-// near it), shared by the feet's whole-recording estimate (pipeline/feet_estimate.cpp) and the streamed one
-// (pipeline/feet_stream.cpp) over a small row accessor, so that both run the same arithmetic in the same order
-// (the streamed estimate equals the whole one to the bit).
+// The steps of a foot's estimate over its rows (the strapdown's step at one sample, the landing correction of
+// each swing, the sorting of a rolling-rest instant into a zero-velocity update or a stride's end, the move of a
+// stride's end to the least speed near it), shared by the feet's whole-recording estimate
+// (pipeline/feet_estimate.cpp) and the streamed one (pipeline/feet_stream.cpp) over a small row accessor, so that
+// both run the same arithmetic in the same order (the streamed estimate equals the whole one to the bit).
 //
-// Frames and units: the filter's frame E (Z up), positions in m, velocities in m/s, times in s, headings in rad
-// about Z from E's X.
+// Frames and units: the filter's frame E (Z up), positions in m, velocities in m/s, times in s.
 //
 // A row accessor `rows` for the samples j (by the series' sample number) it reads gives (each function uses some):
 //   rows.t(j)          the sample's time, s

@@ -13,8 +13,8 @@
 #include "mmocap/displacement/rolling_rest.hpp"
 #include "mmocap/displacement/swing_smoother.hpp"
 #include "mmocap/gait/strides.hpp"
-#include "mmocap/pipeline/feet_steps.hpp"
 #include "mmocap/orientation/ckf.hpp"
+#include "mmocap/pipeline/feet_steps.hpp"
 
 namespace mmocap::pipeline {
 
