@@ -93,19 +93,22 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
   }
 
   out_.phase = gait_.update(gin);
-  if (gait_.airborne() && !was_airborne_) airborne_ = {0, std::numeric_limits<double>::infinity()};
+  if (gait_.airborne() && !was_airborne_) airborne_ = {0, time_s, std::numeric_limits<double>::infinity()};
   if (gait_.airborne()) ++airborne_.frames;
   if (gait_.airborne() || gait_.events().false_flight) {
     airborne_.min_rate_radps = std::fmin(airborne_.min_rate_radps,
                                          std::fmin(gin.foot_gyr_norm_radps[0], gin.foot_gyr_norm_radps[1]));
   }
   was_airborne_ = gait_.airborne();
-  // A false flight the sensors misread (docs/METHOD.md, "A false flight re-bases"): a single sample (no motion
-  // of the body is that short: a clip's content above the sampling rate, an impact), or one through which no foot
-  // stood still (both turning at foot_ins.max_gyro_rad_s or more: a foot spinning on the floor, CMU 131_01's
-  // turns). A walk's own dip, several samples with a foot planted (the figure-eight's turns), is no misreading.
+  // A false flight the sensors misread (docs/METHOD.md, "A false flight re-bases"): a single sample or one of at
+  // most kShortestBodyDip_s (no motion of the body is that short: a clip's content above the sampling rate, an
+  // impact; in time, so that it reads the same at any rate), or one through which no foot stood still (both
+  // turning at foot_ins.max_gyro_rad_s or more: a foot spinning on the floor, CMU 131_01's turns). A walk's own
+  // dip, tens of milliseconds with a foot planted (the figure-eight's turns), is no misreading.
+  constexpr double kShortestBodyDip_s = 0.01;
+  const bool too_short = airborne_.frames <= 1 || time_s - airborne_.start_s <= kShortestBodyDip_s + 1e-9;
   const bool misread = gait_.events().false_flight &&
-                       (airborne_.frames <= 1 || airborne_.min_rate_radps >= params_.foot_ins.max_gyro_rad_s);
+                       (too_short || airborne_.min_rate_radps >= params_.foot_ins.max_gyro_rad_s);
   sin.airborne = gait_.in_flight();
   const gait::SupportOutput& sup = support_.update(sin);
   out_.anchor = sup.anchor;

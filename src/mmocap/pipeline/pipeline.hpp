@@ -103,6 +103,7 @@ class Pipeline {
   std::array<SwingFlags, 2> swing_{};
   struct AirborneStretch {      // the root's current (or last) airborne stretch, a flight or a candidate:
     int frames = 0;             // how many frames it has lasted
+    double start_s = 0;         // its first frame's time, s
     double min_rate_radps = 0;  // the slower foot's least angular rate over it and its end frame, rad/s
   };
   AirborneStretch airborne_;
