@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "mmocap/core/physics.hpp"
 #include "mmocap/io/bvh.hpp"
 #include "mmocap/io/bvh_legs.hpp"
 #include "mmocap/simulation/bvh_motion.hpp"
@@ -416,6 +417,43 @@ TEST(BvhModeSharedData, KneeHasNoTwistAndTheShanksDoNotSpin) {
   std::printf("%s: thighs and shanks at most %.1f m/s^2 and %.1f rad/s\n", kStartWalkStop, f_max, w_max);
   EXPECT_LT(f_max, 80.0);
   EXPECT_LT(w_max, 25.0);
+}
+
+}  // namespace
+}  // namespace mmocap::sim
+
+namespace mmocap::sim {
+namespace {
+
+// Integrating sensors (SimulationConfig::integrating_sensors): each reading is its sample interval's mean, so the
+// readings' sum telescopes to the sensor point's velocity change over the whole recording, whatever the clip's
+// content above the sampling rate; point samples of CMU 83_45's push-off (a marker spike) miss the pelvis' by 3.3 m/s.
+TEST(BvhMotion, IntegratingSensorsKeepEveryVelocityChange) {
+  double point_miss = 0.0;
+  for (bool integrating : {true, false}) {
+    SimulationConfig cfg;
+    cfg.bvh_path = test::shared_data("bvh/cmu_83_45_hop_forward.bvh");
+    cfg.integrating_sensors = integrating;
+    const Simulation sim = simulate(cfg);
+    const std::vector<double>& t = sim.recording.time_s;
+    const double dt = 1.0 / cfg.rate_hz;
+    const auto v_start = sensor_kinematics(sim.plan, sim.true_body, t.front() - 0.5 * dt);
+    const auto v_end = sensor_kinematics(sim.plan, sim.true_body, t.back() + 0.5 * dt);
+    for (std::size_t k = 0; k < kSegmentCount; ++k) {
+      const Eigen::Quaterniond q_BS = *sim.true_body.sensors[k].q_BS;
+      Eigen::Vector3d dv = Eigen::Vector3d::Zero();
+      for (std::size_t i = 0; i < t.size(); ++i) {
+        dv += (sim.truth.q_WB[k][i] * q_BS * sim.recording.sensors[k].samples[i].acc_S + mmocap::kGravity_W) * dt;
+      }
+      const double miss = (dv - (v_end[k].v_W - v_start[k].v_W)).norm();
+      if (integrating) {
+        EXPECT_LT(miss, 1e-6) << name(kSegments[k]);
+      } else if (k == index(Segment::pelvis)) {
+        point_miss = miss;
+      }
+    }
+  }
+  EXPECT_GT(point_miss, 0.1);
 }
 
 }  // namespace

@@ -119,7 +119,7 @@ void draw_mountings(Body& body, std::uint64_t seed) {
 }
 
 std::array<SensorKinematics, kSegmentCount> sensor_kinematics(const MotionPlan& plan, const Body& body, double t,
-                                                              BodyState* state_out) {
+                                                              BodyState* state_out, double window_s) {
   // +-1 ms: truncation (h^2/12 of the fourth derivative) and rounding (1e-16 |p| / h^2) both stay far below
   // 1e-3 m/s^2 for any motion the planner makes, even kilometres from the origin.
   constexpr double h = 1e-3;
@@ -145,6 +145,30 @@ std::array<SensorKinematics, kSegmentCount> sensor_kinematics(const MotionPlan& 
     k.f_S = k.q_WS.conjugate() * (k.a_W - kGravity_W);
   }
   if (state_out != nullptr) *state_out = s0;
+  if (window_s > 2.0 * h) {
+    // The interval's means: the velocity change across it over its length, and the orientation change across it
+    // as a rotation vector over its length. Turning them into S at t drops terms of order (omega w)^2 / 24 (0.1 %
+    // at 18 rad/s over 10 ms).
+    const double w = window_s;
+    const BodyState a0 = evaluate(plan, body, t - 0.5 * w - h), a1 = evaluate(plan, body, t - 0.5 * w + h);
+    const BodyState b0 = evaluate(plan, body, t + 0.5 * w - h), b1 = evaluate(plan, body, t + 0.5 * w + h);
+    for (Segment seg : kSegments) {
+      const std::size_t i = index(seg);
+      const Eigen::Vector3d p_B = sensor_position(body, seg);
+      const Eigen::Quaterniond q_BS = body.sensor(seg).q_BS.value_or(Eigen::Quaterniond::Identity());
+      auto at = [&](const BodyState& s) { return Eigen::Vector3d(s.p_W_origin[i] + s.q_WB[i] * p_B); };
+      auto mid = [&](const BodyState& x, const BodyState& y) {  // the orientation halfway between two +-h poses
+        Eigen::Quaterniond q2 = y.q_WB[i];
+        if (x.q_WB[i].coeffs().dot(q2.coeffs()) < 0.0) q2.coeffs() = -q2.coeffs();
+        return Eigen::Quaterniond(x.q_WB[i].coeffs() + q2.coeffs()).normalized();
+      };
+      const Eigen::Vector3d v_start = (at(a1) - at(a0)) / (2.0 * h), v_end = (at(b1) - at(b0)) / (2.0 * h);
+      SensorKinematics& k = out[i];
+      k.f_S = k.q_WS.conjugate() * ((v_end - v_start) / w - kGravity_W);
+      const Eigen::AngleAxisd inc(mid(a0, a1).conjugate() * mid(b0, b1));
+      k.omega_S = q_BS.conjugate() * (inc.angle() * inc.axis() / w);
+    }
+  }
   return out;
 }
 
@@ -236,6 +260,7 @@ Simulation simulate(const SimulationConfig& cfg) {
   std::normal_distribution<double> nj(0.0, 1.0);
   std::uniform_real_distribution<double> ud(0.0, 1.0);
   const double dt_nominal = 1.0 / cfg.rate_hz;
+  const double window_s = cfg.integrating_sensors ? dt_nominal : 0.0;
 
   // The kinematics are a pure function of time: blocks of samples are evaluated on several threads, then
   // consumed in order (the random streams advance sequentially, so the output does not depend on the threads).
@@ -266,7 +291,7 @@ Simulation simulate(const SimulationConfig& cfg) {
       // whichever thread runs it.
       in_parallel(count, [&](std::size_t first, std::size_t last) {
         for (std::size_t j = first; j < last; ++j) {
-          const auto kin = sensor_kinematics(sim.plan, sim.true_body, t_true[i + j], &block_state[j]);
+          const auto kin = sensor_kinematics(sim.plan, sim.true_body, t_true[i + j], &block_state[j], window_s);
           for (std::size_t k = 0; k < kSegmentCount; ++k) block_sensors[k][j] = kin[k];
         }
       });

@@ -48,6 +48,9 @@ struct SimulationConfig {
   MagneticFieldParams field;           // its seed is replaced by one derived from `seed`
   double drop_rate = 0.0;              // probability that a sample is lost (half: one sensor, half: a whole row)
   double jitter_s = 0.0;               // standard deviation of the time-stamp error (clamped to +-0.45 samples)
+  bool integrating_sensors = false;    // true: each acc/gyr reading is the motion's mean over its sample interval
+                                       // (what a sensor with an anti-aliasing band or strapdown integration,
+                                       // Xsens' SDI, outputs); false: point samples (docs/SIMULATOR.md)
 };
 
 struct Simulation {
@@ -79,8 +82,10 @@ struct SensorKinematics {
 };
 // The sensors of all seven segments at t, by central differences of the pose over +-1 ms.
 // `state_out`, when given, receives the pose at t (saves an evaluation for callers that need both).
+// `window_s` > 0: f_S and omega_S are the means over [t - window_s/2, t + window_s/2] (the change of the sensor
+// point's velocity and of the segment's orientation across it, turned into S at t); p_W, v_W, q_WS stay at t.
 std::array<SensorKinematics, kSegmentCount> sensor_kinematics(const MotionPlan& plan, const Body& true_body, double t_s,
-                                                              BodyState* state_out = nullptr);
+                                                              BodyState* state_out = nullptr, double window_s = 0.0);
 
 // Ideal readings for a time axis (true instants); parallel arrays per segment.
 struct IdealSignals {
