@@ -3,10 +3,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
 #include "mmocap/io/recording_csv.hpp"
+#include "mmocap/io/recording_hdf5.hpp"
 #include "run_cli.hpp"
 #include "temp_dir.hpp"
 #include "test_paths.hpp"
@@ -169,8 +171,47 @@ TEST(Cli, EstimateStreamsTheFeetAloneToTheWholeRecordingsBytes) {
     const std::string a = text(dir.file("a.traj.csv")), b = text(dir.file("b.traj.csv"));
     EXPECT_GT(a.size(), 100000u);
     EXPECT_TRUE(a == b) << "pelvis " << pelvis;
+    // The same recording as HDF5 streams to the same bytes.
+    const std::string h5 = dir.file(pelvis ? "pf.h5" : "f.h5");
+    write_recording_hdf5(rec, h5);
+    const auto binary = run_cli("estimate " + h5 + body + " --force -o " + dir.file("h.traj.csv"));
+    ASSERT_EQ(binary.exit_code, 0) << binary.output;
+    EXPECT_THAT(binary.output, Not(HasSubstr("estimated whole")));
+    EXPECT_TRUE(text(dir.file("h.traj.csv")) == a) << "pelvis " << pelvis;
   }
 }
 
 }  // namespace
+// Where the stream cannot hold what waits (pipeline/feet_stream.hpp: a foot silent longer than an open swing may
+// last, 600 s), `estimate` says so and estimates the recording whole: the same file as `gait --trajectory`, and
+// nothing of the abandoned stream left behind.
+TEST(Cli, EstimateFallsBackToTheWholeRecordingWhereTheFeetCannotStream) {
+  test::TempDir dir;
+  const std::string w = dir.file("w");
+  ASSERT_EQ(run_cli("simulate walk-line --duration 620 --rate 25 --noise mems -o " + w).exit_code, 0);
+  Recording rec = read_recording_csv(w + ".csv");
+  std::erase_if(rec.sensors, [](const SensorSeries& x) { return x.name != "foot_l" && x.name != "foot_r"; });
+  for (SensorSeries& x : rec.sensors) {
+    if (x.name != "foot_r") continue;
+    for (std::size_t i = 0; i < rec.size(); ++i) {
+      if (rec.time_s[i] > 10.0) x.samples[i] = ImuSample{};  // the right foot's sensor stops after 10 s
+    }
+  }
+  const std::string feet = dir.file("f.csv");
+  write_recording_csv(rec, feet, WriteOptions{true});
+  const auto est = run_cli("estimate " + feet + " -o " + dir.file("a.traj.csv"));
+  ASSERT_EQ(est.exit_code, 0) << est.output;
+  EXPECT_THAT(est.output, HasSubstr("the recording is estimated whole"));
+  const auto whole = run_cli("gait " + feet + " -o " + dir.file("s.csv") + " --trajectory " + dir.file("b.traj.csv"));
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  const auto text = [](const std::string& path) {
+    std::ostringstream out;
+    out << std::ifstream(path, std::ios::binary).rdbuf();
+    return out.str();
+  };
+  const std::string a = text(dir.file("a.traj.csv"));
+  EXPECT_EQ(static_cast<std::size_t>(std::count(a.begin(), a.end(), '\n')), rec.size() + 1);  // header + rows
+  EXPECT_TRUE(a == text(dir.file("b.traj.csv")));
+}
+
 }  // namespace mmocap
