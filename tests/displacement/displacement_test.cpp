@@ -166,6 +166,50 @@ TEST(Displacement, AClippedAccelerometerSampleGivesWayToTheChainsVelocity) {
   EXPECT_GT(velocity_error(false), 0.2);
 }
 
+// The support foot rolls off (its rate about the horizontal rises through takeoff_roll_rate_radps) while the
+// chain still stands on it: the chain holds the root still, the pelvis reads +20 m/s^2 upwards (the body
+// leaving). A take-off soon after starts from the roll-off's state carried by that acceleration, not from the
+// chain's; with the other foot down too (a two-footed push-off), or without the roll-off, from the chain's.
+TEST(Displacement, ATakeOffSoonAfterTheSupportFootRollsOffStartsFromTheRollOff) {
+  const auto model = corner_model();
+  const Orientations o = turned(Eigen::Quaterniond::Identity());
+  const double dt = 0.01;
+  const int roll_off = 100;  // frame at which the left foot's rate crosses the threshold
+  const int take_off = 105;  // first airborne frame
+  const Eigen::Vector3d a_up(0.0, 0.0, 20.0);
+  struct Result {
+    Eigen::Vector3d p;
+    Eigen::Vector3d v_roll_off;
+  };
+  auto run = [&](double roll_rate_radps, double other_up_m) {
+    PatternAwareDisplacement disp(model, DisplacementParams{0.0, 1.0});
+    kinematics::BodyPose pose = kinematics::calc_body_pose(model, o);
+    pose.legs[index(Side::right)].contact.z() += other_up_m;
+    Result r{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+    for (int i = 0; i <= take_off; ++i) {
+      DisplacementInput in;
+      in.time_s = i * dt;
+      in.pose = &pose;
+      in.q_WB = &o;
+      in.phase = i < take_off ? Phase::run : Phase::flight;
+      in.airborne = i >= take_off;
+      in.anchor = Side::left;
+      in.a_W_root = i >= roll_off ? a_up : Eigen::Vector3d::Zero();
+      in.anchor_roll_rate_radps = i >= roll_off ? roll_rate_radps : 1.0;
+      r.p = disp.update(in);
+      if (i == roll_off) r.v_roll_off = disp.velocity();
+    }
+    return r;
+  };
+  const Result carried = run(8.0, 0.1);
+  const double T = (take_off - roll_off) * dt;
+  EXPECT_LT((carried.p - (carried.v_roll_off * T + 0.5 * a_up * T * T)).norm(), 1e-9);
+  const Result no_roll_off = run(3.0, 0.1);
+  const Result two_feet = run(8.0, 0.0);
+  EXPECT_GT((carried.p - no_roll_off.p).norm(), 0.01);
+  EXPECT_LT((two_feet.p - no_roll_off.p).norm(), 1e-12);
+}
+
 TEST(IntegrationBaseline, DoubleIntegratesFromRest) {
   IntegrationBaseline integ;
   Eigen::Vector3d p;

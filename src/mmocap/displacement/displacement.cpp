@@ -23,7 +23,14 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
   const double dt = in.time_s - t_prev_;
   const bool flight = in.airborne;
   if (flight) {
-    if (!airborne_) airborne_ = true;  // vel_ holds the take-off velocity from the ground filter
+    if (!airborne_) {
+      airborne_ = true;  // vel_ holds the take-off velocity from the ground filter ...
+      if (carry_) {      // ... or the support foot rolled off shortly before: from its state there
+        pos_ = carry_pos_;
+        vel_ = carry_vel_;
+      }
+      carry_ = false;
+    }
     // Eq. 8, taken with the acceleration linear over the step (exact for a constant one, second order
     // where the paper's a_{t-1} alone is first order: a take-off step no longer carries the push-off's force).
     pos_ += (vel_ + (2.0 * a_prev_ + a) * (dt / 6.0)) * dt;
@@ -61,6 +68,24 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
       pos_filt_ += gp * e;
       vel_ += (kv * dt) * e;
     }
+    // The support foot's roll-off: keep its state, carried by the measured acceleration, for a take-off soon
+    // after it. A change of support, a clipped sample or the lookback passing drops it.
+    if (carry_) {
+      carry_pos_ += (carry_vel_ + (2.0 * a_prev_ + a) * (dt / 6.0)) * dt;
+      carry_vel_ += 0.5 * (a_prev_ + a) * dt;
+      if (in.anchor != carry_side_ || in.acc_clipped || in.time_s - carry_since_ > p_.takeoff_lookback_s) carry_ = false;
+    }
+    const bool rolled = p_.takeoff_roll_rate_radps > 0 && in.anchor_roll_rate_radps >= p_.takeoff_roll_rate_radps;
+    const Side other = in.anchor == Side::left ? Side::right : Side::left;
+    const bool one_foot = pose.leg(other).contact.z() - pose.leg(in.anchor).contact.z() > p_.takeoff_other_up_m;
+    if (rolled && !rolled_ && !carry_ && !in.acc_clipped && one_foot) {
+      carry_ = true;
+      carry_since_ = in.time_s;
+      carry_side_ = in.anchor;
+      carry_pos_ = pos_;
+      carry_vel_ = vel_;
+    }
+    rolled_ = rolled;
   }
   prev_ = pose;
   t_prev_ = in.time_s;

@@ -43,6 +43,14 @@ struct DisplacementParams {
   // the ground after an airborne stretch with such a sample). A single clipped push-off sample of CMU 83_45
   // turned its take-off velocity by 2.5 m/s (docs/METHOD.md, "Take-off velocity"), m/s^2.
   double pelvis_saturation_mps2 = 150.0;
+  // The support foot rolls off: its rate about W's horizontal axes rises through this (heel-off, the foot
+  // turning over its toe). If the root takes off within takeoff_lookback_s of it, the flight starts from the
+  // state at the roll-off, carried by the measured acceleration, not from the chain's in between: the chain
+  // stands on a rigid sole at a toe that leaves the ground before the pelvis reads free fall (docs/METHOD.md,
+  // "Take-off at the roll-off"). <= 0 turns it off, rad/s.
+  double takeoff_roll_rate_radps = 6.0;
+  double takeoff_lookback_s = 0.12;  // the longest roll-off -> take-off stretch carried so, s
+  double takeoff_other_up_m = 0.03;  // ... from a stance on one foot: the other contact this much higher, m
 };
 
 struct DisplacementInput {
@@ -57,6 +65,8 @@ struct DisplacementInput {
   // ground the take-off filter takes the chain's velocity over the frame; in the air, at the next ground frame.
   // The last acceleration is held.
   bool acc_clipped = false;
+  // The support foot's rate about W's horizontal axes (its pitch and roll, not its turn about the vertical), rad/s.
+  double anchor_roll_rate_radps = 0.0;
 };
 
 class PatternAwareDisplacement {
@@ -84,6 +94,13 @@ class PatternAwareDisplacement {
   Eigen::Vector3d pos_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d vel_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d pos_filt_ = Eigen::Vector3d::Zero();  // complementary filter's position
+  // Since the support foot rolled off (takeoff_roll_rate_radps): the state there, carried by eq. 8.
+  bool rolled_ = false;   // the support foot's rate was above the threshold at the last frame
+  bool carry_ = false;    // a roll-off state is being carried
+  double carry_since_ = 0.0;
+  Side carry_side_ = Side::left;
+  Eigen::Vector3d carry_pos_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d carry_vel_ = Eigen::Vector3d::Zero();
 };
 
 // The paper's baseline "INT": double integration (eq. 8) of the pelvis sensor's acceleration in W from rest

@@ -120,6 +120,12 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
   din.airborne = gait_.airborne();
   din.anchor = out_.anchor;
   din.acc_clipped = clipped;
+  {
+    const ImuSample& f = *imu[index(foot(out_.anchor))];
+    const Eigen::Vector3d w_W = q_WB[index(foot(out_.anchor))] * q_BS_[index(foot(out_.anchor))] *
+                                (f.gyr_S.allFinite() ? f.gyr_S : Eigen::Vector3d::Zero());
+    din.anchor_roll_rate_radps = std::hypot(w_W.x(), w_W.y());
+  }
   if (headings_turned) disp_.rebase(out_.pose);
   out_.p_W_root = disp_.update(din);
   out_.p_W_root_int = int_.update(time_s, q_WS * acc_read_S + kGravity_W);
