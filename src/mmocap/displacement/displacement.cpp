@@ -76,8 +76,7 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
       if (in.anchor != carry_side_ || in.acc_clipped || in.time_s - carry_since_ > p_.takeoff_lookback_s) carry_ = false;
     }
     const bool rolled = p_.takeoff_roll_rate_radps > 0 && in.anchor_roll_rate_radps >= p_.takeoff_roll_rate_radps;
-    const Side other = in.anchor == Side::left ? Side::right : Side::left;
-    const bool one_foot = pose.leg(other).contact.z() - pose.leg(in.anchor).contact.z() > p_.takeoff_other_up_m;
+    const bool one_foot = pose.leg(other(in.anchor)).contact.z() - pose.leg(in.anchor).contact.z() > p_.takeoff_other_up_m;
     if (rolled && !rolled_ && !carry_ && !in.acc_clipped && one_foot) {
       carry_ = true;
       carry_since_ = in.time_s;
