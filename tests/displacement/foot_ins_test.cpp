@@ -17,14 +17,15 @@ namespace {
 
 constexpr double kG = mmocap::kGravity_mps2;
 
-// A minimum-jerk step of length L (x) and height 0 at both ends, over T seconds; its acceleration at t.
-Eigen::Vector3d step_acc(double t, double L, double T) {
+// A minimum-jerk step of length L (x) rising by `rise` (z; 0: the same height at both ends), over T seconds; its
+// acceleration at t.
+Eigen::Vector3d step_acc(double t, double L, double T, double rise = 0.0) {
   const double s = t / T;
   const double sdd = (60 * s - 180 * s * s + 120 * s * s * s) / (T * T);
   const double lift = 0.08;  // the foot rises 8 cm in the middle: z = lift * 64 s^3 (1 - s)^3
   const double u = 1 - s;
   const double zdd = lift * 64 * (6 * s * u * u * u - 18 * s * s * u * u + 6 * s * s * s * u) / (T * T);
-  return {L * sdd, 0.0, zdd};
+  return {L * sdd, 0.0, zdd + rise * sdd};
 }
 
 // The foot pitches forward and back once in the swing, theta = A sin(2 pi t / T) about y; its sensor reads
@@ -59,15 +60,15 @@ struct Foot {
       update(q_filter_stand, Eigen::Vector3d(0, 0, kG) + bias, Eigen::Vector3d::Zero());
     }
   }
-  // spin_rad_s adds a steady turn (a foot that never comes to rest).
-  void swing(double L, double T, const Eigen::Vector3d& bias, double spin_rad_s = 0.0) {
+  // spin_rad_s adds a steady turn (a foot that never comes to rest); rise: the step climbs this (a stair), m.
+  void swing(double L, double T, const Eigen::Vector3d& bias, double spin_rad_s = 0.0, double rise = 0.0) {
     const double t0 = t, A = 0.5, w = 2 * std::numbers::pi / T;
     for (double end = t + T; t < end - 1e-9; t += 0.01) {
       const double u = t - t0;
       const double pitch = smooth_pitch ? A * (1 - std::cos(w * u)) / 2 : A * std::sin(w * u);
       const double rate = smooth_pitch ? A * w * std::sin(w * u) / 2 : A * w * std::cos(w * u);
       const Eigen::Quaterniond q(Eigen::AngleAxisd(pitch + spin_rad_s * u, Eigen::Vector3d::UnitY()));
-      const Eigen::Vector3d f_S = q.conjugate() * (step_acc(u, L, T) + Eigen::Vector3d(0, 0, kG)) + bias;
+      const Eigen::Vector3d f_S = q.conjugate() * (step_acc(u, L, T, rise) + Eigen::Vector3d(0, 0, kG)) + bias;
       // The filter's orientation in the swing is deliberately wrong: the strapdown must not use it there.
       update(q_filter_stand, f_S, Eigen::Vector3d(0, rate + spin_rad_s, 0));
     }
@@ -160,6 +161,38 @@ TEST(FootIns, LevelGroundTakesATiltErrorsHeightDriftOff) {
       EXPECT_NEAR(r.ins.position().z(), 0.0, 1e-9);
     } else {
       EXPECT_GT(std::abs(r.ins.position().z()), 0.05);  // three strides' drift: what level_ground removes
+    }
+  }
+}
+
+TEST(FootIns, LevelGroundKeepsAStairsStepsHeight) {
+  // The same 2-degree pitch error, climbing two stairs of 0.17 m risers a stride (0.34 m), then two flat strides:
+  // level_ground keeps each climb (more than level_ground_max_step_m) with its drift, and levels the flat ones.
+  double z_climbed = 0.0;
+  for (bool level : {false, true}) {
+    Foot r{FootIns(FootInsParams{.level_ground = level})};
+    r.q_filter_stand = Eigen::Quaterniond(Eigen::AngleAxisd(2.0 * std::numbers::pi / 180, Eigen::Vector3d::UnitY()));
+    r.stand(1.0, Eigen::Vector3d::Zero());
+    for (int k = 0; k < 3; ++k) {
+      r.swing(0.6, 0.6, Eigen::Vector3d::Zero(), 0.0, 0.34);
+      r.stand(0.5, Eigen::Vector3d::Zero());
+    }
+    ASSERT_TRUE(r.ins.standing());
+    EXPECT_NEAR(r.ins.position().z(), 3 * 0.34, 0.08) << "level_ground " << level;  // the stairs' height kept
+    if (!level) {
+      z_climbed = r.ins.position().z();
+    } else {
+      EXPECT_NEAR(r.ins.position().z(), z_climbed, 1e-9);  // the same: no climb was levelled
+    }
+    const double z_top = r.ins.position().z();
+    for (int k = 0; k < 2; ++k) {
+      r.swing(0.7, 0.6, Eigen::Vector3d::Zero());
+      r.stand(0.5, Eigen::Vector3d::Zero());
+    }
+    if (level) {
+      EXPECT_NEAR(r.ins.position().z(), z_top, 1e-9);  // the flat strides at the stairs' top
+    } else {
+      EXPECT_GT(std::abs(r.ins.position().z() - z_top), 0.03);  // their drift, 2.4 cm a stride
     }
   }
 }

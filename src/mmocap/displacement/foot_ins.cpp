@@ -18,6 +18,11 @@ bool still_sample(const FootInsParams& params, double g_mps2, const Eigen::Vecto
   return omega_S.norm() < params.max_gyro_rad_s && std::abs(f_S.norm() - g_mps2) < params.max_acc_deviation_m_s2;
 }
 
+double level_stance(const FootInsParams& params, double z_stand_m, double z_m) {
+  const bool level = params.level_ground && std::abs(z_m - z_stand_m) <= params.level_ground_max_step_m;
+  return level ? z_stand_m : z_m;
+}
+
 void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::Vector3d& f_S,
                    const Eigen::Vector3d& omega_S, const Eigen::Vector3d& p_W_start, bool at_rest, bool with_chain,
                    const Eigen::Vector3d& v_W_rest) {
@@ -78,7 +83,7 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
       const double T = t_last - swing_t0_;
       if (T > 0 && T <= params_.max_swing_s) {
         p_W_ -= (v_ - v_W_rest) / swing_weight_ * swing_moment_;
-        if (params_.level_ground) p_W_.z() = p_stand_.z();
+        p_W_.z() = level_stance(params_, p_stand_.z(), p_W_.z());
       } else if (T > params_.max_swing_s) {
         p_W_ = p_stand_;
         ++epoch_;

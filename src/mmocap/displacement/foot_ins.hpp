@@ -28,7 +28,8 @@
 // 3 cm for a 2 s swing and 12 cm, the anchoring's observation_m, for 3 s. Hence 3 s (it was 2 s): a foot held up
 // through a hop (skipping) swings 2.2 s, and the anchoring's gate catches a swing that went wrong.
 // With level_ground (an explicit assumption, off by default) each stance is put at the height of the one before
-// it: the swing's height error at landing comes off like its velocity's. With error_growth_per_rad > 0 the end
+// it: the swing's height error at landing comes off like its velocity's; a landing more than
+// level_ground_max_step_m above or below is a stair's step (or a kerb) and keeps its height (level_stance()). With error_growth_per_rad > 0 the end
 // error is taken as growing with the foot's rotation as well as with time (W(t) below instead of t - t0).
 // A clipped run (an axis at saturation_mps2) loses part of an impulse; where the caller gives the chain's position
 // of the sensor (update_with_chain), the lost part is restored when the run ends: the chain's velocity change
@@ -49,8 +50,13 @@ struct FootInsParams {
   double max_swing_s = 3.0;             // a longer swing is not integrated (the strapdown's error grows as t^3)
   double gravity_time_constant_s = 2.0; // the exponential mean of |f| while standing
   // Assume level ground: every stance at the height of the one before it (the swing's vertical error at
-  // landing taken off its path like the velocity's). Wrong on stairs, ramps and hills; off by default.
+  // landing taken off its path like the velocity's). Wrong on ramps and hills; off by default.
   bool level_ground = false;
+  // ... except where the landing is more than this above or below that stance: a step up or down (stairs, a
+  // kerb), whose height is kept. Building codes' stair risers are 10-20 cm (the US IBC's least 4 in, 0.102 m),
+  // and a foot climbs one or two a stride; the flat walks' strapdown drifts 0-7 cm a stride in height (x-io's
+  // loops, gaitmap's walk: 95 % under 7 cm), m.
+  double level_ground_max_step_m = 0.10;
   // An axis of f_S this large is taken as clipped (most body-worn MEMS accelerometers saturate at 16 g,
   // 157 m/s^2): the swing it was in lost part of an impulse (swing_untrusted()), m/s^2. The path is unchanged.
   double saturation_mps2 = 150.0;
@@ -81,6 +87,10 @@ struct FootInsParams {
 // The still test of one sample: |omega_S| < max_gyro_rad_s and ||f_S| - g| < max_acc_deviation_m_s2, g the
 // foot's own |f| at rest (m/s^2). A foot stands once its samples have been still for min_still_s in a row.
 bool still_sample(const FootInsParams& params, double g_mps2, const Eigen::Vector3d& f_S, const Eigen::Vector3d& omega_S);
+
+// The height of a landing at z_m after a stance at z_stand_m: with level_ground that stance's height unless the
+// landing is more than level_ground_max_step_m above or below it (a step), else z_m itself, m.
+double level_stance(const FootInsParams& params, double z_stand_m, double z_m);
 
 class FootIns {
  public:

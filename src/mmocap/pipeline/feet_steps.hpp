@@ -128,7 +128,7 @@ bool correct_landing(Rows& rows, std::size_t last_stand, std::size_t last, std::
   }
   // Where the landing goes beyond that: foot_ins.level_ground's height, spread linearly in time.
   Eigen::Vector3d target = smoothed ? rows.p(last) : Eigen::Vector3d(ins.position() + shift);
-  if (smoothed && fp.level_ground) target.z() = rows.p(last_stand).z();
+  if (smoothed) target.z() = displacement::level_stance(fp, rows.p(last_stand).z(), target.z());
   const Eigen::Vector3d rest = target - rows.p(last);
   for (std::size_t j = last_stand + 1; j <= last; ++j) rows.p(j) += rest * (rows.t(j) - t0) / T;
   shift = target - ins.position();

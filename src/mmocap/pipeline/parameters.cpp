@@ -162,6 +162,11 @@ constexpr std::array kFields = {
     Field{"foot_ins.error_growth_per_rad", [](PipelineParams& p) -> double& { return p.foot_ins.error_growth_per_rad; },
           "a swing's velocity error grows at 1 + this x the foot's rotation so far (0: linearly in time), 1/rad",
           kNonNegative},
+    Field{"foot_ins.level_ground_max_step_m",
+          [](PipelineParams& p) -> double& { return p.foot_ins.level_ground_max_step_m; },
+          "with --level-ground, a landing more than this above or below the stance before is a step (stairs, a "
+          "kerb) and keeps its height, m",
+          kNonNegative},
     Field{"foot_ins.sensor_height_m", [](PipelineParams& p) -> double& { return p.foot_ins.sensor_height_m; },
           "the foot sensor above the sole, where a rolling foot's least-motion instant has its velocity omega x this "
           "height (feet alone, without a body file), m",
