@@ -197,6 +197,35 @@ TEST(FootIns, LevelGroundKeepsAStairsStepsHeight) {
   }
 }
 
+TEST(FootIns, AStanceEndsWhereTheFootsOwnVelocityLeavesRest) {
+  // A slow start: 0.4 s at 0.7 m/s^2 forward (|f| 0.025 m/s^2 over g: the still test calls it standing), 0.28 m/s
+  // and 5.6 cm by then, then a swing of 0.6 s (up to 3 m/s) to rest. The still test's stance ends 0.4 s late; with
+  // stance_end_band_mps the swing starts where the foot's velocity left rest, with that velocity and distance.
+  double x_true = 0.0, x_end[2] = {0.0, 0.0};
+  for (int with = 0; with < 2; ++with) {
+    Foot r{FootIns(FootInsParams{.stance_end_band_mps = with ? 0.01 : 0.0})};
+    r.stand(1.0, Eigen::Vector3d::Zero());
+    double v = 0.0, x = 0.0, a_prev = 0.0;  // the true motion, integrated as the strapdown does
+    const auto move = [&](double a) {
+      r.update(Eigen::Quaterniond::Identity(), Eigen::Vector3d(a, 0, kG), Eigen::Vector3d::Zero());
+      v += 0.5 * (a + a_prev) * 0.01;
+      x += v * 0.01;
+      a_prev = a;
+      r.t += 0.01;
+    };
+    for (int k = 0; k < 40; ++k) move(0.7);
+    EXPECT_TRUE(r.ins.standing());  // still, by the still test
+    const double T = 0.6, w = 2 * std::numbers::pi / T;
+    for (double u = 0.01; u < T - 1e-9; u += 0.01) move(-(0.28 / T) * (1 - std::cos(w * u)) + 30 * std::sin(w * u));
+    for (int k = 0; k < 50; ++k) move(0.0);
+    ASSERT_TRUE(r.ins.standing());
+    x_true = x;
+    x_end[with] = r.ins.position().x();
+  }
+  EXPECT_GT(std::abs(x_end[0] - x_true), 0.08);  // the still test's: the start's 0.28 m/s and 5.6 cm lost
+  EXPECT_NEAR(x_end[1], x_true, 0.01);
+}
+
 // A swing whose accelerometer clipped is untrusted only if it also ends with a large velocity error: the same
 // step with a y bias of 1 m/s^2 (0.6 m/s at the end of its 0.6 s), with and without a clipped sample.
 TEST(FootIns, AClippedSwingWithALargeEndErrorIsUntrusted) {

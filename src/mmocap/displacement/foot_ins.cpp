@@ -12,6 +12,8 @@ namespace {
 // restarts at the position the chain gives (p_W_start) and epoch() counts up, so the anchoring bridges the gap with
 // the other sensors instead of trusting one acceleration over the whole gap (docs/RELIABILITY.md), s.
 constexpr double kMaxGap_s = 0.1;
+// How long the foot's velocity stays within stance_end_band_mps to be at rest (FootInsParams), s.
+constexpr double kStanceEndWindow_s = 0.1;
 }  // namespace
 
 bool still_sample(const FootInsParams& params, double g_mps2, const Eigen::Vector3d& f_S, const Eigen::Vector3d& omega_S) {
@@ -47,6 +49,7 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
     p_chain_prev_ = p_W_start;
     dv_chain_.setZero();
     clip_samples_ = 0;
+    stance_count_ = 0;
     return;
   }
   const double dt = time_s - t_prev_;
@@ -89,6 +92,12 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
         ++epoch_;
       }
     }
+    if (!standing_) stance_count_ = 0;  // a new stance
+    if (params_.stance_end_band_mps > 0) {
+      stance_[stance_next_] = {a_W, dt};
+      stance_next_ = (stance_next_ + 1) % kStanceEndHistory;
+      stance_count_ = std::min(stance_count_ + 1, kStanceEndHistory);
+    }
     standing_ = true;
     clipped_ = false;
     restored_.setZero();
@@ -103,6 +112,11 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
       g_ += k * (f_norm - g_);
     }
   } else {
+    if (standing_ && params_.stance_end_band_mps > 0) {
+      Eigen::Vector3d d_W;
+      stance_end_motion(v_, d_W);
+      p_W_ += d_W;
+    }
     standing_ = false;
     v_ += 0.5 * (a_W + a_prev_) * dt;
     p_W_ += v_ * dt;
@@ -139,6 +153,39 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
     chain_valid_ = true;
   }
   a_prev_ = a_W;
+}
+
+void FootIns::stance_end_motion(Eigen::Vector3d& v_W, Eigen::Vector3d& d_W) const {
+  v_W = v_;
+  d_W.setZero();
+  // V[k]: the velocity at the stance's sample k less that at its last (k = 0 the last, going back), m/s.
+  Eigen::Vector3d V[kStanceEndHistory];
+  double age[kStanceEndHistory];  // the time from sample k to the last, s
+  const auto at = [&](int k) -> const StanceSample& {
+    return stance_[(stance_next_ - 1 - k + 2 * kStanceEndHistory) % kStanceEndHistory];
+  };
+  V[0].setZero();
+  age[0] = 0.0;
+  for (int k = 1; k < stance_count_; ++k) {
+    V[k] = V[k - 1] - 0.5 * (at(k - 1).a_W + at(k).a_W) * at(k - 1).dt;
+    age[k] = age[k - 1] + at(k - 1).dt;
+  }
+  // The latest sample k that ends a window of stance_end_window_s in which the velocity stayed within the band.
+  for (int k = 0; k < stance_count_; ++k) {
+    bool rest = false;
+    for (int j = k + 1; j < stance_count_; ++j) {
+      if ((V[j] - V[k]).norm() >= params_.stance_end_band_mps) break;
+      if (age[j] - age[k] >= kStanceEndWindow_s - 1e-9) {
+        rest = true;
+        break;
+      }
+    }
+    if (!rest) continue;
+    // At rest at k: the velocity at the last sample is -V[k], at each sample i since V[i] - V[k].
+    v_W = v_ - V[k];
+    for (int i = k - 1; i >= 0; --i) d_W += (V[i] - V[k]) * at(i).dt;
+    return;
+  }
 }
 
 void FootIns::restore_clipped_impulse(double time_s, double dt, const Eigen::Vector3d& p_W_chain) {

@@ -82,6 +82,13 @@ struct FootInsParams {
   // (the foot's ankle height plus the sensor's height in B); the default is FootGeometry's ankle height with the
   // default mounting (default_sensor_position: at ankle height). FootIns itself does not use it.
   double sensor_height_m = 0.08;
+  // A stance ends where the foot's own velocity leaves rest, not where the still test ends (a slow start of a
+  // swing: the still test lets up to max_acc_deviation_m_s2 of |f| through, and a foot that speeds up at
+  // 0.7 m/s^2 changes |f| by 0.025 m/s^2): at the still test's end the strapdown's velocity is integrated back
+  // through the stance's last samples (kStanceEndHistory of them), and the swing starts from the velocity and
+  // the distance since the latest sample that ends 0.1 s in which that velocity changed by less than this (the
+  // foot at rest); 0: off, the swing starts at rest where the still test ends, m/s.
+  double stance_end_band_mps = 0.0;
 };
 
 // The still test of one sample: |omega_S| < max_gyro_rad_s and ||f_S| - g| < max_acc_deviation_m_s2, g the
@@ -94,6 +101,9 @@ double level_stance(const FootInsParams& params, double z_stand_m, double z_m);
 
 class FootIns {
  public:
+  // The stance's last samples kept for stance_end_band_mps (2.5 s at 204.8 Hz, 0.5 s at 1 kHz); 16 kB.
+  static constexpr int kStanceEndHistory = 512;
+
   explicit FootIns(const FootInsParams& params = {}) : params_(params) {}
 
   // One frame. A sample with a non-finite f_S or omega_S is skipped (a dropped sample). Starts at p_W_start.
@@ -149,6 +159,9 @@ class FootIns {
             const Eigen::Vector3d& v_W_rest);
   // At the end of a clipped run: what the clipped samples lost, from the chain's velocity (update_with_chain).
   void restore_clipped_impulse(double time_s, double dt, const Eigen::Vector3d& p_W_chain);
+  // At the still test's end: where the foot really left rest (stance_end_band_mps), its velocity now and the
+  // distance it moved since, from the stance's kept samples; zero where it was at rest at the stance's end.
+  void stance_end_motion(Eigen::Vector3d& v_W, Eigen::Vector3d& d_W) const;
 
   FootInsParams params_;
   bool started_ = false;
@@ -183,6 +196,14 @@ class FootIns {
   Eigen::Quaterniond clip_q_ = Eigen::Quaterniond::Identity();
   double clip_time_sum_ = 0.0;
   Eigen::Vector3d restored_ = Eigen::Vector3d::Zero();  // the impulses restored in this swing, m/s
+  // The current stance's last samples (a ring): a_W = q_WS f_S - g e_z and the step to it, for stance_end_band_mps.
+  struct StanceSample {
+    Eigen::Vector3d a_W;
+    double dt;
+  };
+  StanceSample stance_[kStanceEndHistory]{};
+  int stance_count_ = 0;  // how many of the stance's samples are kept (at most kStanceEndHistory)
+  int stance_next_ = 0;   // where the next goes
 };
 
 }  // namespace mmocap::displacement

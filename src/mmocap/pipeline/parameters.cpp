@@ -167,6 +167,11 @@ constexpr std::array kFields = {
           "with --level-ground, a landing more than this above or below the stance before is a step (stairs, a "
           "kerb) and keeps its height, m",
           kNonNegative},
+    Field{"foot_ins.stance_end_band_mps",
+          [](PipelineParams& p) -> double& { return p.foot_ins.stance_end_band_mps; },
+          "a swing starts where the foot's velocity, integrated back through its stance, last stayed within this for "
+          "0.1 s (0: where the still test ends), m/s",
+          kNonNegative},
     Field{"foot_ins.sensor_height_m", [](PipelineParams& p) -> double& { return p.foot_ins.sensor_height_m; },
           "the foot sensor above the sole, where a rolling foot's least-motion instant has its velocity omega x this "
           "height (feet alone, without a body file), m",
