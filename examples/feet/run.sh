@@ -26,6 +26,16 @@ for f in short long; do
   echo "${f}_walk.csv --level-ground: mmocap ${line#*: }"
 done
 
+echo "== --level-ground on gaitmap's stairs (no truth; a landing over 0.10 m off its stance keeps its height): end heights"
+for f in up down; do
+  for lg in "" --level-ground; do
+    "$mmocap" gait $lg "$data/gaitmap/imu_sample_healthy_stair_$f.csv" -o "$out/stair.csv" \
+      --trajectory "$out/stair.traj.csv" --force > /dev/null
+    echo "stair_$f ${lg:-(default)}: $(python3 -c 'import csv,sys; r=list(csv.DictReader(open(sys.argv[1])))[-1]
+print("left %.2f m, right %.2f m" % (float(r["foot_l_pz"]), float(r["foot_r_pz"])))' "$out/stair.traj.csv")"
+  done
+done
+
 echo "== gaitmap 2 x 20 m walk (both feet, mocap truth)"
 "$mmocap" gait "$data/gaitmap/imu_sample.csv" -o "$out/gaitmap.csv" > /dev/null
 python3 "$here/compare.py" gaitmap "$out/gaitmap.csv" "$data/gaitmap"
@@ -60,6 +70,16 @@ for mode in smoothed causal; do
   done
 done
 
+echo "== opt-in: a stance ends where the foot's own velocity leaves rest (--param foot_ins.stance_end_band_mps=0.01;"
+echo "   set looking at CMU 131_01 seed 1, the rest held out): gaitmap's stride lengths and x-io's loops"
+"$mmocap" gait "$data/gaitmap/imu_sample.csv" --param foot_ins.stance_end_band_mps=0.01 -o "$out/gaitmap-se.csv" > /dev/null
+python3 "$here/compare.py" gaitmap "$out/gaitmap-se.csv" "$data/gaitmap" | sed -n 2p
+for f in short long; do
+  line=$("$mmocap" gait "$data/xio-gait-tracking/${f}_walk.csv" --param foot_ins.stance_end_band_mps=0.01 \
+    -o "$out/$f-se.csv" | grep "ends")
+  echo "${f}_walk.csv stance_end_band_mps=0.01: mmocap ${line#*: }"
+done
+
 echo "== simulated (mems noise, 200 Hz; the feet only), stride length against the simulator's foot truth"
 for scenario in walk-line walk-circle run; do
   for seed in 1 2 3; do
@@ -90,6 +110,9 @@ for clip in cmu_16_15_walk cmu_131_01_start_walk_stop_meters cmu_09_03_run cmu_1
     "$mmocap" gait --zupt-filter smoothed "$out/$clip.csv" -o "$out/$clip.zf.csv" > /dev/null
     echo -n "$clip --zupt-filter smoothed: "
     python3 "$here/compare.py" truth "$out/$clip.zf.csv" "$out/$clip.truth.csv" | cut -d: -f2-
+    "$mmocap" gait "$out/$clip.csv" --param foot_ins.stance_end_band_mps=0.01 -o "$out/$clip.se.csv" > /dev/null
+    echo -n "$clip stance_end_band_mps=0.01: "
+    python3 "$here/compare.py" truth "$out/$clip.se.csv" "$out/$clip.truth.csv" | cut -d: -f2-
   else
     echo "refused: ${msg#*: error: }" | cut -c1-200
   fi
