@@ -170,7 +170,7 @@ void FootIns::stance_end_motion(Eigen::Vector3d& v_W, Eigen::Vector3d& d_W) cons
     V[k] = V[k - 1] - 0.5 * (at(k - 1).a_W + at(k).a_W) * at(k - 1).dt;
     age[k] = age[k - 1] + at(k - 1).dt;
   }
-  // The latest sample k that ends a window of stance_end_window_s in which the velocity stayed within the band.
+  // The latest sample k that ends kStanceEndWindow_s in which the velocity stayed within the band: at rest.
   for (int k = 0; k < stance_count_; ++k) {
     bool rest = false;
     for (int j = k + 1; j < stance_count_; ++j) {

@@ -29,8 +29,10 @@
 // through a hop (skipping) swings 2.2 s, and the anchoring's gate catches a swing that went wrong.
 // With level_ground (an explicit assumption, off by default) each stance is put at the height of the one before
 // it: the swing's height error at landing comes off like its velocity's; a landing more than
-// level_ground_max_step_m above or below is a stair's step (or a kerb) and keeps its height (level_stance()). With error_growth_per_rad > 0 the end
-// error is taken as growing with the foot's rotation as well as with time (W(t) below instead of t - t0).
+// level_ground_max_step_m above or below is a stair's step (or a kerb) and keeps its height (level_stance()).
+// With error_growth_per_rad > 0 the end error is taken as growing with the foot's rotation as well as with time
+// (W(t) below instead of t - t0). With stance_end_band_mps > 0 a swing starts where the foot's own velocity
+// left rest inside what the still test calls its stance, with the velocity and distance gained since.
 // A clipped run (an axis at saturation_mps2) loses part of an impulse; where the caller gives the chain's position
 // of the sensor (update_with_chain), the lost part is restored when the run ends: the chain's velocity change
 // across the run less the strapdown's, less the chain's own noise (clip_chain_noise_mps), along the clipped axes,
