@@ -28,8 +28,11 @@
 // 3 cm for a 2 s swing and 12 cm, the anchoring's observation_m, for 3 s. Hence 3 s (it was 2 s): a foot held up
 // through a hop (skipping) swings 2.2 s, and the anchoring's gate catches a swing that went wrong.
 // With level_ground (an explicit assumption, off by default) each stance is put at the height of the one before
-// it: the swing's height error at landing comes off like its velocity's. With error_growth_per_rad > 0 the end
-// error is taken as growing with the foot's rotation as well as with time (W(t) below instead of t - t0).
+// it: the swing's height error at landing comes off like its velocity's; a landing more than
+// level_ground_max_step_m above or below is a stair's step (or a kerb) and keeps its height (level_stance()).
+// With error_growth_per_rad > 0 the end error is taken as growing with the foot's rotation as well as with time
+// (W(t) below instead of t - t0). With stance_end_band_mps > 0 a swing starts where the foot's own velocity
+// left rest inside what the still test calls its stance, with the velocity and distance gained since.
 // A clipped run (an axis at saturation_mps2) loses part of an impulse; where the caller gives the chain's position
 // of the sensor (update_with_chain), the lost part is restored when the run ends: the chain's velocity change
 // across the run less the strapdown's, less the chain's own noise (clip_chain_noise_mps), along the clipped axes,
@@ -49,8 +52,13 @@ struct FootInsParams {
   double max_swing_s = 3.0;             // a longer swing is not integrated (the strapdown's error grows as t^3)
   double gravity_time_constant_s = 2.0; // the exponential mean of |f| while standing
   // Assume level ground: every stance at the height of the one before it (the swing's vertical error at
-  // landing taken off its path like the velocity's). Wrong on stairs, ramps and hills; off by default.
+  // landing taken off its path like the velocity's). Wrong on ramps and hills; off by default.
   bool level_ground = false;
+  // ... except where the landing is more than this above or below that stance: a step up or down (stairs, a
+  // kerb), whose height is kept. Building codes' stair risers are 10-20 cm (the US IBC's least 4 in, 0.102 m),
+  // and a foot climbs one or two a stride; the flat walks' strapdown drifts 0-7 cm a stride in height (x-io's
+  // loops, gaitmap's walk: 95 % under 7 cm), m.
+  double level_ground_max_step_m = 0.10;
   // An axis of f_S this large is taken as clipped (most body-worn MEMS accelerometers saturate at 16 g,
   // 157 m/s^2): the swing it was in lost part of an impulse (swing_untrusted()), m/s^2. The path is unchanged.
   double saturation_mps2 = 150.0;
@@ -76,14 +84,28 @@ struct FootInsParams {
   // (the foot's ankle height plus the sensor's height in B); the default is FootGeometry's ankle height with the
   // default mounting (default_sensor_position: at ankle height). FootIns itself does not use it.
   double sensor_height_m = 0.08;
+  // A stance ends where the foot's own velocity leaves rest, not where the still test ends (a slow start of a
+  // swing: the still test lets up to max_acc_deviation_m_s2 of |f| through, and a foot that speeds up at
+  // 0.7 m/s^2 changes |f| by 0.025 m/s^2): at the still test's end the strapdown's velocity is integrated back
+  // through the stance's last samples (kStanceEndHistory of them), and the swing starts from the velocity and
+  // the distance since the latest sample that ends 0.1 s in which that velocity changed by less than this (the
+  // foot at rest); 0: off, the swing starts at rest where the still test ends, m/s.
+  double stance_end_band_mps = 0.0;
 };
 
 // The still test of one sample: |omega_S| < max_gyro_rad_s and ||f_S| - g| < max_acc_deviation_m_s2, g the
 // foot's own |f| at rest (m/s^2). A foot stands once its samples have been still for min_still_s in a row.
 bool still_sample(const FootInsParams& params, double g_mps2, const Eigen::Vector3d& f_S, const Eigen::Vector3d& omega_S);
 
+// The height of a landing at z_m after a stance at z_stand_m: with level_ground that stance's height unless the
+// landing is more than level_ground_max_step_m above or below it (a step), else z_m itself, m.
+double level_stance(const FootInsParams& params, double z_stand_m, double z_m);
+
 class FootIns {
  public:
+  // The stance's last samples kept for stance_end_band_mps (2.5 s at 204.8 Hz, 0.5 s at 1 kHz); 16 kB.
+  static constexpr int kStanceEndHistory = 512;
+
   explicit FootIns(const FootInsParams& params = {}) : params_(params) {}
 
   // One frame. A sample with a non-finite f_S or omega_S is skipped (a dropped sample). Starts at p_W_start.
@@ -139,6 +161,9 @@ class FootIns {
             const Eigen::Vector3d& v_W_rest);
   // At the end of a clipped run: what the clipped samples lost, from the chain's velocity (update_with_chain).
   void restore_clipped_impulse(double time_s, double dt, const Eigen::Vector3d& p_W_chain);
+  // At the still test's end: where the foot really left rest (stance_end_band_mps), its velocity now and the
+  // distance it moved since, from the stance's kept samples; zero where it was at rest at the stance's end.
+  void stance_end_motion(Eigen::Vector3d& v_W, Eigen::Vector3d& d_W) const;
 
   FootInsParams params_;
   bool started_ = false;
@@ -173,6 +198,14 @@ class FootIns {
   Eigen::Quaterniond clip_q_ = Eigen::Quaterniond::Identity();
   double clip_time_sum_ = 0.0;
   Eigen::Vector3d restored_ = Eigen::Vector3d::Zero();  // the impulses restored in this swing, m/s
+  // The current stance's last samples (a ring): a_W = q_WS f_S - g e_z and the step to it, for stance_end_band_mps.
+  struct StanceSample {
+    Eigen::Vector3d a_W;
+    double dt;
+  };
+  StanceSample stance_[kStanceEndHistory]{};
+  int stance_count_ = 0;  // how many of the stance's samples are kept (at most kStanceEndHistory)
+  int stance_next_ = 0;   // where the next goes
 };
 
 }  // namespace mmocap::displacement
