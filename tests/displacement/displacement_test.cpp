@@ -141,12 +141,12 @@ TEST(Displacement, FlightIsBallisticFromTheTakeOffVelocity) {
   EXPECT_LT((p - expected).norm(), 1e-9);
 }
 
-// A clipped pelvis sample is no measurement: the take-off filter takes the chain's velocity over that frame
-// instead of integrating it (and holds the last acceleration). The same spike, taken as a measurement, leaves
+// A clipped pelvis sample is no measurement along its clipped axis: the take-off filter holds the last
+// acceleration and, at the next measured sample, takes the chain's velocity over that frame along that axis. The same spike, taken as a measurement, leaves
 // the velocity off by a quarter metre per second half a second later (the 1 Hz crossover is slow to forget it).
 TEST(Displacement, AClippedAccelerometerSampleGivesWayToTheChainsVelocity) {
   const auto model = corner_model();
-  auto velocity_error = [&](bool flag_clipped) {
+  auto velocity_error = [&](bool flag_clipped, const Eigen::Vector3d& axis_W) {
     PatternAwareDisplacement disp(model, DisplacementParams{0.0, 1.0});
     const double rate = 100.0;
     const double omega = 0.5;  // rad/s, a rigid pivot about the left toe as above
@@ -156,14 +156,15 @@ TEST(Displacement, AClippedAccelerometerSampleGivesWayToTheChainsVelocity) {
       if (i == 150) {  // one sample at the sensor's range, far from the truth
         f.in.a_W_root = Eigen::Vector3d(-157.0, 0.0, 0.0);
         f.in.acc_clipped = flag_clipped;
+        if (flag_clipped) f.in.clipped_W = axis_W * axis_W.transpose();
       }
       disp.update(f.in);
       v_truth = f.v_root;
     }
     return (disp.velocity() - v_truth).norm();
   };
-  EXPECT_LT(velocity_error(true), 0.05);
-  EXPECT_GT(velocity_error(false), 0.2);
+  EXPECT_LT(velocity_error(true, Eigen::Vector3d::UnitX()), 0.05);
+  EXPECT_GT(velocity_error(false, Eigen::Vector3d::UnitX()), 0.2);
 }
 
 // The support foot rolls off (its rate about the horizontal rises through takeoff_roll_rate_radps) while the

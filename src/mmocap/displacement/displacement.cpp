@@ -22,6 +22,10 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
   }
   const double dt = in.time_s - t_prev_;
   const bool flight = in.airborne;
+  if (in.acc_clipped) {  // no measurement along these axes until the next sample (held meanwhile)
+    acc_lost_ = true;
+    lost_W_ = in.clipped_W;
+  }
   if (flight) {
     if (!airborne_) {
       airborne_ = true;  // vel_ holds the take-off velocity from the ground filter ...
@@ -36,7 +40,6 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
     pos_ += (vel_ + (2.0 * a_prev_ + a) * (dt / 6.0)) * dt;
     vel_ += 0.5 * (a_prev_ + a) * dt;
     pos_filt_ = pos_;
-    acc_lost_ = acc_lost_ || in.acc_clipped;
   } else {
     airborne_ = false;
     const Eigen::Vector3d pos_before = pos_;
@@ -51,13 +54,7 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
       pos_.z() += gain * (floor_z_ - pose.leg(s).contact.z() - pos_.z());
     }
     // Complementary filter: the chain's position, with the measured acceleration for what is faster.
-    if (dt > 0 && (in.acc_clipped || acc_lost_)) {
-      // The accelerometer clipped at this frame (or in the airborne stretch that just ended): the velocity is
-      // the chain's over the frame.
-      vel_ = (pos_ - pos_before) / dt;
-      pos_filt_ = pos_;
-      acc_lost_ = false;
-    } else if (dt > 0) {
+    if (dt > 0) {
       const double w = 2.0 * std::numbers::pi * p_.velocity_bandwidth_hz;
       const double kp = 2.0 * w;  // critically damped: 2 zeta w with zeta = 1
       const double kv = w * w;
@@ -67,6 +64,15 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
       const double gp = std::min(1.0, kp * dt);
       pos_filt_ += gp * e;
       vel_ += (kv * dt) * e;
+    }
+    if (dt > 0 && acc_lost_ && !in.acc_clipped) {
+      // The first measured sample after a clipped one (on the ground, or after the airborne stretch that had
+      // it): along the clipped axes the velocity is the chain's over this frame, past the clipped frame (the
+      // clip's pelvis may step there, and the chain's velocity at the step's peak is no take-off velocity);
+      // along the axes the sensor measured, the filter's own.
+      vel_ += lost_W_ * ((pos_ - pos_before) / dt - vel_);
+      pos_filt_ += lost_W_ * (pos_ - pos_filt_);
+      acc_lost_ = false;
     }
     // The support foot's roll-off: keep its state, carried by the measured acceleration, for a take-off soon
     // after it. A change of support, a clipped sample or the lookback passing drops it.

@@ -37,11 +37,12 @@ struct DisplacementParams {
   // 0.022 / 0.034 m, 1 Hz 0.010 / 0.024 m (docs/METHOD.md).
   double velocity_bandwidth_hz = 1.0;
   // A pelvis accelerometer sample with an axis at or beyond this has clipped at the sensor's range (16 g,
-  // 157 m/s^2, on most body-worn MEMS): it is no measurement of the root's acceleration. The pipeline holds the
-  // last unclipped one instead, as for a dropped sample (the gait pattern and this stage; INT takes the sample
-  // as read), and the take-off filter takes the chain's velocity over that frame (or over the first frame on
-  // the ground after an airborne stretch with such a sample). A single clipped push-off sample of CMU 83_45
-  // turned its take-off velocity by 2.5 m/s (docs/METHOD.md, "Take-off velocity"), m/s^2.
+  // 157 m/s^2, on most body-worn MEMS): it is no measurement of the root's acceleration along that axis. The
+  // pipeline holds the last unclipped one instead, as for a dropped sample (the gait pattern and this stage; INT
+  // takes the sample as read), and at the next measured sample on the ground (or the first ground frame after an
+  // airborne stretch with such a sample) the take-off filter takes the chain's velocity over that frame along
+  // the clipped axes. A single clipped push-off sample of CMU 83_45 turned its take-off velocity by 2.5 m/s
+  // (docs/METHOD.md, "A clipped pelvis sample is no measurement"), m/s^2.
   double pelvis_saturation_mps2 = 150.0;
   // The support foot rolls off: its rate about W's horizontal axes rises through this (heel-off, the foot
   // turning over its toe). If the root takes off within takeoff_lookback_s of it, the flight starts from the
@@ -61,10 +62,12 @@ struct DisplacementInput {
   Phase phase = Phase::stand;
   bool airborne = false;                               // integrate (eq. 8) instead of the chain
   Side anchor = Side::left;                            // support leg
-  // a_W_root is no measurement at this frame (the pelvis accelerometer clipped, pelvis_saturation_mps2): on the
-  // ground the take-off filter takes the chain's velocity over the frame; in the air, at the next ground frame.
-  // The last acceleration is held.
+  // a_W_root is no measurement at this frame (the pelvis accelerometer clipped, pelvis_saturation_mps2): the last
+  // acceleration is held, and at the next measured sample on the ground the take-off filter takes the chain's
+  // velocity over that frame along the clipped axes (clipped_W).
   bool acc_clipped = false;
+  // The clipped sensor axes' directions in W: the sum of their outer products (a projection; zero when none).
+  Eigen::Matrix3d clipped_W = Eigen::Matrix3d::Zero();
   // The support foot's rate about W's horizontal axes (its pitch and roll, not its turn about the vertical), rad/s.
   double anchor_roll_rate_radps = 0.0;
 };
@@ -87,6 +90,7 @@ class PatternAwareDisplacement {
   bool started_ = false;
   bool airborne_ = false;
   bool acc_lost_ = false;  // a clipped sample in the air since the last frame on the ground
+  Eigen::Matrix3d lost_W_ = Eigen::Matrix3d::Zero();  // the last clipped sample's clipped_W
   double t_prev_ = 0.0;
   double floor_z_ = 0.0;
   kinematics::BodyPose prev_;

@@ -123,6 +123,13 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
   din.airborne = gait_.airborne();
   din.anchor = out_.anchor;
   din.acc_clipped = clipped;
+  if (clipped) {  // the clipped axes' directions in W
+    const Eigen::Matrix3d R_WS = q_WS.toRotationMatrix();
+    for (int i = 0; i < 3; ++i) {
+      if (std::abs(acc_read_S(i)) < params_.displacement.pelvis_saturation_mps2) continue;
+      din.clipped_W += R_WS.col(i) * R_WS.col(i).transpose();
+    }
+  }
   {
     const ImuSample& f = *imu[index(foot(out_.anchor))];
     const Eigen::Vector3d w_W = q_WB[index(foot(out_.anchor))] * q_BS_[index(foot(out_.anchor))] *
