@@ -89,7 +89,7 @@ class PatternAwareDisplacement {
   DisplacementParams p_;
   bool started_ = false;
   bool airborne_ = false;
-  bool acc_lost_ = false;  // a clipped sample in the air since the last frame on the ground
+  bool acc_lost_ = false;  // a clipped sample not yet followed by a measured one on the ground
   Eigen::Matrix3d lost_W_ = Eigen::Matrix3d::Zero();  // the last clipped sample's clipped_W
   double t_prev_ = 0.0;
   double floor_z_ = 0.0;
