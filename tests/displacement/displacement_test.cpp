@@ -142,8 +142,9 @@ TEST(Displacement, FlightIsBallisticFromTheTakeOffVelocity) {
 }
 
 // A clipped pelvis sample is no measurement along its clipped axis: the take-off filter holds the last
-// acceleration and, at the next measured sample, takes the chain's velocity over that frame along that axis. The same spike, taken as a measurement, leaves
-// the velocity off by a quarter metre per second half a second later (the 1 Hz crossover is slow to forget it).
+// acceleration and, at the next measured sample, takes the chain's velocity over that frame along that axis.
+// The same spike, taken as a measurement, leaves the velocity off by a quarter metre per second half a second
+// later (the 1 Hz crossover is slow to forget it).
 TEST(Displacement, AClippedAccelerometerSampleGivesWayToTheChainsVelocity) {
   const auto model = corner_model();
   auto velocity_error = [&](bool flag_clipped, const Eigen::Vector3d& axis_W) {

@@ -79,10 +79,12 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
     if (carry_) {
       carry_pos_ += (carry_vel_ + (2.0 * a_prev_ + a) * (dt / 6.0)) * dt;
       carry_vel_ += 0.5 * (a_prev_ + a) * dt;
-      if (in.anchor != carry_side_ || in.acc_clipped || in.time_s - carry_since_ > p_.takeoff_lookback_s) carry_ = false;
+      const bool expired = in.time_s - carry_since_ > p_.takeoff_lookback_s;
+      if (in.anchor != carry_side_ || in.acc_clipped || expired) carry_ = false;
     }
     const bool rolled = p_.takeoff_roll_rate_radps > 0 && in.anchor_roll_rate_radps >= p_.takeoff_roll_rate_radps;
-    const bool one_foot = pose.leg(other(in.anchor)).contact.z() - pose.leg(in.anchor).contact.z() > p_.takeoff_other_up_m;
+    const double other_up_m = pose.leg(other(in.anchor)).contact.z() - pose.leg(in.anchor).contact.z();
+    const bool one_foot = other_up_m > p_.takeoff_other_up_m;
     if (rolled && !rolled_ && !carry_ && !in.acc_clipped && one_foot) {
       carry_ = true;
       carry_since_ = in.time_s;
