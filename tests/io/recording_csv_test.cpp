@@ -180,9 +180,18 @@ TEST(CsvReader, OnePassNumbersAreTheGeneralPathsValuesAndErrors) {
     {
       std::ofstream out(path);
       out << "time,a,b,c\n";
-      for (int row = 0; row < 3; ++row) {
-        for (int c = 0; c < 4; ++c) out << (c ? "," : "") << (rng() % 3 ? kinds[kind(rng) % 3] : kinds[kind(rng)]);
-        out << "\n";
+      // Rows ending in LF or CRLF, comments and blank lines between them, the last line with or without its end
+      // (the rows parsed where they lie in the buffer and those that go the general way).
+      const std::vector<std::string> between = {"", "", "", "# note\n", "\n", "\r\n", " \n"};
+      const int rows = file < 380 ? 3 : 8000;  // the last files span several read blocks
+      for (int row = 0; row < rows; ++row) {
+        out << between[rng() % between.size()];
+        for (int c = 0; c < 4; ++c) {
+          // The long files' fields are numbers (a refused one would end the file's reading at its first rows).
+          const std::size_t k = rng() % 3 ? kind(rng) % 3 : kind(rng) % (rows > 3 ? 11 : kinds.size());
+          out << (c ? "," : "") << kinds[k];
+        }
+        if (row + 1 < rows || rng() % 2) out << (rng() % 2 ? "\n" : "\r\n");
       }
     }
     // Each path's values or its error, row by row.
@@ -191,13 +200,19 @@ TEST(CsvReader, OnePassNumbersAreTheGeneralPathsValuesAndErrors) {
       CsvReader csv(path);
       while (csv.next_row()) {
         for (std::size_t c = 0; c < 4; ++c) all.push_back(csv.number(c));
+        all.push_back(static_cast<double>(csv.line()));
+        all.push_back(static_cast<double>(csv.field(3).size()));
       }
       return all;
     };
     auto one_pass = [&] {
       std::vector<double> all, row(4);
       CsvReader csv(path);
-      while (csv.next_numbers(row)) all.insert(all.end(), row.begin(), row.end());
+      while (csv.next_numbers(row)) {
+        all.insert(all.end(), row.begin(), row.end());
+        all.push_back(static_cast<double>(csv.line()));
+        all.push_back(static_cast<double>(csv.field(3).size()));
+      }
       return all;
     };
     std::vector<double> a, b;
