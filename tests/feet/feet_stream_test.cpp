@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "mmocap/core/error.hpp"
 #include "mmocap/io/recording_input.hpp"
@@ -175,6 +176,89 @@ TEST(FeetStream, IsTheWholeRecordingEstimateOnBvhDrivenRuns) {
     }
     expect_same(streamed(rec, &s.measured_body, options, 1000, 512), whole.trajectory);
   }
+}
+
+void expect_same(const std::vector<gait::Stride>& a, const std::vector<gait::Stride>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    SCOPED_TRACE(::testing::Message() << "stride " << k);
+    EXPECT_EQ(a[k].foot, b[k].foot);
+    for (const auto field : {&gait::Stride::start_s, &gait::Stride::end_s, &gait::Stride::ic_s, &gait::Stride::tc_s,
+                             &gait::Stride::length_m, &gait::Stride::time_s, &gait::Stride::stance_s,
+                             &gait::Stride::swing_s, &gait::Stride::cadence_spm, &gait::Stride::speed_mps,
+                             &gait::Stride::clearance_m, &gait::Stride::turning_rad}) {
+      EXPECT_EQ(a[k].*field, b[k].*field);  // bit for bit
+    }
+    EXPECT_TRUE(a[k].width_m == b[k].width_m || (std::isnan(a[k].width_m) && std::isnan(b[k].width_m)));
+  }
+}
+
+// The feet's sensors turned half a turn about their Z (a physical mounting: the gyroscope's X and Y and the sagittal
+// axis with them change sign), so that the axis's sign is voted the other way.
+Recording turned_about_z(Recording rec) {
+  for (SensorSeries& s : rec.sensors) {
+    for (ImuSample& x : s.samples) {
+      for (Eigen::Vector3d* v : {&x.acc_S, &x.gyr_S, &x.mag_S}) v->head<2>() = -v->head<2>();
+    }
+  }
+  return rec;
+}
+
+// gait's stride table from the stream (find_strides_stream: the sagittal axis from a first pass, the strides on
+// the phase window) is the whole trajectory's, simulated and real, with either sign of the axis.
+TEST(FeetStream, FindsTheWholeTrajectorysStridesToTheBit) {
+  MMOCAP_NEEDS_SHARED_DATA();
+  struct Case {
+    std::string what;
+    Recording rec;
+    const Body* body;
+  };
+  std::vector<Case> cases;
+  const sim::Simulation walk = simulated(sim::Scenario::walk_line, 0.02, 5);
+  const sim::Simulation run = simulated(sim::Scenario::run, 0.0, 5);
+  cases.push_back({"walk", feet_of(walk.recording, false), &walk.measured_body});
+  cases.push_back({"run", feet_of(run.recording, false), &run.measured_body});
+  for (const char* path : {"feet/gaitmap/imu_sample.csv", "feet/xio-gait-tracking/long_walk.csv"}) {
+    RecordingInput in;
+    in.paths = {test::shared_data(path)};
+    in.format = guess_recording_format(in.paths);
+    const Recording rec = read_recording_input(in);
+    cases.push_back({path, rec, nullptr});
+    cases.push_back({std::string(path) + " turned", turned_about_z(rec), nullptr});
+  }
+  std::size_t strides = 0, flipped = 0, kept = 0;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    const FeetOptions options;
+    const FeetEstimate whole = estimate_feet(c.rec, c.body, options);
+    FeetStreamLimits limits;
+    limits.label_block_rows = 700;  // many labellings, each stride taken from one of them
+    const Recording header = rows(c.rec, 0, 0);
+    Trajectory traj;
+    const StreamedGait s = find_strides_stream(header, [&] { return read_of(c.rec, 1111); }, c.body, options,
+                                               [&](const Trajectory& part) { traj.time_s.insert(traj.time_s.end(),
+                                                                                                 part.time_s.begin(),
+                                                                                                 part.time_s.end()); },
+                                               limits);
+    EXPECT_EQ(traj.time_s, whole.trajectory.time_s);
+    expect_same(s.strides, whole.strides);
+    strides += whole.strides.size();
+    for (Side side : kSides) {
+      if (!s.feet.measured[index(side)]) continue;
+      // The unsigned axis of the whole trajectory, against the signed one of the stream.
+      Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+      const SensorSeries& foot_series = *c.rec.find(name(foot(side)));
+      for (std::size_t i = 0; i < c.rec.size(); ++i) {
+        gait::add_swing_scatter(m, whole.trajectory.contact[index(side)][i], foot_series.samples[i].gyr_S);
+      }
+      const Eigen::Vector3d a = gait::principal_axis(m);
+      flipped += s.sagittal_axis_S[index(side)] == -a ? 1 : 0;
+      kept += s.sagittal_axis_S[index(side)] == a ? 1 : 0;
+    }
+  }
+  EXPECT_GT(strides, 100u);
+  EXPECT_GT(flipped, 0u);  // both signs taken
+  EXPECT_GT(kept, 0u);
 }
 
 TEST(FeetStream, ThrowsNeedsWholeRecordingWhenTheFirstStrideComesTooLate) {

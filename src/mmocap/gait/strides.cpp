@@ -62,19 +62,13 @@ std::vector<Stance> find_stances(const std::vector<double>& time_s, const std::v
   return out;
 }
 
-// The sagittal rate's axis in S: the gyroscope's principal axis over the swings, signed so that the swings'
-// middles (the dorsiflexion) are mostly negative.
-Eigen::Vector3d sagittal_axis(const std::vector<std::uint8_t>& contact, const std::vector<ImuSample>& imu,
-                              const std::vector<Stance>& stances) {
-  Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
-  for (std::size_t i = 0; i < contact.size(); ++i) {
-    if (!contact[i] && imu[i].gyr_S.allFinite()) m += imu[i].gyr_S * imu[i].gyr_S.transpose();
-  }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(m);
-  Eigen::Vector3d axis = eig.eigenvectors().col(2);
-  // Sign: the middle half of every swing is the dorsiflexion (the push-off before it and the foot's slap onto
-  // its sole after it are plantarflexion, and either may be the swing's largest rate).
-  double votes = 0.0;
+// Each swing's vote on the sign of the sagittal rate's axis: the middle half of every swing is the dorsiflexion
+// (the push-off before it and the foot's slap onto its sole after it are plantarflexion, and either may be the
+// swing's largest rate), so +1 where it is mostly positive about `axis` (the axis is to be turned), keyed by the
+// time the swing's stride starts (its first stance's mid_out).
+std::vector<SwingVote> swing_votes(const std::vector<double>& time_s, const std::vector<ImuSample>& imu,
+                                   const std::vector<Stance>& stances, const Eigen::Vector3d& axis) {
+  std::vector<SwingVote> out;
   for (std::size_t k = 0; k + 1 < stances.size(); ++k) {
     const std::size_t a = stances[k].end + 1, b = stances[k + 1].begin;
     if (b <= a) continue;
@@ -83,8 +77,20 @@ Eigen::Vector3d sagittal_axis(const std::vector<std::uint8_t>& contact, const st
       const double r = imu[i].gyr_S.dot(axis);
       if (std::isfinite(r)) sum += r;
     }
-    votes += sum > 0 ? 1.0 : (sum < 0 ? -1.0 : 0.0);
+    out.push_back({time_s[stances[k].mid_out], sum > 0 ? 1.0 : (sum < 0 ? -1.0 : 0.0)});
   }
+  return out;
+}
+
+// The sagittal rate's axis in S: the gyroscope's principal axis over the swings, signed so that the swings'
+// middles (the dorsiflexion) are mostly negative.
+Eigen::Vector3d sagittal_axis(const std::vector<double>& time_s, const std::vector<std::uint8_t>& contact,
+                              const std::vector<ImuSample>& imu, const std::vector<Stance>& stances) {
+  Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < contact.size(); ++i) add_swing_scatter(m, contact[i], imu[i].gyr_S);
+  const Eigen::Vector3d axis = principal_axis(m);
+  double votes = 0.0;
+  for (const SwingVote& v : swing_votes(time_s, imu, stances, axis)) votes += v.vote;
   return votes > 0 ? (-axis).eval() : axis;
 }
 
@@ -113,8 +119,17 @@ void merge_stances_without_stride(std::vector<Stance>& st, const std::vector<Eig
 
 }  // namespace
 
+void add_swing_scatter(Eigen::Matrix3d& scatter, std::uint8_t contact, const Eigen::Vector3d& gyr_S) {
+  if (!contact && gyr_S.allFinite()) scatter += gyr_S * gyr_S.transpose();
+}
+
+Eigen::Vector3d principal_axis(const Eigen::Matrix3d& scatter) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter);
+  return eig.eigenvectors().col(2);
+}
+
 std::vector<Stride> find_strides(const Trajectory& traj, const Recording& rec, bool feet_apart_known,
-                                 const StrideParams& params) {
+                                 const StrideParams& params, const GivenAxes* given) {
   std::vector<Stride> out;
   std::array<std::vector<Stance>, 2> stances;
   for (Side side : kSides) {
@@ -130,7 +145,9 @@ std::vector<Stride> find_strides(const Trajectory& traj, const Recording& rec, b
     stances[index(side)] = find_stances(traj.time_s, contact, imu, params.min_swing_s);
     merge_stances_without_stride(stances[index(side)], p, params.min_length_m);
     const auto& st = stances[index(side)];
-    const Eigen::Vector3d axis = sagittal_axis(contact, imu, st);
+    const std::optional<Eigen::Vector3d> fixed = given ? given->axis_S[index(side)] : std::nullopt;
+    if (fixed && given->votes) given->votes->at(index(side)) = swing_votes(traj.time_s, imu, st, *fixed);
+    const Eigen::Vector3d axis = fixed ? *fixed : sagittal_axis(traj.time_s, contact, imu, st);
     auto rate = [&](std::size_t i) {
       const double r = imu[i].gyr_S.dot(axis);
       return std::isfinite(r) ? r : 0.0;

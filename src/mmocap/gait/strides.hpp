@@ -19,7 +19,10 @@
 // touch-down's impact, the greatest specific force |f| between r's last rise through zero and the instant.
 // Time in s, lengths in m, angles in degrees only in the written table (turning_deg).
 
+#include <Eigen/Core>
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "mmocap/core/recording.hpp"
@@ -53,10 +56,31 @@ struct StrideParams {
   double min_swing_s = 0.2;
 };
 
+// A swing's vote on the sign of a given sagittal axis: +1 where the middle half of the swing turns mostly the
+// positive way about it (the axis is then to be turned: the swings' middles are the dorsiflexion, negative), -1
+// the other way, 0 neither. start_s: the time its stride starts (the mid_out of the stance before the swing), s.
+struct SwingVote {
+  double start_s = 0;
+  double vote = 0;
+};
+
+// The sagittal axis of each foot given, for a trajectory that comes in windows (pipeline/feet_stream.hpp: the
+// axis is the whole recording's): used as it is, not found from the trajectory's swings nor signed by them.
+struct GivenAxes {
+  std::array<std::optional<Eigen::Vector3d>, 2> axis_S;  // by Side; none: found from the trajectory as usual
+  // When set: each given foot's votes on its axis's sign, one per pair of consecutive stances, by start_s.
+  std::array<std::vector<SwingVote>, 2>* votes = nullptr;
+};
+
 // The strides of the trajectory's feet (those with p_W_foot, q_WB and contact), ordered by start time. `rec`
 // gives each foot sensor's gyroscope (foot_l / foot_r), on the trajectory's time axis. Stride width is only
 // filled with `feet_apart_known` (both feet in one frame with their true start apart, pipeline::FeetEstimate).
 std::vector<Stride> find_strides(const Trajectory& traj, const Recording& rec, bool feet_apart_known = false,
-                                 const StrideParams& params = {});
+                                 const StrideParams& params = {}, const GivenAxes* given = nullptr);
+
+// The sagittal axis over a trajectory that comes in pieces, up to its sign: the gyroscope's scatter over the
+// swings, sample by sample in order (as find_strides sums it, so the same to the bit), and its principal axis.
+void add_swing_scatter(Eigen::Matrix3d& scatter, std::uint8_t contact, const Eigen::Vector3d& gyr_S);
+Eigen::Vector3d principal_axis(const Eigen::Matrix3d& scatter);
 
 }  // namespace mmocap::gait

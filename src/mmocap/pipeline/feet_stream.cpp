@@ -436,12 +436,18 @@ class FootStream {
   std::vector<OutRow> out_;  // rows in W, for the phase labels (the caller takes them)
 };
 
+// What find_strides_stream() does with each labelling of the window: rows [from, to) of `win` are final now
+// (the rows before `from` are the labelling's context), `rec` holds the feet's samples on win's time axis, and
+// `t_end` is the time of the first row not yet final (infinity at the last labelling).
+using WindowHook =
+    std::function<void(const Trajectory& win, const Recording& rec, std::size_t from, std::size_t to, double t_end)>;
+
 // The rows of both feet, labelled stand / walk / run on a window whose margins make the labels final.
 class PhaseWindow {
  public:
   PhaseWindow(const std::array<bool, 2>& measured, const FeetOptions& options, const FeetStreamLimits& limits,
-              const WriteRows& write)
-      : measured_(measured), options_(options), limits_(limits), write_(write) {
+              const WriteRows& write, const WindowHook* hook)
+      : measured_(measured), options_(options), limits_(limits), write_(write), hook_(hook) {
     const gait::StrideParams sp;
     margin_s_ = sp.max_stride_s + 1.0 + sp.min_swing_s + options.stand_margin_s + 1.0;
     for (Side side : kSides) {
@@ -487,6 +493,7 @@ class PhaseWindow {
       if (end <= released_) return;
     }
     rec_.time_s = win_.time_s;
+    if (hook_ != nullptr) (*hook_)(win_, rec_, released_, end, last ? INFINITY : win_.time_s[end]);
     const std::vector<gait::Stride> strides = gait::find_strides(win_, rec_, false);
     const std::vector<Phase> phase = label_feet_phases(win_, strides, options_);
     out_ = Trajectory{};
@@ -524,6 +531,7 @@ class PhaseWindow {
   const FeetOptions& options_;
   FeetStreamLimits limits_;
   const WriteRows& write_;
+  const WindowHook* hook_;
   double margin_s_ = 0.0;
   bool both_ = false;
   Trajectory win_, out_;
@@ -562,9 +570,11 @@ bool can_stream_feet(const Recording& header, const FeetOptions& options) {
          (!options.rolling_rest || options.rolling_rest->min_separation_s < 2.0 * options.rolling_rest->edge_s);
 }
 
-StreamedFeet estimate_feet_stream(const Recording& header, const OpenRecording& open, const Body* body,
-                                  const FeetOptions& options, const WriteRows& write,
-                                  const FeetStreamLimits& limits) {
+namespace {
+
+StreamedFeet stream_feet(const Recording& header, const OpenRecording& open, const Body* body,
+                         const FeetOptions& options, const WriteRows& write, const FeetStreamLimits& limits,
+                         const WindowHook* hook) {
   if (!can_stream_feet(header, options)) {
     throw InputError(header.source + ": this feet estimate needs the whole recording (pipeline::can_stream_feet)");
   }
@@ -645,7 +655,7 @@ StreamedFeet estimate_feet_stream(const Recording& header, const OpenRecording& 
     estimate_up_to(side, p->final_before());
   };
   result.feet_apart_known = column[0] && column[1] && body != nullptr;
-  PhaseWindow window(result.measured, options, limits, write);
+  PhaseWindow window(result.measured, options, limits, write, hook);
   std::array<std::size_t, 2> taken{};  // rows of each foot's out() already in the window
   const auto drain = [&] {
     for (;;) {
@@ -696,6 +706,79 @@ StreamedFeet estimate_feet_stream(const Recording& header, const OpenRecording& 
   drain();
   window.finish();
   return result;
+}
+
+}  // namespace
+
+StreamedFeet estimate_feet_stream(const Recording& header, const OpenRecording& open, const Body* body,
+                                  const FeetOptions& options, const WriteRows& write,
+                                  const FeetStreamLimits& limits) {
+  return stream_feet(header, open, body, options, write, limits, nullptr);
+}
+
+StreamedGait find_strides_stream(const Recording& header, const OpenRecording& open, const Body* body,
+                                 const FeetOptions& options, const WriteRows& write, const FeetStreamLimits& limits) {
+  // 1. Each foot's scatter of its gyroscope over the swings, over the rows as they become final: in the order of
+  // the whole trajectory's sum, so its principal axis is find_strides()'s to the bit.
+  std::array<Eigen::Matrix3d, 2> scatter{Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero()};
+  const WindowHook sum = [&](const Trajectory& win, const Recording& rec, std::size_t from, std::size_t to, double) {
+    for (Side side : kSides) {
+      const SensorSeries* s = rec.find(name(foot(side)));
+      if (s == nullptr) continue;
+      for (std::size_t i = from; i < to; ++i) {
+        gait::add_swing_scatter(scatter[index(side)], win.contact[index(side)][i], s->samples[i].gyr_S);
+      }
+    }
+  };
+  StreamedGait out;
+  out.feet = stream_feet(header, open, body, options, [](const Trajectory&) {}, limits, &sum);
+
+  // 2. The strides on the window with that axis and with it turned (its sign is the votes of all the swings),
+  // each stride and vote taken from the labelling where its start is final.
+  gait::GivenAxes plus, minus;
+  for (Side side : kSides) {
+    if (!out.feet.measured[index(side)]) continue;
+    plus.axis_S[index(side)] = gait::principal_axis(scatter[index(side)]);
+    minus.axis_S[index(side)] = -*plus.axis_S[index(side)];
+  }
+  std::array<std::vector<gait::SwingVote>, 2> window_votes;
+  plus.votes = &window_votes;
+  std::array<double, 2> votes{};
+  std::vector<gait::Stride> with_plus, with_minus;
+  const WindowHook strides = [&](const Trajectory& win, const Recording& rec, std::size_t from, std::size_t,
+                                 double t_end) {
+    const double t_from = win.time_s[from];
+    const auto take = [&](const std::vector<gait::Stride>& found, std::vector<gait::Stride>& into) {
+      for (const gait::Stride& s : found) {
+        if (s.start_s >= t_from && s.start_s < t_end) into.push_back(s);
+      }
+    };
+    take(gait::find_strides(win, rec, out.feet.feet_apart_known, {}, &plus), with_plus);
+    take(gait::find_strides(win, rec, out.feet.feet_apart_known, {}, &minus), with_minus);
+    for (Side side : kSides) {
+      for (const gait::SwingVote& v : window_votes[index(side)]) {
+        if (v.start_s >= t_from && v.start_s < t_end) votes[index(side)] += v.vote;
+      }
+    }
+  };
+  const StreamedFeet second = stream_feet(header, open, body, options, write, limits, &strides);
+  if (second.samples != out.feet.samples) {
+    throw InputError(fmt::format("{}: the recording changed between its reads ({} rows, then {}): estimate a "
+                                 "finished file",
+                                 header.source, out.feet.samples, second.samples));
+  }
+  out.feet = second;
+  for (Side side : kSides) {
+    if (plus.axis_S[index(side)]) {
+      out.sagittal_axis_S[index(side)] = votes[index(side)] > 0 ? *minus.axis_S[index(side)] : *plus.axis_S[index(side)];
+    }
+  }
+  // Each foot's strides with its axis signed by its votes, as find_strides() orders them: by start time.
+  for (std::size_t k = 0; k < with_plus.size(); ++k) {
+    const Side side = with_plus[k].foot;
+    out.strides.push_back(votes[index(side)] > 0 ? with_minus[k] : with_plus[k]);
+  }
+  return out;
 }
 
 }  // namespace mmocap::pipeline

@@ -39,6 +39,7 @@
 #include "mmocap/core/body.hpp"
 #include "mmocap/core/recording.hpp"
 #include "mmocap/core/trajectory.hpp"
+#include "mmocap/gait/strides.hpp"
 #include "mmocap/pipeline/estimate_stream.hpp"
 #include "mmocap/pipeline/feet_estimate.hpp"
 
@@ -72,5 +73,26 @@ struct StreamedFeet {
 StreamedFeet estimate_feet_stream(const Recording& header, const OpenRecording& open, const Body* body,
                                   const FeetOptions& options, const WriteRows& write,
                                   const FeetStreamLimits& limits = {});
+
+struct StreamedGait {
+  StreamedFeet feet;
+  std::vector<gait::Stride> strides;  // estimate_feet()'s FeetEstimate::strides
+  // Each measured foot's sagittal axis in S, signed (gait/strides.hpp: the middle of a swing turns about it the
+  // negative way), by Side.
+  std::array<Eigen::Vector3d, 2> sagittal_axis_S{};
+};
+
+// estimate_feet()'s strides (gait::find_strides() on the whole trajectory, with the stride width where the feet's
+// start apart is known) from the recording streamed: estimate_feet_stream() twice, so four reads. The first
+// finds each foot's sagittal axis up to its sign (the gyroscope's principal axis over all its swings, summed as
+// the rows become final); the second finds the strides on the phase window with that axis, both ways, each
+// stride taken from the labelling where its start is final, and signs each foot's axis at the end by all its
+// swings' votes. `write` takes the second's rows. Held besides the stream's: the strides found (both ways).
+// Where it can differ from the whole trajectory's: a foot off the ground longer than the window's margin (~6 s)
+// casts no vote on the sign, and strides of both feet that start at the same instant may come in the other
+// order. Errors and NeedsWholeRecording as estimate_feet_stream().
+StreamedGait find_strides_stream(const Recording& header, const OpenRecording& open, const Body* body,
+                                 const FeetOptions& options, const WriteRows& write,
+                                 const FeetStreamLimits& limits = {});
 
 }  // namespace mmocap::pipeline
