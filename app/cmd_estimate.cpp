@@ -12,6 +12,7 @@
 
 #include "body_option.hpp"
 #include "commands.hpp"
+#include "feet_reads.hpp"
 #include "overlap.hpp"
 #include "terminal_progress.hpp"
 #include "mmocap/core/error.hpp"
@@ -43,11 +44,6 @@ struct EstimateConfig {
   bool quiet = false;
   EstimateFlags flags;
 };
-
-// Rows per chunk of a streamed recording (~4.5 MB of samples for the seven sensors), and chunks queued between
-// the threads.
-constexpr std::size_t kChunkRows = 8192;
-constexpr std::size_t kQueueChunks = 3;
 
 void print_warnings(const std::vector<std::string>& warnings) {
   for (const std::string& w : warnings) fmt::print(stderr, "mmocap: warning: {}\n", w);
@@ -113,37 +109,18 @@ void print_feet_summary(const EstimateConfig& c, std::size_t samples, const Sens
 // first stride too long to hold).
 bool run_feet_streamed(const EstimateConfig& c, const RecordingInput& input, const Recording& header,
                        const Body* body, const pipeline::FeetOptions& feet) {
-  struct Read {
-    explicit Read(const RecordingInput& input)
-        : stream(input), ahead([this](Recording& chunk) { return stream.next(chunk, kChunkRows); }, kQueueChunks) {}
-    RecordingInputStream stream;
-    ReadAhead<Recording> ahead;
-  };
-  std::shared_ptr<Read> last;
-  const pipeline::OpenRecording open = [&] {
-    last.reset();  // the read before ends first
-    last = std::make_shared<Read>(input);
-    return pipeline::ReadChunk([r = last](Recording& chunk) { return r->ahead.next(chunk); });
-  };
+  FeetReads reads(input, kChunkRows, kQueueChunks);
   std::unique_ptr<TrajectoryCsvWriter> writer;
   WriteBehind<Trajectory> behind(write_to(c, writer), kQueueChunks);
   pipeline::StreamedFeet est;
-  try {
-    est = pipeline::estimate_feet_stream(header, open, body, feet, [&](const Trajectory& rows) { behind.put(rows); });
-    behind.finish();
-  } catch (const pipeline::NeedsWholeRecording& e) {
-    behind.finish();
+  const auto stream = [&] {
+    est = pipeline::estimate_feet_stream(header, reads.open(), body, feet,
+                                         [&](const Trajectory& rows) { behind.put(rows); });
+  };
+  if (!reads.run(stream, [&] { behind.finish(); })) {
     writer.reset();  // not committed: nothing is left behind
-    fmt::print(stderr, "mmocap: note: {}: the recording is estimated whole\n", e.what());
     return false;
-  } catch (const InputError&) {
-    // As the recording's warnings come before the estimate's error when read whole.
-    if (last && last->stream.finished()) {
-      print_warnings(last->stream.warnings());
-    }
-    throw;
   }
-  print_warnings(last->stream.warnings());
   writer->commit();
   std::array<std::optional<Eigen::Vector3d>, 2> end;
   for (Side side : kSides) {
@@ -168,9 +145,7 @@ void run_estimate(const EstimateConfig& c) {
   // The body is read after the recording's header (or the whole recording where it cannot stream), so that a
   // bad recording is named before a bad body either way, and only once.
   std::optional<Body> body;
-  const auto read_body = [&] {
-    if (!c.body.empty()) body = read_body_json(c.body, {.allow_any_lengths = c.allow_any_body});
-  };
+  const auto read_body = [&] { body = read_optional_body(c.body, c.allow_any_body); };
   const bool streamable = can_stream_input(input);
   if (streamable) {
     RecordingInputStream stream(input);

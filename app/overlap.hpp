@@ -15,6 +15,11 @@
 
 namespace mmocap::cli {
 
+// Rows per chunk of a streamed recording (~4.5 MB of samples for the seven sensors), and chunks queued between
+// the threads.
+constexpr std::size_t kChunkRows = 8192;
+constexpr std::size_t kQueueChunks = 3;
+
 // A bounded queue of T between two threads; free buffers go back to the producer.
 template <typename T>
 class ChunkQueue {

@@ -6,7 +6,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "mmocap/io/body_json.hpp"
 #include "mmocap/io/recording_csv.hpp"
+#include "mmocap/io/trajectory_csv.hpp"
+#include "mmocap/pipeline/feet_estimate.hpp"
+#include "mmocap/report/stride_csv.hpp"
 #include "run_cli.hpp"
 #include "temp_dir.hpp"
 #include "test_paths.hpp"
@@ -139,9 +143,9 @@ TEST(Cli, GaitTakesTheZuptFilterAloneNotWithLevelGround) {
   EXPECT_THAT(r.output, HasSubstr("--zupt-filter replaces the feet's per-swing corrections"));
 }
 
-// `estimate` streams the feet alone (pipeline/feet_stream.hpp); `gait --trajectory` writes estimate_feet()'s
-// trajectory of the recording read whole: the two files are the same to the byte, with and without the pelvis.
-TEST(Cli, EstimateStreamsTheFeetAloneToTheWholeRecordingsBytes) {
+// `estimate` and `gait` stream the feet alone (pipeline/feet_stream.hpp): the trajectory file of each, and gait's
+// stride table, are estimate_feet()'s of the recording read whole to the byte, with and without the pelvis.
+TEST(Cli, EstimateAndGaitStreamTheFeetAloneToTheWholeRecordingsBytes) {
   test::TempDir dir;
   const std::string w = dir.file("w");
   ASSERT_EQ(run_cli("simulate walk-line --duration 30 --noise mems --drop-rate 0.01 -o " + w).exit_code, 0);
@@ -158,9 +162,14 @@ TEST(Cli, EstimateStreamsTheFeetAloneToTheWholeRecordingsBytes) {
     ASSERT_EQ(streamed.exit_code, 0) << streamed.output;
     EXPECT_THAT(streamed.output, HasSubstr("foot_r ends at"));
     EXPECT_THAT(streamed.output, Not(HasSubstr("estimated whole")));  // streamed, not the fallback
-    const auto whole = run_cli("gait " + feet + body + " --force -o " + dir.file("s.csv") + " --trajectory " +
-                               dir.file("b.traj.csv"));
-    ASSERT_EQ(whole.exit_code, 0) << whole.output;
+    const auto gait = run_cli("gait " + feet + body + " --force -o " + dir.file("s.csv") + " --trajectory " +
+                              dir.file("b.traj.csv"));
+    ASSERT_EQ(gait.exit_code, 0) << gait.output;
+    EXPECT_THAT(gait.output, Not(HasSubstr("estimated whole")));
+    const Body measured = read_body_json(w + ".body.json");
+    const pipeline::FeetEstimate whole = pipeline::estimate_feet(rec, &measured);
+    write_trajectory_csv(whole.trajectory, dir.file("whole.traj.csv"), WriteOptions{true});
+    write_strides_csv(whole.strides, dir.file("whole.strides.csv"), WriteOptions{true});
     const auto text = [](const std::string& path) {
       std::ostringstream out;
       out << std::ifstream(path, std::ios::binary).rdbuf();
@@ -168,7 +177,10 @@ TEST(Cli, EstimateStreamsTheFeetAloneToTheWholeRecordingsBytes) {
     };
     const std::string a = text(dir.file("a.traj.csv")), b = text(dir.file("b.traj.csv"));
     EXPECT_GT(a.size(), 100000u);
-    EXPECT_TRUE(a == b) << "pelvis " << pelvis;
+    EXPECT_TRUE(a == text(dir.file("whole.traj.csv"))) << "pelvis " << pelvis;
+    EXPECT_TRUE(b == text(dir.file("whole.traj.csv"))) << "pelvis " << pelvis;
+    EXPECT_GT(whole.strides.size(), 20u);
+    EXPECT_TRUE(text(dir.file("s.csv")) == text(dir.file("whole.strides.csv"))) << "pelvis " << pelvis;
   }
 }
 

@@ -217,6 +217,7 @@ TEST(FeetStream, FindsTheWholeTrajectorysStridesToTheBit) {
   const sim::Simulation walk = simulated(sim::Scenario::walk_line, 0.02, 5);
   const sim::Simulation run = simulated(sim::Scenario::run, 0.0, 5);
   cases.push_back({"walk", feet_of(walk.recording, false), &walk.measured_body});
+  cases.push_back({"walk, the full suit", walk.recording, &walk.measured_body});  // the feet's sensors read alone
   cases.push_back({"run", feet_of(run.recording, false), &run.measured_body});
   for (const char* path : {"feet/gaitmap/imu_sample.csv", "feet/xio-gait-tracking/long_walk.csv"}) {
     RecordingInput in;

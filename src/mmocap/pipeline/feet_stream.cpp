@@ -563,6 +563,11 @@ void feed(const Recording& header, const OpenRecording& open, const Columns& col
 bool can_stream_feet(const Recording& header, const FeetOptions& options) {
   const SensorConfiguration c = find_sensor_set(header).configuration;
   return c != SensorConfiguration::full_suit && c != SensorConfiguration::unsupported &&
+         can_stream_foot_sensors(header, options);
+}
+
+bool can_stream_foot_sensors(const Recording& header, const FeetOptions& options) {
+  return (header.find(name(Segment::foot_l)) != nullptr || header.find(name(Segment::foot_r)) != nullptr) &&
          !options.zupt_smoother.enabled && options.orientation.filter == FilterKind::ckf &&
          !options.orientation.offline &&
          // Instants of two swings are then at least 2 edge_s apart, so the whole series' search never merges
@@ -575,8 +580,8 @@ namespace {
 StreamedFeet stream_feet(const Recording& header, const OpenRecording& open, const Body* body,
                          const FeetOptions& options, const WriteRows& write, const FeetStreamLimits& limits,
                          const WindowHook* hook) {
-  if (!can_stream_feet(header, options)) {
-    throw InputError(header.source + ": this feet estimate needs the whole recording (pipeline::can_stream_feet)");
+  if (!can_stream_foot_sensors(header, options)) {
+    throw InputError(header.source + ": this feet estimate needs the whole recording (pipeline::can_stream_foot_sensors)");
   }
   StreamedFeet result;
   Columns column;

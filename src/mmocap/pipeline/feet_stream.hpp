@@ -25,9 +25,9 @@
 // refused with InputError.
 //
 // What is not streamed (can_stream_feet() false): the zero-velocity filter's smoother (zupt_smoother, its
-// backward pass needs the whole series), the offline orientation smoother and the Madgwick filter, and a
-// recording that is not the feet alone (one or both feet, with or without the pelvis, which the feet's estimate
-// does not use), and a rolling-rest search whose instants of two swings could merge (min_separation_s at least
+// backward pass needs the whole series), the offline orientation smoother and the Madgwick filter, a recording
+// that is not the feet alone (one or both feet, with or without the pelvis, which the feet's estimate does not
+// use; can_stream_foot_sensors() takes the foot sensors of any recording), and a rolling-rest search whose instants of two swings could merge (min_separation_s at least
 // 2 edge_s: the windowed search takes one swing at a time).
 
 #include <Eigen/Core>
@@ -46,6 +46,9 @@
 namespace mmocap::pipeline {
 
 bool can_stream_feet(const Recording& header, const FeetOptions& options);
+// The same options, and one or both foot sensors in any recording (the full suit's too, whose other sensors the
+// feet's estimate does not read: `mmocap gait`).
+bool can_stream_foot_sensors(const Recording& header, const FeetOptions& options);
 
 // A new read of the recording from its first row (each read's chunks in the header's sensors and order).
 using OpenRecording = std::function<ReadChunk()>;
@@ -68,7 +71,7 @@ struct StreamedFeet {
 };
 
 // The errors are estimate_feet()'s (at the end, after the last read), and NeedsWholeRecording as above.
-// Requires can_stream_feet(header, options). `write` takes the rows (time, p_W_foot, q_WB of the feet, contact,
+// Requires can_stream_foot_sensors(header, options). `write` takes the rows (time, p_W_foot, q_WB of the feet, contact,
 // support with both feet, phase), valid for the call only.
 StreamedFeet estimate_feet_stream(const Recording& header, const OpenRecording& open, const Body* body,
                                   const FeetOptions& options, const WriteRows& write,
