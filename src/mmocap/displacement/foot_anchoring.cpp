@@ -23,7 +23,7 @@ const Eigen::Vector3d& FootAnchoring::update(double time_s, const Eigen::Vector3
                                              const std::array<FootObservation, 2>& feet, bool chain_degraded) {
   if (!started_) {
     started_ = true;
-    heading0_ = heading_rad;
+    R_heading0_ = rot2(heading_rad);
     for (std::size_t k = 0; k < 2; ++k) {
       epoch_[k] = feet[k].epoch;
       p_ins0_[k] = feet[k].p_W_ins.head<2>();
@@ -47,7 +47,7 @@ const Eigen::Vector3d& FootAnchoring::update(double time_s, const Eigen::Vector3
   }
   t_prev_ = time_s;
   p_chain_prev_ = p_W_root_chain.head<2>();
-  const Eigen::Matrix2d dR = rot2(heading0_) - rot2(heading_rad);
+  const Eigen::Matrix2d dR = R_heading0_ - rot2(heading_rad);
   const double r = params_.observation_m * params_.observation_m;
   for (std::size_t k = 0; k < 2; ++k) {
     const FootObservation& f = feet[k];

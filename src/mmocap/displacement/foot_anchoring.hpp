@@ -94,7 +94,7 @@ class FootAnchoring {
   FootAnchoringParams params_;
   bool started_ = false;
   double t_prev_ = 0.0;
-  double heading0_ = 0.0;
+  Eigen::Matrix2d R_heading0_ = Eigen::Matrix2d::Identity();  // the rotation by the first frame's heading
   static constexpr int kN = 9;
   std::array<Eigen::Vector2d, 2> p_ins0_{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
   Eigen::Matrix<double, kN, 1> x_ = Eigen::Matrix<double, kN, 1>::Zero();

@@ -122,7 +122,7 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
   din.acc_clipped = clipped;
   if (headings_turned) disp_.rebase(out_.pose);
   out_.p_W_root = disp_.update(din);
-  out_.p_W_root_int = int_.update(time_s, q_WS * acc_read_S + kGravity_W);
+  out_.p_W_root_int = int_.update(time_s, (clipped ? (q_WS * acc_read_S).eval() : f_W) + kGravity_W);
 
   // The feet's own paths, and where the chain puts the same points.
   std::array<displacement::FootObservation, 2> feet;
