@@ -150,7 +150,6 @@ bool CsvReader::read_line(std::string_view& line) {
     const std::size_t partial = end_ - begin_;
     if (begin_ > 0) std::memmove(buffer_.data(), start, partial);
     begin_ = 0;
-    complete_end_ = 0;
     end_ = partial;
     if (end_ == buffer_.size()) {
       if (buffer_.size() >= kMaxLineBytes) {
@@ -165,9 +164,6 @@ bool CsvReader::read_line(std::string_view& line) {
       eof_ = true;
     }
     end_ += got;
-    // Where the buffer's last whole line ends (parse_in_place() reads up to it).
-    complete_end_ = end_;
-    while (complete_end_ > begin_ && buffer_[complete_end_ - 1] != '\n') --complete_end_;
   }
 }
 
@@ -200,7 +196,6 @@ bool CsvReader::next_row() {
 
 bool CsvReader::next_numbers(std::span<double> values) {
   if (values.size() != header_.size()) throw std::logic_error("CsvReader::next_numbers: one value per column");
-  if (begin_ < complete_end_ && parse_in_place(values)) return true;
   std::string_view line;
   while (read_line(line)) {
     if (line.empty() || line.starts_with(comment_prefix_)) continue;
@@ -214,42 +209,6 @@ bool CsvReader::next_numbers(std::span<double> values) {
     return true;
   }
   return false;
-}
-
-bool CsvReader::parse_in_place(std::span<double> values) {
-  // The buffer's lines up to complete_end_ end in '\n', which no number contains, so fast_float stops within the
-  // line: each field must end at a comma, the last at the line's end. Anything else (a comment, a blank line, an
-  // unusual field, another field count) leaves the row to read_line() and the general path.
-  const char* const first = buffer_.data() + begin_;
-  const char* const end = buffer_.data() + complete_end_;
-  const auto is_line_end = [](const char* q) { return *q == '\n' || (*q == '\r' && q[1] == '\n'); };
-  if (is_line_end(first) ||
-      std::string_view(first, static_cast<std::size_t>(end - first)).starts_with(comment_prefix_)) {
-    return false;
-  }
-  const char* p = first;
-  for (std::size_t c = 0; c < values.size(); ++c) {
-    if (*p == ',' || is_line_end(p)) {
-      values[c] = std::numeric_limits<double>::quiet_NaN();
-    } else {
-      const auto result = fast_float::from_chars(p, end, values[c]);
-      if (result.ec != std::errc()) return false;
-      p = result.ptr;
-    }
-    if (c + 1 < values.size()) {
-      if (*p != ',') return false;
-      ++p;
-    }
-  }
-  if (!is_line_end(p)) return false;
-  row_ = std::string_view(first, static_cast<std::size_t>(p - first));
-  fields_split_ = false;
-  const char* const next = p + (*p == '\r' ? 2 : 1);
-  row_bytes_ = static_cast<std::size_t>(next - first);
-  consumed_bytes_ += row_bytes_;
-  begin_ = static_cast<std::size_t>(next - buffer_.data());
-  ++line_;
-  return true;
 }
 
 void CsvReader::check_field_count() const {

@@ -68,9 +68,6 @@ class CsvReader {
  private:
   void open();                             // the file, and its size
   bool read_line(std::string_view& line);  // false at end of file
-  // next_numbers() on the next row where it is a whole line in the buffer of plain numbers: parsed where it lies,
-  // without searching its end first. False, with nothing consumed, for anything else.
-  bool parse_in_place(std::span<double> values);
   void split(std::string_view line) const;
   void check_field_count() const;
 
@@ -85,7 +82,6 @@ class CsvReader {
   std::vector<char> buffer_;
   std::size_t begin_ = 0;  // start of unread data in buffer_
   std::size_t end_ = 0;    // end of valid data in buffer_
-  std::size_t complete_end_ = 0;  // just past the last '\n' in buffer_ (0: none after begin_)
   bool eof_ = false;
   bool last_line_unterminated_ = false;
   std::size_t line_ = 0;
