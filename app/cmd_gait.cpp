@@ -81,7 +81,8 @@ bool run_gait_streamed(const GaitConfig& c, const RecordingInput& input, const R
   std::array<std::optional<Eigen::Vector3d>, 2> start;
   const auto write = [&](const Trajectory& rows) {
     for (Side side : kSides) {
-      if (!start[index(side)] && !rows.p_W_foot[index(side)].empty()) start[index(side)] = rows.p_W_foot[index(side)][0];
+      const auto& p = rows.p_W_foot[index(side)];
+      if (!start[index(side)] && !p.empty()) start[index(side)] = p.front();
     }
     if (behind) behind->put(rows);
   };

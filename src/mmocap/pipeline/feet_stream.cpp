@@ -581,7 +581,8 @@ StreamedFeet stream_feet(const Recording& header, const OpenRecording& open, con
                          const FeetOptions& options, const WriteRows& write, const FeetStreamLimits& limits,
                          const WindowHook* hook) {
   if (!can_stream_foot_sensors(header, options)) {
-    throw InputError(header.source + ": this feet estimate needs the whole recording (pipeline::can_stream_foot_sensors)");
+    throw InputError(header.source +
+                     ": this feet estimate needs the whole recording (pipeline::can_stream_foot_sensors)");
   }
   StreamedFeet result;
   Columns column;
@@ -774,9 +775,8 @@ StreamedGait find_strides_stream(const Recording& header, const OpenRecording& o
   }
   out.feet = second;
   for (Side side : kSides) {
-    if (plus.axis_S[index(side)]) {
-      out.sagittal_axis_S[index(side)] = votes[index(side)] > 0 ? *minus.axis_S[index(side)] : *plus.axis_S[index(side)];
-    }
+    const auto& axis = votes[index(side)] > 0 ? minus.axis_S[index(side)] : plus.axis_S[index(side)];
+    if (axis) out.sagittal_axis_S[index(side)] = *axis;
   }
   // Each foot's strides with its axis signed by its votes, as find_strides() orders them: by start time.
   for (std::size_t k = 0; k < with_plus.size(); ++k) {

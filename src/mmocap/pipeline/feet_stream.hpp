@@ -27,8 +27,9 @@
 // What is not streamed (can_stream_feet() false): the zero-velocity filter's smoother (zupt_smoother, its
 // backward pass needs the whole series), the offline orientation smoother and the Madgwick filter, a recording
 // that is not the feet alone (one or both feet, with or without the pelvis, which the feet's estimate does not
-// use; can_stream_foot_sensors() takes the foot sensors of any recording), and a rolling-rest search whose instants of two swings could merge (min_separation_s at least
-// 2 edge_s: the windowed search takes one swing at a time).
+// use; can_stream_foot_sensors() takes the foot sensors of any recording), and a rolling-rest search whose
+// instants of two swings could merge (min_separation_s at least 2 edge_s: the windowed search takes one swing at
+// a time).
 
 #include <Eigen/Core>
 #include <array>
