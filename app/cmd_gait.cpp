@@ -59,7 +59,7 @@ void print_gait(const GaitConfig& c, const Recording& header, bool feet_apart_kn
   fmt::print("{}", report::table_text(report::stride_summary_table(strides)));
 }
 
-// The feet's sensors of the project's CSV or HDF5, read four times in chunks (pipeline::find_strides_stream), so
+// The feet's sensors of the project's CSV or HDF5, read three times in chunks (pipeline::find_strides_stream), so
 // that the memory does not grow with the recording; the trajectory, if asked for, written as it is final. False,
 // with nothing written, where the stream needs the whole recording after all.
 bool run_gait_streamed(const GaitConfig& c, const RecordingInput& input, const Recording& header, const Body* body,

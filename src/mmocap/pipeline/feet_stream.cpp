@@ -577,9 +577,19 @@ bool can_stream_foot_sensors(const Recording& header, const FeetOptions& options
 
 namespace {
 
+// Read 1's results: each foot's still test (its stances, |f| at rest), the rows and their first and last stamps.
+struct FirstRead {
+  std::array<std::unique_ptr<StillTest>, 2> still;
+  double t_first = 0.0, t_last = 0.0;
+  std::size_t n = 0;
+  bool done = false;
+};
+
+// The feet's stream; `first` is read 1's, made here unless done (a second stream of the same recording reads it
+// once fewer).
 StreamedFeet stream_feet(const Recording& header, const OpenRecording& open, const Body* body,
                          const FeetOptions& options, const WriteRows& write, const FeetStreamLimits& limits,
-                         const WindowHook* hook) {
+                         const WindowHook* hook, FirstRead& first) {
   if (!can_stream_foot_sensors(header, options)) {
     throw InputError(header.source +
                      ": this feet estimate needs the whole recording (pipeline::can_stream_foot_sensors)");
@@ -599,18 +609,23 @@ StreamedFeet stream_feet(const Recording& header, const OpenRecording& open, con
   }
   const auto where = [&](Side side) { return header.source + ": " + std::string(name(foot(side))); };
 
-  // 1. The still test's stances and the feet's |f| at rest; the recording's rate.
-  std::array<std::unique_ptr<StillTest>, 2> still;
-  for (Side side : kSides) {
-    if (column[index(side)]) still[index(side)] = std::make_unique<StillTest>(cfg[index(side)], options);
+  // 1. The still test's stances and the feet's |f| at rest; the recording's rate (once for both of
+  // find_strides_stream's streams).
+  auto& still = first.still;
+  const double& t_first = first.t_first;
+  const double& t_last = first.t_last;
+  const std::size_t& n = first.n;
+  if (!first.done) {
+    for (Side side : kSides) {
+      if (column[index(side)]) still[index(side)] = std::make_unique<StillTest>(cfg[index(side)], options);
+    }
+    feed(header, open, column, [&](double t, Side side, const ImuSample& s) { still[index(side)]->push(t, s); },
+         [&](double t) {
+           if (first.n++ == 0) first.t_first = t;
+           first.t_last = t;
+         });
+    first.done = true;
   }
-  double t_first = 0.0, t_last = 0.0;
-  std::size_t n = 0;
-  feed(header, open, column, [&](double t, Side side, const ImuSample& s) { still[index(side)]->push(t, s); },
-       [&](double t) {
-         if (n++ == 0) t_first = t;
-         t_last = t;
-       });
   result.samples = n;
 
   // 2. The rolling-rest plan of each foot, running ahead of the estimate in the same read: a sample goes on to the
@@ -719,7 +734,8 @@ StreamedFeet stream_feet(const Recording& header, const OpenRecording& open, con
 StreamedFeet estimate_feet_stream(const Recording& header, const OpenRecording& open, const Body* body,
                                   const FeetOptions& options, const WriteRows& write,
                                   const FeetStreamLimits& limits) {
-  return stream_feet(header, open, body, options, write, limits, nullptr);
+  FirstRead first;
+  return stream_feet(header, open, body, options, write, limits, nullptr, first);
 }
 
 StreamedGait find_strides_stream(const Recording& header, const OpenRecording& open, const Body* body,
@@ -737,7 +753,8 @@ StreamedGait find_strides_stream(const Recording& header, const OpenRecording& o
     }
   };
   StreamedGait out;
-  out.feet = stream_feet(header, open, body, options, [](const Trajectory&) {}, limits, &sum);
+  FirstRead first;
+  out.feet = stream_feet(header, open, body, options, [](const Trajectory&) {}, limits, &sum, first);
 
   // 2. The strides on the window with that axis and with it turned (its sign is the votes of all the swings),
   // each stride and vote taken from the labelling where its start is final.
@@ -767,13 +784,8 @@ StreamedGait find_strides_stream(const Recording& header, const OpenRecording& o
       }
     }
   };
-  const StreamedFeet second = stream_feet(header, open, body, options, write, limits, &strides);
-  if (second.samples != out.feet.samples) {
-    throw InputError(fmt::format("{}: the recording changed between its reads ({} rows, then {}): estimate a "
-                                 "finished file",
-                                 header.source, out.feet.samples, second.samples));
-  }
-  out.feet = second;
+  // The same read 1 (a recording that changes between the reads is refused there, as between its two).
+  out.feet = stream_feet(header, open, body, options, write, limits, &strides, first);
   for (Side side : kSides) {
     const auto& axis = votes[index(side)] > 0 ? minus.axis_S[index(side)] : plus.axis_S[index(side)];
     if (axis) out.sagittal_axis_S[index(side)] = *axis;

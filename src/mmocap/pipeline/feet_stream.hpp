@@ -87,8 +87,8 @@ struct StreamedGait {
 };
 
 // estimate_feet()'s strides (gait::find_strides() on the whole trajectory, with the stride width where the feet's
-// start apart is known) from the recording streamed: estimate_feet_stream() twice, so four reads. The first
-// finds each foot's sagittal axis up to its sign (the gyroscope's principal axis over all its swings, summed as
+// start apart is known) from the recording streamed: estimate_feet_stream() twice, sharing its first read (the
+// still test's), so three reads. The first finds each foot's sagittal axis up to its sign (the gyroscope's principal axis over all its swings, summed as
 // the rows become final); the second finds the strides on the phase window with that axis, both ways, each
 // stride taken from the labelling where its start is final, and signs each foot's axis at the end by all its
 // swings' votes. `write` takes the second's rows. Held besides the stream's: the strides found (both ways).
