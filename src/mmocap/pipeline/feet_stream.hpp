@@ -25,10 +25,11 @@
 // refused with InputError.
 //
 // What is not streamed (can_stream_feet() false): the zero-velocity filter's smoother (zupt_smoother, its
-// backward pass needs the whole series), the offline orientation smoother and the Madgwick filter, and a
-// recording that is not the feet alone (one or both feet, with or without the pelvis, which the feet's estimate
-// does not use), and a rolling-rest search whose instants of two swings could merge (min_separation_s at least
-// 2 edge_s: the windowed search takes one swing at a time).
+// backward pass needs the whole series), the offline orientation smoother and the Madgwick filter, a recording
+// that is not the feet alone (one or both feet, with or without the pelvis, which the feet's estimate does not
+// use; can_stream_foot_sensors() takes the foot sensors of any recording), and a rolling-rest search whose
+// instants of two swings could merge (min_separation_s at least 2 edge_s: the windowed search takes one swing at
+// a time).
 
 #include <Eigen/Core>
 #include <array>
@@ -39,12 +40,16 @@
 #include "mmocap/core/body.hpp"
 #include "mmocap/core/recording.hpp"
 #include "mmocap/core/trajectory.hpp"
+#include "mmocap/gait/strides.hpp"
 #include "mmocap/pipeline/estimate_stream.hpp"
 #include "mmocap/pipeline/feet_estimate.hpp"
 
 namespace mmocap::pipeline {
 
 bool can_stream_feet(const Recording& header, const FeetOptions& options);
+// The same options, and one or both foot sensors in any recording (the full suit's too, whose other sensors the
+// feet's estimate does not read: `mmocap gait`).
+bool can_stream_foot_sensors(const Recording& header, const FeetOptions& options);
 
 // A new read of the recording from its first row (each read's chunks in the header's sensors and order).
 using OpenRecording = std::function<ReadChunk()>;
@@ -67,10 +72,31 @@ struct StreamedFeet {
 };
 
 // The errors are estimate_feet()'s (at the end, after the last read), and NeedsWholeRecording as above.
-// Requires can_stream_feet(header, options). `write` takes the rows (time, p_W_foot, q_WB of the feet, contact,
+// Requires can_stream_foot_sensors(header, options). `write` takes the rows (time, p_W_foot, q_WB of the feet, contact,
 // support with both feet, phase), valid for the call only.
 StreamedFeet estimate_feet_stream(const Recording& header, const OpenRecording& open, const Body* body,
                                   const FeetOptions& options, const WriteRows& write,
                                   const FeetStreamLimits& limits = {});
+
+struct StreamedGait {
+  StreamedFeet feet;
+  std::vector<gait::Stride> strides;  // estimate_feet()'s FeetEstimate::strides
+  // Each measured foot's sagittal axis in S, signed (gait/strides.hpp: the middle of a swing turns about it the
+  // negative way), by Side.
+  std::array<Eigen::Vector3d, 2> sagittal_axis_S{};
+};
+
+// estimate_feet()'s strides (gait::find_strides() on the whole trajectory, with the stride width where the feet's
+// start apart is known) from the recording streamed: estimate_feet_stream() twice, sharing its first read (the
+// still test's), so three reads. The first finds each foot's sagittal axis up to its sign (the gyroscope's principal axis over all its swings, summed as
+// the rows become final); the second finds the strides on the phase window with that axis, both ways, each
+// stride taken from the labelling where its start is final, and signs each foot's axis at the end by all its
+// swings' votes. `write` takes the second's rows. Held besides the stream's: the strides found (both ways).
+// Where it can differ from the whole trajectory's: a foot off the ground longer than the window's margin (~6 s)
+// casts no vote on the sign, and strides of both feet that start at the same instant may come in the other
+// order. Errors and NeedsWholeRecording as estimate_feet_stream().
+StreamedGait find_strides_stream(const Recording& header, const OpenRecording& open, const Body* body,
+                                 const FeetOptions& options, const WriteRows& write,
+                                 const FeetStreamLimits& limits = {});
 
 }  // namespace mmocap::pipeline
