@@ -212,6 +212,32 @@ TEST(Ckf, RejectsADisturbedFieldWhileStill) {
   EXPECT_LT(worst, 0.5 * kDeg);
 }
 
+TEST(Ckf, TheDipFollowsTheFieldThroughSlowTurnsAndJumps) {
+  // The dip is carried from sample to sample by the small angle between the fields in N (update_heading), with
+  // atan2 where that angle is not small: over a minute of a slowly steepening field (6000 small steps) it must
+  // not drift from the field's dip, and after a jump it must be the new field's.
+  Scenario sc;
+  sc.q0_NS = kTilted;
+  sc.omega_S = Eigen::Vector3d(0.4, -0.3, 0.5);
+  CkfFilter f;
+  const double rate = 100.0;
+  const auto field = [](double dip) -> Eigen::Vector3d {
+    return 50.0 * Eigen::Vector3d(std::cos(dip), 0.0, -std::sin(dip));
+  };
+  for (int i = 0; i <= 9000; ++i) {
+    const double t = i / rate;
+    // 60 degrees for 10 s, steepening to 75 by t = 70 s, then 30 degrees (a jump).
+    const double dip = t < 10 ? 60 * kDeg : t < 70 ? (60 + 15 * (t - 10) / 60) * kDeg : 30 * kDeg;
+    ImuSample s = sc.sample(t);
+    s.mag_S = sc.q_NS(t).conjugate() * field(dip);
+    f.update(s, i == 0 ? 0.0 : 1.0 / rate);
+    if (i > 100 && i % 100 == 0) {
+      // The filter's own tilt error (a few 0.01 degrees here) is all that separates its dip from the field's.
+      ASSERT_NEAR(f.state().mag_last_dip, dip, 0.2 * kDeg) << "t = " << t;
+    }
+  }
+}
+
 TEST(Ckf, ShakingDoesNotTiltIt) {
   // Hops: 1.5 g of horizontal and vertical acceleration at 2 Hz while the sensor keeps its orientation. A
   // filter that trusted each accelerometer sample would tilt by tens of degrees.

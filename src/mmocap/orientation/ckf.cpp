@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "mmocap/core/rotation_math.hpp"
 #include "mmocap/orientation/estimate.hpp"
@@ -181,7 +182,7 @@ void CkfFilter::update(const ImuSample& s, double dt) {
     st.init_still = false;
   }
 
-  propagate(s.gyr_S, h);
+  const Eigen::Matrix3d R_NS = propagate(s.gyr_S, h);  // the nominal state the corrections linearise at
   if (h > params_.max_step) {  // a gap: the attitude is held, its covariance widened
     // Unlike restart_attitude, the held attitude is not known to be right (the sensor turned unseen during the
     // gap), so the tilt reference restarts at this sample, not at gravity as the held attitude sees it: seeding
@@ -198,37 +199,81 @@ void CkfFilter::update(const ImuSample& s, double dt) {
   // is taken relative to the corrections already found for this sample.
   dx_.setZero();
   if (!rest_updated) update_rest(s, h);
-  const Eigen::Matrix3d R_NS = st.q_NS.toRotationMatrix();  // the nominal state both corrections linearise at
   if (acc_ok) update_inclination(R_NS, s.acc_S, h);
   if (use_mag_ && s.has_mag()) update_heading(R_NS, s.mag_S, s.gyr_S, h);
   if (!dx_.isZero(0.0)) correct(dx_);
-  // P -= K H P rounds asymmetrically; over millions of samples the asymmetry grows until P is no covariance and
-  // the filter diverges (a 7 h standing recording lost its pelvis at 6.6 h). Its symmetric part is the covariance.
-  st.P = 0.5 * (st.P + st.P.transpose()).eval();
+  apply_downdate();
 }
 
-void CkfFilter::propagate(const Eigen::Vector3d& gyr_S, double h) {
+void CkfFilter::apply_downdate() {
+  // P -= U V' for the first rank_ columns, on the upper triangle, mirrored: P stays exactly symmetric. (K H P
+  // rounds asymmetrically; over millions of samples the asymmetry grew until P was no covariance and the filter
+  // diverged: a 7 h standing recording lost its pelvis at 6.6 h.)
+  Mat6& P = state_.P;
+  // The upper triangle by columns, in SSE2 pairs of rows (columns 0-1: rows 0-1, 2-3: rows 0-3, 4-5: all), then
+  // mirrored: two thirds of the full product.
+  const auto apply = [&](auto rank) {
+    constexpr int R = decltype(rank)::value;
+    const auto U = down_U_.leftCols<R>();
+    const auto v = [&](int j) { return down_V_.row(j).template head<R>().transpose(); };
+    for (int j = 0; j < 2; ++j) P.col(j).head<2>().noalias() -= U.template topRows<2>() * v(j);
+    for (int j = 2; j < 4; ++j) P.col(j).head<4>().noalias() -= U.template topRows<4>() * v(j);
+    for (int j = 4; j < 6; ++j) P.col(j).noalias() -= U * v(j);
+  };
+  switch (rank_) {
+    case 1: apply(std::integral_constant<int, 1>{}); break;
+    case 2: apply(std::integral_constant<int, 2>{}); break;
+    case 3: apply(std::integral_constant<int, 3>{}); break;
+    default: return;
+  }
+  P.triangularView<Eigen::StrictlyLower>() = P.transpose();
+  rank_ = 0;
+}
+
+Eigen::Matrix3d CkfFilter::propagate(const Eigen::Vector3d& gyr_S, double h) {
   CkfState& st = state_;
   const Eigen::Vector3d omega_S = gyr_S - st.b_S;
   const double step = std::min(h, params_.max_step);
-  const Eigen::Matrix3d R_NS = st.q_NS.toRotationMatrix();
   if (h <= params_.max_step) st.q_NS = rotation::renormalized(st.q_NS * rotation::exp_map(omega_S * step));
+  const Eigen::Matrix3d R_NS = st.q_NS.toRotationMatrix();
 
-  // P <- F P F' + Q with F = [I, G; 0, I], G = -R_NS h, written out by blocks.
+  // P <- F P F' + Q with F = [I, G; 0, I], G = -R_NS h, written out by blocks. R_NS is the attitude at the end of
+  // the step (the one the corrections use: one rotation matrix per sample); at its start it differs by the step's
+  // rotation, a second-order change of P (BROAD's figures the same to the printed digit, docs/PERFORMANCE.md).
+  // A + G B' + B G' + G C G' = A + (W + W') with W = G N', N = B + G C / 2: one 3x3 product fewer, and exactly
+  // symmetric (P stays symmetric from sample to sample, see apply_downdate). By element: Eigen's 3x3 products
+  // on SSE2 cost twice the instructions.
   const Eigen::Matrix3d G = -R_NS * step;
-  const Eigen::Matrix3d A = st.P.topLeftCorner<3, 3>();
-  const Eigen::Matrix3d B = st.P.topRightCorner<3, 3>();
-  const Eigen::Matrix3d C = st.P.bottomRightCorner<3, 3>();
-  const Eigen::Matrix3d GC = G * C;
-  const Eigen::Matrix3d GBt = G * B.transpose();
-  Eigen::Matrix3d A_new = A + GBt + GBt.transpose() + GC * G.transpose();
+  Mat6& P = st.P;
+  Eigen::Matrix3d GC, N;
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 3; ++i) {
+      GC(i, j) = G(i, 0) * P(3, 3 + j) + G(i, 1) * P(4, 3 + j) + G(i, 2) * P(5, 3 + j);
+      N(i, j) = P(i, 3 + j) + 0.5 * GC(i, j);
+    }
+  }
+  Eigen::Matrix3d W;
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 3; ++i) W(i, j) = G(i, 0) * N(j, 0) + G(i, 1) * N(j, 1) + G(i, 2) * N(j, 2);
+  }
   const double rate_noise = params_.gyr_noise * params_.gyr_noise +
                             params_.gyr_scale_noise * params_.gyr_scale_noise * omega_S.squaredNorm();
-  A_new.diagonal().array() += rate_noise * h;
-  st.P.topLeftCorner<3, 3>() = A_new;
-  st.P.topRightCorner<3, 3>() = B + GC;
-  st.P.bottomLeftCorner<3, 3>() = (B + GC).transpose();
-  st.P.bottomRightCorner<3, 3>().diagonal().array() += params_.bias_noise * params_.bias_noise * h;
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i <= j; ++i) {
+      const double v = P(i, j) + (W(i, j) + W(j, i)) + (i == j ? rate_noise * h : 0.0);
+      P(i, j) = v;
+      P(j, i) = v;
+    }
+  }
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 3; ++i) {
+      const double v = P(i, 3 + j) + GC(i, j);
+      P(i, 3 + j) = v;
+      P(3 + j, i) = v;
+    }
+  }
+  P.bottomRightCorner<3, 3>().diagonal().array() += params_.bias_noise * params_.bias_noise * h;
+  return R_NS;
 }
 
 void CkfFilter::correct(const Eigen::Matrix<double, 6, 1>& dx) {
@@ -269,6 +314,7 @@ void CkfFilter::update_rest(const ImuSample& s, double h) {
   const Eigen::Matrix<double, 6, 3> K = PHt * S.inverse();
   dx_ += K * y;
   st.P -= K * PHt.transpose();
+  st.P.triangularView<Eigen::StrictlyLower>() = st.P.transpose();  // symmetric, as apply_downdate keeps it
 }
 
 void CkfFilter::update_inclination(const Eigen::Matrix3d& R_NS, const Eigen::Vector3d& acc_S, double h) {
@@ -310,7 +356,8 @@ void CkfFilter::update_inclination(const Eigen::Matrix3d& R_NS, const Eigen::Vec
   const Eigen::Matrix2d P00 = PHt.topRows<2>() + D2 * PHt.bottomRows<3>();  // H P H'
   Eigen::Matrix2d S = P00;
   S.diagonal().array() += r;
-  const double d2 = y.dot(S.inverse() * y);
+  Eigen::Matrix2d S_inv = S.inverse();
+  const double d2 = y.dot(S_inv * y);
   const double gate2 = params_.acc_gate * params_.acc_gate;
   if (d2 > gate2) {
     // Raise the noise until the innovation sits at the gate (a robust, Huber-like down-weighting).
@@ -318,10 +365,14 @@ void CkfFilter::update_inclination(const Eigen::Matrix3d& R_NS, const Eigen::Vec
     r = std::max(r, (d2 / gate2) * (r + trace_p) - trace_p);
     S = P00;
     S.diagonal().array() += r;
+    S_inv = S.inverse();
   }
-  const Eigen::Matrix<double, 6, 2> K = PHt * S.inverse();
+  const Eigen::Matrix<double, 6, 2> K = PHt * S_inv;
   dx_ += K * y;
-  st.P -= K * PHt.transpose();
+  // P -= K PHt', applied with the heading's in apply_downdate.
+  down_U_.leftCols<2>() = K;
+  down_V_.leftCols<2>() = PHt;
+  rank_ = 2;
 }
 
 void CkfFilter::update_heading(const Eigen::Matrix3d& R_NS, const Eigen::Vector3d& mag_S,
@@ -332,7 +383,20 @@ void CkfFilter::update_heading(const Eigen::Matrix3d& R_NS, const Eigen::Vector3
   const double norm = m_N.norm();
   const double horizontal = m_N.head<2>().norm();
   if (!(norm > 0) || !(horizontal > 1e-3 * norm)) return;
-  const double dip = std::atan2(-m_N.z(), horizontal);
+  // The dip, atan2(-m_z, horizontal), as the last sample's plus the angle between the two (horizontal, -m_z): that
+  // angle is small from sample to sample, so azimuth() takes it by its series (one division, no atan2); the error
+  // of a step is a few ulp. Where the angle is not small, or there is no last sample, the atan2 itself.
+  double dip;
+  const double dot = horizontal * st.mag_last_h - m_N.z() * st.mag_last_v;
+  const double cross = st.mag_last_h * -m_N.z() - st.mag_last_v * horizontal;
+  if (dot > 0 && std::abs(cross) < 0.1 * dot) {
+    dip = st.mag_last_dip + azimuth(dot, cross);
+  } else {
+    dip = std::atan2(-m_N.z(), horizontal);
+  }
+  st.mag_last_h = horizontal;
+  st.mag_last_v = -m_N.z();
+  st.mag_last_dip = dip;
 
   // Disturbance detection on the low-passed norm and dip.
   const double kc = st.gains().k_mag_cur;
@@ -382,11 +446,15 @@ void CkfFilter::update_heading(const Eigen::Matrix3d& R_NS, const Eigen::Vector3
   const double r = p.mag_noise * p.mag_noise / h;
   const double t = p.mag_tilt_coupling ? -m_N.z() / horizontal : 0.0;
   const double y = -azimuth(m_N.x(), m_N.y()) - (dx_(2) + t * dx_(0));
-  const Vec6 PHt = st.P.col(2) + t * st.P.col(0);
+  // P H' of the covariance after this sample's inclination (its downdate is pending: P - U V').
+  Vec6 PHt = st.P.col(2) + t * st.P.col(0);
+  for (int k = 0; k < rank_; ++k) PHt -= down_U_.col(k) * (down_V_(2, k) + t * down_V_(0, k));
   const double S = PHt(2) + t * PHt(0) + r;
-  const Vec6 K = PHt / S;
-  st.P -= K * PHt.transpose();
+  const Vec6 K = PHt * (1.0 / S);
   dx_ += K * y;
+  down_U_.col(rank_) = K;
+  down_V_.col(rank_) = PHt;
+  ++rank_;
 }
 
 }  // namespace mmocap

@@ -119,6 +119,8 @@ struct CkfState {
 
   // magnetic disturbance
   double mag_norm = 0.0, mag_dip = 0.0;           // current (low-passed) field norm and dip (rad)
+  double mag_last_h = 0.0, mag_last_v = 0.0;      // the last sample's field in N: horizontal, down; 0: none
+  double mag_last_dip = 0.0;                      // its dip, rad
   double mag_ref_norm = 0.0, mag_ref_dip = 0.0;   // learnt reference; norm 0 = none yet
   double mag_cand_norm = 0.0, mag_cand_dip = 0.0; // candidate for a new reference
   double mag_cand_time = 0.0;
@@ -164,8 +166,9 @@ class CkfFilter {
   void initialise(const ImuSample& s);
   void restart_lowpass();  // the tilt reference at gravity as the attitude sees it, the rest detection from zero
   void update_gains(double dt);
-  void propagate(const Eigen::Vector3d& gyr_S, double dt);
+  Eigen::Matrix3d propagate(const Eigen::Vector3d& gyr_S, double dt);  // returns R_NS after the step
   void correct(const Eigen::Matrix<double, 6, 1>& dx);
+  void apply_downdate();  // P -= U V' of this sample's inclination and heading
   bool is_steady(const ImuSample& s) const;  // rate and specific force near their low-passes, rate near the bias
   void update_rest(const ImuSample& s, double dt);
   void update_inclination(const Eigen::Matrix3d& R_NS, const Eigen::Vector3d& acc_S, double dt);
@@ -174,6 +177,10 @@ class CkfFilter {
 
   CkfParams params_;
   Eigen::Matrix<double, 6, 1> dx_ = Eigen::Matrix<double, 6, 1>::Zero();  // this sample's error correction
+  // This sample's covariance downdate P -= U V' (U = K, V = P H' of each scalar measurement), in rank_ columns.
+  Eigen::Matrix<double, 6, 3> down_U_ = Eigen::Matrix<double, 6, 3>::Zero();
+  Eigen::Matrix<double, 6, 3> down_V_ = Eigen::Matrix<double, 6, 3>::Zero();
+  int rank_ = 0;
   Eigen::Quaterniond q_EN_;
   bool use_mag_;
   CkfState state_;
