@@ -240,39 +240,22 @@ Eigen::Matrix3d CkfFilter::propagate(const Eigen::Vector3d& gyr_S, double h) {
   // P <- F P F' + Q with F = [I, G; 0, I], G = -R_NS h, written out by blocks. R_NS is the attitude at the end of
   // the step (the one the corrections use: one rotation matrix per sample); at its start it differs by the step's
   // rotation, a second-order change of P (BROAD's figures the same to the printed digit, docs/PERFORMANCE.md).
-  // A + G B' + B G' + G C G' = A + (W + W') with W = G N', N = B + G C / 2: one 3x3 product fewer, and exactly
-  // symmetric (P stays symmetric from sample to sample, see apply_downdate). By element: Eigen's 3x3 products
-  // on SSE2 cost twice the instructions.
   const Eigen::Matrix3d G = -R_NS * step;
-  Mat6& P = st.P;
-  Eigen::Matrix3d GC, N;
-  for (int j = 0; j < 3; ++j) {
-    for (int i = 0; i < 3; ++i) {
-      GC(i, j) = G(i, 0) * P(3, 3 + j) + G(i, 1) * P(4, 3 + j) + G(i, 2) * P(5, 3 + j);
-      N(i, j) = P(i, 3 + j) + 0.5 * GC(i, j);
-    }
-  }
-  Eigen::Matrix3d W;
-  for (int j = 0; j < 3; ++j) {
-    for (int i = 0; i < 3; ++i) W(i, j) = G(i, 0) * N(j, 0) + G(i, 1) * N(j, 1) + G(i, 2) * N(j, 2);
-  }
+  const Eigen::Matrix3d A = st.P.topLeftCorner<3, 3>();
+  const Eigen::Matrix3d B = st.P.topRightCorner<3, 3>();
+  const Eigen::Matrix3d C = st.P.bottomRightCorner<3, 3>();
+  const Eigen::Matrix3d GC = G * C;
+  // A + G B' + B G' + G C G' = A + (W + W') with W = G (B + G C / 2)': one 3x3 product fewer, and exactly
+  // symmetric (P stays symmetric from sample to sample, see apply_downdate).
+  const Eigen::Matrix3d W = G * (B + 0.5 * GC).transpose();
+  Eigen::Matrix3d A_new = A + (W + W.transpose());
   const double rate_noise = params_.gyr_noise * params_.gyr_noise +
                             params_.gyr_scale_noise * params_.gyr_scale_noise * omega_S.squaredNorm();
-  for (int j = 0; j < 3; ++j) {
-    for (int i = 0; i <= j; ++i) {
-      const double v = P(i, j) + (W(i, j) + W(j, i)) + (i == j ? rate_noise * h : 0.0);
-      P(i, j) = v;
-      P(j, i) = v;
-    }
-  }
-  for (int j = 0; j < 3; ++j) {
-    for (int i = 0; i < 3; ++i) {
-      const double v = P(i, 3 + j) + GC(i, j);
-      P(i, 3 + j) = v;
-      P(3 + j, i) = v;
-    }
-  }
-  P.bottomRightCorner<3, 3>().diagonal().array() += params_.bias_noise * params_.bias_noise * h;
+  A_new.diagonal().array() += rate_noise * h;
+  st.P.topLeftCorner<3, 3>() = A_new;
+  st.P.topRightCorner<3, 3>() = B + GC;
+  st.P.bottomLeftCorner<3, 3>() = (B + GC).transpose();
+  st.P.bottomRightCorner<3, 3>().diagonal().array() += params_.bias_noise * params_.bias_noise * h;
   return R_NS;
 }
 
@@ -384,8 +367,9 @@ void CkfFilter::update_heading(const Eigen::Matrix3d& R_NS, const Eigen::Vector3
   const double horizontal = m_N.head<2>().norm();
   if (!(norm > 0) || !(horizontal > 1e-3 * norm)) return;
   // The dip, atan2(-m_z, horizontal), as the last sample's plus the angle between the two (horizontal, -m_z): that
-  // angle is small from sample to sample, so azimuth() takes it by its series (one division, no atan2); the error
-  // of a step is a few ulp. Where the angle is not small, or there is no last sample, the atan2 itself.
+  // angle is small from sample to sample, so azimuth() takes it by its series (one division, no atan2; within
+  // 1e-12 rad a step, the low-passed dip within 2e-12 rad of the atan2's over BROAD). Where the angle is not
+  // small, or there is no last sample, the atan2 itself.
   double dip;
   const double dot = horizontal * st.mag_last_h - m_N.z() * st.mag_last_v;
   const double cross = st.mag_last_h * -m_N.z() - st.mag_last_v * horizontal;
