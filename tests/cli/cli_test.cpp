@@ -7,8 +7,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "mmocap/io/body_json.hpp"
 #include "mmocap/io/recording_csv.hpp"
 #include "mmocap/io/recording_hdf5.hpp"
+#include "mmocap/io/trajectory_csv.hpp"
+#include "mmocap/pipeline/feet_estimate.hpp"
+#include "mmocap/report/stride_csv.hpp"
 #include "run_cli.hpp"
 #include "temp_dir.hpp"
 #include "test_paths.hpp"
@@ -141,9 +145,9 @@ TEST(Cli, GaitTakesTheZuptFilterAloneNotWithLevelGround) {
   EXPECT_THAT(r.output, HasSubstr("--zupt-filter replaces the feet's per-swing corrections"));
 }
 
-// `estimate` streams the feet alone (pipeline/feet_stream.hpp); `gait --trajectory` writes estimate_feet()'s
-// trajectory of the recording read whole: the two files are the same to the byte, with and without the pelvis.
-TEST(Cli, EstimateStreamsTheFeetAloneToTheWholeRecordingsBytes) {
+// `estimate` and `gait` stream the feet alone (pipeline/feet_stream.hpp): the trajectory file of each, and gait's
+// stride table, are estimate_feet()'s of the recording read whole to the byte, with and without the pelvis.
+TEST(Cli, EstimateAndGaitStreamTheFeetAloneToTheWholeRecordingsBytes) {
   test::TempDir dir;
   const std::string w = dir.file("w");
   ASSERT_EQ(run_cli("simulate walk-line --duration 30 --noise mems --drop-rate 0.01 -o " + w).exit_code, 0);
@@ -160,9 +164,14 @@ TEST(Cli, EstimateStreamsTheFeetAloneToTheWholeRecordingsBytes) {
     ASSERT_EQ(streamed.exit_code, 0) << streamed.output;
     EXPECT_THAT(streamed.output, HasSubstr("foot_r ends at"));
     EXPECT_THAT(streamed.output, Not(HasSubstr("estimated whole")));  // streamed, not the fallback
-    const auto whole = run_cli("gait " + feet + body + " --force -o " + dir.file("s.csv") + " --trajectory " +
-                               dir.file("b.traj.csv"));
-    ASSERT_EQ(whole.exit_code, 0) << whole.output;
+    const auto gait = run_cli("gait " + feet + body + " --force -o " + dir.file("s.csv") + " --trajectory " +
+                              dir.file("b.traj.csv"));
+    ASSERT_EQ(gait.exit_code, 0) << gait.output;
+    EXPECT_THAT(gait.output, Not(HasSubstr("estimated whole")));
+    const Body measured = read_body_json(w + ".body.json");
+    const pipeline::FeetEstimate whole = pipeline::estimate_feet(rec, &measured);
+    write_trajectory_csv(whole.trajectory, dir.file("whole.traj.csv"), WriteOptions{true});
+    write_strides_csv(whole.strides, dir.file("whole.strides.csv"), WriteOptions{true});
     const auto text = [](const std::string& path) {
       std::ostringstream out;
       out << std::ifstream(path, std::ios::binary).rdbuf();
@@ -170,7 +179,10 @@ TEST(Cli, EstimateStreamsTheFeetAloneToTheWholeRecordingsBytes) {
     };
     const std::string a = text(dir.file("a.traj.csv")), b = text(dir.file("b.traj.csv"));
     EXPECT_GT(a.size(), 100000u);
-    EXPECT_TRUE(a == b) << "pelvis " << pelvis;
+    EXPECT_TRUE(a == text(dir.file("whole.traj.csv"))) << "pelvis " << pelvis;
+    EXPECT_TRUE(b == text(dir.file("whole.traj.csv"))) << "pelvis " << pelvis;
+    EXPECT_GT(whole.strides.size(), 20u);
+    EXPECT_TRUE(text(dir.file("s.csv")) == text(dir.file("whole.strides.csv"))) << "pelvis " << pelvis;
     // The same recording as HDF5 streams to the same bytes.
     const std::string h5 = dir.file(pelvis ? "pf.h5" : "f.h5");
     write_recording_hdf5(rec, h5);
@@ -183,8 +195,8 @@ TEST(Cli, EstimateStreamsTheFeetAloneToTheWholeRecordingsBytes) {
 
 }  // namespace
 // Where the stream cannot hold what waits (pipeline/feet_stream.hpp: a foot silent longer than an open swing may
-// last, 600 s), `estimate` says so and estimates the recording whole: the same file as `gait --trajectory`, and
-// nothing of the abandoned stream left behind.
+// last, 600 s), `estimate` says so and estimates the recording whole: the same file as `gait --trajectory` (which
+// falls back the same way), and nothing of the abandoned stream left behind.
 TEST(Cli, EstimateFallsBackToTheWholeRecordingWhereTheFeetCannotStream) {
   test::TempDir dir;
   const std::string w = dir.file("w");

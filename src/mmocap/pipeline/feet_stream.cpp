@@ -436,12 +436,18 @@ class FootStream {
   std::vector<OutRow> out_;  // rows in W, for the phase labels (the caller takes them)
 };
 
+// What find_strides_stream() does with each labelling of the window: rows [from, to) of `win` are final now
+// (the rows before `from` are the labelling's context), `rec` holds the feet's samples on win's time axis, and
+// `t_end` is the time of the first row not yet final (infinity at the last labelling).
+using WindowHook =
+    std::function<void(const Trajectory& win, const Recording& rec, std::size_t from, std::size_t to, double t_end)>;
+
 // The rows of both feet, labelled stand / walk / run on a window whose margins make the labels final.
 class PhaseWindow {
  public:
   PhaseWindow(const std::array<bool, 2>& measured, const FeetOptions& options, const FeetStreamLimits& limits,
-              const WriteRows& write)
-      : measured_(measured), options_(options), limits_(limits), write_(write) {
+              const WriteRows& write, const WindowHook* hook)
+      : measured_(measured), options_(options), limits_(limits), write_(write), hook_(hook) {
     const gait::StrideParams sp;
     margin_s_ = sp.max_stride_s + 1.0 + sp.min_swing_s + options.stand_margin_s + 1.0;
     for (Side side : kSides) {
@@ -487,6 +493,7 @@ class PhaseWindow {
       if (end <= released_) return;
     }
     rec_.time_s = win_.time_s;
+    if (hook_ != nullptr) (*hook_)(win_, rec_, released_, end, last ? INFINITY : win_.time_s[end]);
     const std::vector<gait::Stride> strides = gait::find_strides(win_, rec_, false);
     const std::vector<Phase> phase = label_feet_phases(win_, strides, options_);
     out_ = Trajectory{};
@@ -524,6 +531,7 @@ class PhaseWindow {
   const FeetOptions& options_;
   FeetStreamLimits limits_;
   const WriteRows& write_;
+  const WindowHook* hook_;
   double margin_s_ = 0.0;
   bool both_ = false;
   Trajectory win_, out_;
@@ -555,6 +563,11 @@ void feed(const Recording& header, const OpenRecording& open, const Columns& col
 bool can_stream_feet(const Recording& header, const FeetOptions& options) {
   const SensorConfiguration c = find_sensor_set(header).configuration;
   return c != SensorConfiguration::full_suit && c != SensorConfiguration::unsupported &&
+         can_stream_foot_sensors(header, options);
+}
+
+bool can_stream_foot_sensors(const Recording& header, const FeetOptions& options) {
+  return (header.find(name(Segment::foot_l)) != nullptr || header.find(name(Segment::foot_r)) != nullptr) &&
          !options.zupt_smoother.enabled && options.orientation.filter == FilterKind::ckf &&
          !options.orientation.offline &&
          // Instants of two swings are then at least 2 edge_s apart, so the whole series' search never merges
@@ -562,11 +575,24 @@ bool can_stream_feet(const Recording& header, const FeetOptions& options) {
          (!options.rolling_rest || options.rolling_rest->min_separation_s < 2.0 * options.rolling_rest->edge_s);
 }
 
-StreamedFeet estimate_feet_stream(const Recording& header, const OpenRecording& open, const Body* body,
-                                  const FeetOptions& options, const WriteRows& write,
-                                  const FeetStreamLimits& limits) {
-  if (!can_stream_feet(header, options)) {
-    throw InputError(header.source + ": this feet estimate needs the whole recording (pipeline::can_stream_feet)");
+namespace {
+
+// Read 1's results: each foot's still test (its stances, |f| at rest), the rows and their first and last stamps.
+struct FirstRead {
+  std::array<std::unique_ptr<StillTest>, 2> still;
+  double t_first = 0.0, t_last = 0.0;
+  std::size_t n = 0;
+  bool done = false;
+};
+
+// The feet's stream; `first` is read 1's, made here unless done (a second stream of the same recording reads it
+// once fewer).
+StreamedFeet stream_feet(const Recording& header, const OpenRecording& open, const Body* body,
+                         const FeetOptions& options, const WriteRows& write, const FeetStreamLimits& limits,
+                         const WindowHook* hook, FirstRead& first) {
+  if (!can_stream_foot_sensors(header, options)) {
+    throw InputError(header.source +
+                     ": this feet estimate needs the whole recording (pipeline::can_stream_foot_sensors)");
   }
   StreamedFeet result;
   Columns column;
@@ -583,18 +609,23 @@ StreamedFeet estimate_feet_stream(const Recording& header, const OpenRecording& 
   }
   const auto where = [&](Side side) { return header.source + ": " + std::string(name(foot(side))); };
 
-  // 1. The still test's stances and the feet's |f| at rest; the recording's rate.
-  std::array<std::unique_ptr<StillTest>, 2> still;
-  for (Side side : kSides) {
-    if (column[index(side)]) still[index(side)] = std::make_unique<StillTest>(cfg[index(side)], options);
+  // 1. The still test's stances and the feet's |f| at rest; the recording's rate (once for both of
+  // find_strides_stream's streams).
+  auto& still = first.still;
+  const double& t_first = first.t_first;
+  const double& t_last = first.t_last;
+  const std::size_t& n = first.n;
+  if (!first.done) {
+    for (Side side : kSides) {
+      if (column[index(side)]) still[index(side)] = std::make_unique<StillTest>(cfg[index(side)], options);
+    }
+    feed(header, open, column, [&](double t, Side side, const ImuSample& s) { still[index(side)]->push(t, s); },
+         [&](double t) {
+           if (first.n++ == 0) first.t_first = t;
+           first.t_last = t;
+         });
+    first.done = true;
   }
-  double t_first = 0.0, t_last = 0.0;
-  std::size_t n = 0;
-  feed(header, open, column, [&](double t, Side side, const ImuSample& s) { still[index(side)]->push(t, s); },
-       [&](double t) {
-         if (n++ == 0) t_first = t;
-         t_last = t;
-       });
   result.samples = n;
 
   // 2. The rolling-rest plan of each foot, running ahead of the estimate in the same read: a sample goes on to the
@@ -645,7 +676,7 @@ StreamedFeet estimate_feet_stream(const Recording& header, const OpenRecording& 
     estimate_up_to(side, p->final_before());
   };
   result.feet_apart_known = column[0] && column[1] && body != nullptr;
-  PhaseWindow window(result.measured, options, limits, write);
+  PhaseWindow window(result.measured, options, limits, write, hook);
   std::array<std::size_t, 2> taken{};  // rows of each foot's out() already in the window
   const auto drain = [&] {
     for (;;) {
@@ -696,6 +727,75 @@ StreamedFeet estimate_feet_stream(const Recording& header, const OpenRecording& 
   drain();
   window.finish();
   return result;
+}
+
+}  // namespace
+
+StreamedFeet estimate_feet_stream(const Recording& header, const OpenRecording& open, const Body* body,
+                                  const FeetOptions& options, const WriteRows& write,
+                                  const FeetStreamLimits& limits) {
+  FirstRead first;
+  return stream_feet(header, open, body, options, write, limits, nullptr, first);
+}
+
+StreamedGait find_strides_stream(const Recording& header, const OpenRecording& open, const Body* body,
+                                 const FeetOptions& options, const WriteRows& write, const FeetStreamLimits& limits) {
+  // 1. Each foot's scatter of its gyroscope over the swings, over the rows as they become final: in the order of
+  // the whole trajectory's sum, so its principal axis is find_strides()'s to the bit.
+  std::array<Eigen::Matrix3d, 2> scatter{Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero()};
+  const WindowHook sum = [&](const Trajectory& win, const Recording& rec, std::size_t from, std::size_t to, double) {
+    for (Side side : kSides) {
+      const SensorSeries* s = rec.find(name(foot(side)));
+      if (s == nullptr) continue;
+      for (std::size_t i = from; i < to; ++i) {
+        gait::add_swing_scatter(scatter[index(side)], win.contact[index(side)][i], s->samples[i].gyr_S);
+      }
+    }
+  };
+  StreamedGait out;
+  FirstRead first;
+  out.feet = stream_feet(header, open, body, options, [](const Trajectory&) {}, limits, &sum, first);
+
+  // 2. The strides on the window with that axis and with it turned (its sign is the votes of all the swings),
+  // each stride and vote taken from the labelling where its start is final.
+  gait::GivenAxes plus, minus;
+  for (Side side : kSides) {
+    if (!out.feet.measured[index(side)]) continue;
+    plus.axis_S[index(side)] = gait::principal_axis(scatter[index(side)]);
+    minus.axis_S[index(side)] = -*plus.axis_S[index(side)];
+  }
+  std::array<std::vector<gait::SwingVote>, 2> window_votes;
+  plus.votes = &window_votes;
+  std::array<double, 2> votes{};
+  std::vector<gait::Stride> with_plus, with_minus;
+  const WindowHook strides = [&](const Trajectory& win, const Recording& rec, std::size_t from, std::size_t,
+                                 double t_end) {
+    const double t_from = win.time_s[from];
+    const auto take = [&](const std::vector<gait::Stride>& found, std::vector<gait::Stride>& into) {
+      for (const gait::Stride& s : found) {
+        if (s.start_s >= t_from && s.start_s < t_end) into.push_back(s);
+      }
+    };
+    take(gait::find_strides(win, rec, out.feet.feet_apart_known, {}, &plus), with_plus);
+    take(gait::find_strides(win, rec, out.feet.feet_apart_known, {}, &minus), with_minus);
+    for (Side side : kSides) {
+      for (const gait::SwingVote& v : window_votes[index(side)]) {
+        if (v.start_s >= t_from && v.start_s < t_end) votes[index(side)] += v.vote;
+      }
+    }
+  };
+  // The same read 1 (a recording that changes between the reads is refused there, as between its two).
+  out.feet = stream_feet(header, open, body, options, write, limits, &strides, first);
+  for (Side side : kSides) {
+    const auto& axis = votes[index(side)] > 0 ? minus.axis_S[index(side)] : plus.axis_S[index(side)];
+    if (axis) out.sagittal_axis_S[index(side)] = *axis;
+  }
+  // Each foot's strides with its axis signed by its votes, as find_strides() orders them: by start time.
+  for (std::size_t k = 0; k < with_plus.size(); ++k) {
+    const Side side = with_plus[k].foot;
+    out.strides.push_back(votes[index(side)] > 0 ? with_minus[k] : with_plus[k]);
+  }
+  return out;
 }
 
 }  // namespace mmocap::pipeline

@@ -123,9 +123,22 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
   din.airborne = gait_.airborne();
   din.anchor = out_.anchor;
   din.acc_clipped = clipped;
+  if (clipped) {  // the clipped axes' directions in W
+    const Eigen::Matrix3d R_WS = q_WS.toRotationMatrix();
+    for (int i = 0; i < 3; ++i) {
+      if (std::abs(acc_read_S(i)) < params_.displacement.pelvis_saturation_mps2) continue;
+      din.clipped_W += R_WS.col(i) * R_WS.col(i).transpose();
+    }
+  }
+  {
+    const ImuSample& f = *imu[index(foot(out_.anchor))];
+    const Eigen::Vector3d w_W = q_WB[index(foot(out_.anchor))] * q_BS_[index(foot(out_.anchor))] *
+                                (f.gyr_S.allFinite() ? f.gyr_S : Eigen::Vector3d::Zero());
+    din.anchor_roll_rate_radps = std::hypot(w_W.x(), w_W.y());
+  }
   if (headings_turned) disp_.rebase(out_.pose);
   out_.p_W_root = disp_.update(din);
-  out_.p_W_root_int = int_.update(time_s, q_WS * acc_read_S + kGravity_W);
+  out_.p_W_root_int = int_.update(time_s, (clipped ? (q_WS * acc_read_S).eval() : f_W) + kGravity_W);
 
   // The feet's own paths, and where the chain puts the same points.
   std::array<displacement::FootObservation, 2> feet;
