@@ -51,7 +51,8 @@ void add_estimate_flags(CLI::App* cmd, EstimateFlags& flags) {
   cmd->add_flag("--no-mag", flags.no_mag, "Ignore the magnetometers (heading from the gyroscopes alone)");
   cmd->add_flag("--level-ground", flags.level_ground,
                 "Assume level ground: each foot's stance at the height of its one before (the foot strapdowns' "
-                "vertical drift taken off; wrong on stairs, ramps and hills)");
+                "vertical drift taken off; a landing more than foot_ins.level_ground_max_step_m above or below its stance, "
+                "a stair, keeps its height; wrong on ramps and hills)");
   cmd->add_flag("--swing-smoother", flags.swing_smoother,
                 "Feet alone: correct each swing with an error-state smoother between its two stances (tilt, "
                 "velocity, position, gyroscope bias; docs/GAIT.md) instead of spreading its end velocity linearly");

@@ -168,6 +168,57 @@ TEST(Displacement, AClippedAccelerometerSampleGivesWayToTheChainsVelocity) {
   EXPECT_GT(velocity_error(false, Eigen::Vector3d::UnitX()), 0.2);
 }
 
+// A push-off the pelvis sensor clipped: the root's pivot about the left toe speeds up from 0.5 to 3 rad/s across
+// frame `jump`, whose reading is at the range (held: no measurement), so only the chain sees the velocity change.
+// Where the last ground frame is the clipped one (at low rates the free-fall test lags the lift by a frame or two)
+// the flight starts with the chain's velocity over it along the clipped axis; a clipped run over two axes (x,
+// then z) restores both at the next measured sample.
+TEST(Displacement, APushOffThatClippedIsRestoredBeforeATakeOffAndOnEveryClippedAxis) {
+  const auto model = corner_model();
+  const double dt = 0.01, w1 = 0.5, w2 = 3.0;
+  const int jump = 150;
+  struct Clip {
+    int frame;
+    Eigen::Vector3d axis_W;
+  };
+  auto velocity_error = [&](const std::vector<Clip>& clips, int take_off, int last) {
+    PatternAwareDisplacement disp(model, DisplacementParams{0.0, 1.0});
+    Eigen::Vector3d v_truth = Eigen::Vector3d::Zero();
+    for (int i = 0; i <= last; ++i) {
+      const double t = i * dt;
+      const double w = i < jump ? w1 : w2;
+      const double t1 = (jump - 1) * dt;  // the root stands over the toe (5 degrees ahead) at the last slow frame
+      const double theta = 0.05 + (i < jump ? w1 * (t - t1) : w2 * (t - t1));
+      const Orientations o = turned(Eigen::Quaterniond(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitY())));
+      const kinematics::BodyPose pose = kinematics::calc_body_pose(model, o);
+      const Eigen::Vector3d r = -pose.leg(Side::left).contact;
+      DisplacementInput in;
+      in.time_s = t;
+      in.pose = &pose;
+      in.q_WB = &o;
+      in.phase = i >= take_off ? Phase::flight : Phase::walk;
+      in.airborne = i >= take_off;
+      in.anchor = Side::left;
+      in.a_W_root = -w * w * r;
+      for (const Clip& c : clips) {
+        if (c.frame != i) continue;
+        in.a_W_root = 157.0 * c.axis_W;
+        in.acc_clipped = true;
+        in.clipped_W = c.axis_W * c.axis_W.transpose();
+      }
+      disp.update(in);
+      v_truth = Eigen::Vector3d(0, w, 0).cross(r);
+    }
+    Eigen::Vector3d lost = Eigen::Vector3d::Zero();  // the error along the clipped axes (the others are measured)
+    for (const Clip& c : clips) lost += c.axis_W * c.axis_W.dot(disp.velocity() - v_truth);
+    return lost.norm();
+  };
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), z = Eigen::Vector3d::UnitZ();
+  const double dv = (w2 - w1) * 0.9;  // about the lost velocity change (the root ~0.9 m above the toe), m/s
+  EXPECT_LT(velocity_error({{jump, x}}, jump + 1, jump + 1), 0.1 * dv);  // taken off right after the clip
+  EXPECT_LT(velocity_error({{jump, x}, {jump + 1, z}}, 1000, jump + 3), 0.1 * dv);  // x, then z, then measured
+}
+
 // The support foot rolls off (its rate about the horizontal rises through takeoff_roll_rate_radps) while the
 // chain still stands on it: the chain holds the root still, the pelvis reads +20 m/s^2 upwards (the body
 // leaving). A take-off soon after starts from the roll-off's state carried by that acceleration, not from the

@@ -4,7 +4,24 @@
 #include <cmath>
 #include <numbers>
 
+#include <Eigen/Eigenvalues>
+
 namespace mmocap::displacement {
+
+namespace {
+
+// The projection onto the span of a sum of axis projections (eigenvalues rounded to 0 or 1): the axes of two
+// clipped samples, turned a little between them, as one set.
+Eigen::Matrix3d span_of(const Eigen::Matrix3d& sum) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(sum);
+  Eigen::Matrix3d out = Eigen::Matrix3d::Zero();
+  for (int i = 0; i < 3; ++i) {
+    if (eig.eigenvalues()(i) > 0.5) out += eig.eigenvectors().col(i) * eig.eigenvectors().col(i).transpose();
+  }
+  return out;
+}
+
+}  // namespace
 
 const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput& in) {
   const kinematics::BodyPose& pose = *in.pose;
@@ -23,8 +40,8 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
   const double dt = in.time_s - t_prev_;
   const bool flight = in.airborne;
   if (in.acc_clipped) {  // no measurement along these axes until the next sample (held meanwhile)
+    lost_W_ = acc_lost_ ? span_of(lost_W_ + in.clipped_W) : in.clipped_W;  // every axis a clipped run lost
     acc_lost_ = true;
-    lost_W_ = in.clipped_W;
   }
   if (flight) {
     if (!airborne_) {
@@ -34,6 +51,13 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
         vel_ = carry_vel_;
       }
       carry_ = false;
+      if (acc_lost_ && clip_chain_known_) {
+        // The last ground frame clipped and no measured one followed before the take-off: along the clipped
+        // axes the best take-off velocity left is the chain's over that frame.
+        vel_ += lost_W_ * (clip_chain_vel_ - vel_);
+        acc_lost_ = false;
+      }
+      clip_chain_known_ = false;
     }
     // Eq. 8, taken with the acceleration linear over the step (exact for a constant one, second order
     // where the paper's a_{t-1} alone is first order: a take-off step no longer carries the push-off's force).
@@ -65,6 +89,10 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
       pos_filt_ += gp * e;
       vel_ += (kv * dt) * e;
     }
+    if (dt > 0 && in.acc_clipped) {
+      clip_chain_vel_ = (pos_ - pos_before) / dt;
+      clip_chain_known_ = true;
+    }
     if (dt > 0 && acc_lost_ && !in.acc_clipped) {
       // The first measured sample after a clipped one (on the ground, or after the airborne stretch that had
       // it): along the clipped axes the velocity is the chain's over this frame, past the clipped frame (the
@@ -73,6 +101,7 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
       vel_ += lost_W_ * ((pos_ - pos_before) / dt - vel_);
       pos_filt_ += lost_W_ * (pos_ - pos_filt_);
       acc_lost_ = false;
+      clip_chain_known_ = false;
     }
     // The support foot's roll-off: keep its state, carried by the measured acceleration, for a take-off soon
     // after it. A change of support, a clipped sample or the lookback passing drops it.

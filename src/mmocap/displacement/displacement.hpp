@@ -64,7 +64,8 @@ struct DisplacementInput {
   Side anchor = Side::left;                            // support leg
   // a_W_root is no measurement at this frame (the pelvis accelerometer clipped, pelvis_saturation_mps2): the last
   // acceleration is held, and at the next measured sample on the ground the take-off filter takes the chain's
-  // velocity over that frame along the clipped axes (clipped_W).
+  // velocity over that frame along the clipped axes (clipped_W); where a take-off comes first, the flight starts
+  // with the chain's velocity over the last clipped ground frame along them.
   bool acc_clipped = false;
   // The clipped sensor axes' directions in W: the sum of their outer products (a projection; zero when none).
   Eigen::Matrix3d clipped_W = Eigen::Matrix3d::Zero();
@@ -90,7 +91,9 @@ class PatternAwareDisplacement {
   bool started_ = false;
   bool airborne_ = false;
   bool acc_lost_ = false;  // a clipped sample not yet followed by a measured one on the ground
-  Eigen::Matrix3d lost_W_ = Eigen::Matrix3d::Zero();  // the last clipped sample's clipped_W
+  Eigen::Matrix3d lost_W_ = Eigen::Matrix3d::Zero();  // every clipped_W since then, as one projection
+  Eigen::Vector3d clip_chain_vel_ = Eigen::Vector3d::Zero();  // the chain's velocity over the last clipped
+  bool clip_chain_known_ = false;                             // ground frame, m/s (for a take-off right after)
   double t_prev_ = 0.0;
   double floor_z_ = 0.0;
   kinematics::BodyPose prev_;

@@ -57,7 +57,7 @@ struct FootInsParams {
   // ... except where the landing is more than this above or below that stance: a step up or down (stairs, a
   // kerb), whose height is kept. Building codes' stair risers are 10-20 cm (the US IBC's least 4 in, 0.102 m),
   // and a foot climbs one or two a stride; the flat walks' strapdown drifts 0-7 cm a stride in height (x-io's
-  // loops, gaitmap's walk: 95 % under 7 cm), m.
+  // loops; gaitmap's walk 95 % under 8 cm, one stride 12 cm, which the gate then keeps: docs/GAIT.md), m.
   double level_ground_max_step_m = 0.10;
   // An axis of f_S this large is taken as clipped (most body-worn MEMS accelerometers saturate at 16 g,
   // 157 m/s^2): the swing it was in lost part of an impulse (swing_untrusted()), m/s^2. The path is unchanged.

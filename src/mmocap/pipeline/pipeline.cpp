@@ -105,8 +105,8 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
   // impact; in time, so that it reads the same at any rate), or one through which no foot stood still (both
   // turning at foot_ins.max_gyro_rad_s or more: a foot spinning on the floor, CMU 131_01's turns). A walk's own
   // dip, tens of milliseconds with a foot planted (the figure-eight's turns), is no misreading.
-  constexpr double kShortestBodyDip_s = 0.01;
-  const bool too_short = airborne_.frames <= 1 || time_s - airborne_.start_s <= kShortestBodyDip_s + 1e-9;
+  constexpr double kShortestBodyDip_s = 0.011;  // 1 / 2 / 4 frames at 100 / 200 / 400 Hz, with jitter's margin
+  const bool too_short = airborne_.frames <= 1 || time_s - airborne_.start_s <= kShortestBodyDip_s;
   const bool misread = gait_.events().false_flight &&
                        (too_short || airborne_.min_rate_radps >= params_.foot_ins.max_gyro_rad_s);
   sin.airborne = gait_.in_flight();

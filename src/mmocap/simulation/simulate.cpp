@@ -145,13 +145,13 @@ std::array<SensorKinematics, kSegmentCount> sensor_kinematics(const MotionPlan& 
     k.f_S = k.q_WS.conjugate() * (k.a_W - kGravity_W);
   }
   if (state_out != nullptr) *state_out = s0;
-  if (window_s > 2.0 * h) {
+  if (window_s > 0.0) {
     // The interval's means: the velocity change across it over its length, and the orientation change across it
     // as a rotation vector over its length. Turning them into S at t drops terms of order (omega w)^2 / 24 (0.1 %
-    // at 18 rad/s over 10 ms).
-    const double w = window_s;
-    const BodyState a0 = evaluate(plan, body, t - 0.5 * w - h), a1 = evaluate(plan, body, t - 0.5 * w + h);
-    const BodyState b0 = evaluate(plan, body, t + 0.5 * w - h), b1 = evaluate(plan, body, t + 0.5 * w + h);
+    // at 18 rad/s over 10 ms). The edge velocities by central differences over +-he, well inside the interval.
+    const double w = window_s, he = std::min(h, 0.25 * w);
+    const BodyState a0 = evaluate(plan, body, t - 0.5 * w - he), a1 = evaluate(plan, body, t - 0.5 * w + he);
+    const BodyState b0 = evaluate(plan, body, t + 0.5 * w - he), b1 = evaluate(plan, body, t + 0.5 * w + he);
     for (Segment seg : kSegments) {
       const std::size_t i = index(seg);
       const Eigen::Vector3d p_B = sensor_position(body, seg);
@@ -162,7 +162,7 @@ std::array<SensorKinematics, kSegmentCount> sensor_kinematics(const MotionPlan& 
         if (x.q_WB[i].coeffs().dot(q2.coeffs()) < 0.0) q2.coeffs() = -q2.coeffs();
         return Eigen::Quaterniond(x.q_WB[i].coeffs() + q2.coeffs()).normalized();
       };
-      const Eigen::Vector3d v_start = (at(a1) - at(a0)) / (2.0 * h), v_end = (at(b1) - at(b0)) / (2.0 * h);
+      const Eigen::Vector3d v_start = (at(a1) - at(a0)) / (2.0 * he), v_end = (at(b1) - at(b0)) / (2.0 * he);
       SensorKinematics& k = out[i];
       k.f_S = k.q_WS.conjugate() * ((v_end - v_start) / w - kGravity_W);
       const Eigen::AngleAxisd inc(mid(a0, a1).conjugate() * mid(b0, b1));
