@@ -25,6 +25,13 @@ using test::run_cli;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
+// A file's bytes.
+std::string file_text(const std::string& path) {
+  std::ostringstream out;
+  out << std::ifstream(path, std::ios::binary).rdbuf();
+  return out.str();
+}
+
 TEST(Cli, HelpAndVersion) {
   const auto help = run_cli("--help");
   EXPECT_EQ(help.exit_code, 0);
@@ -172,28 +179,22 @@ TEST(Cli, EstimateAndGaitStreamTheFeetAloneToTheWholeRecordingsBytes) {
     const pipeline::FeetEstimate whole = pipeline::estimate_feet(rec, &measured);
     write_trajectory_csv(whole.trajectory, dir.file("whole.traj.csv"), WriteOptions{true});
     write_strides_csv(whole.strides, dir.file("whole.strides.csv"), WriteOptions{true});
-    const auto text = [](const std::string& path) {
-      std::ostringstream out;
-      out << std::ifstream(path, std::ios::binary).rdbuf();
-      return out.str();
-    };
-    const std::string a = text(dir.file("a.traj.csv")), b = text(dir.file("b.traj.csv"));
+    const std::string a = file_text(dir.file("a.traj.csv")), b = file_text(dir.file("b.traj.csv"));
     EXPECT_GT(a.size(), 100000u);
-    EXPECT_TRUE(a == text(dir.file("whole.traj.csv"))) << "pelvis " << pelvis;
-    EXPECT_TRUE(b == text(dir.file("whole.traj.csv"))) << "pelvis " << pelvis;
+    EXPECT_TRUE(a == file_text(dir.file("whole.traj.csv"))) << "pelvis " << pelvis;
+    EXPECT_TRUE(b == file_text(dir.file("whole.traj.csv"))) << "pelvis " << pelvis;
     EXPECT_GT(whole.strides.size(), 20u);
-    EXPECT_TRUE(text(dir.file("s.csv")) == text(dir.file("whole.strides.csv"))) << "pelvis " << pelvis;
+    EXPECT_TRUE(file_text(dir.file("s.csv")) == file_text(dir.file("whole.strides.csv"))) << "pelvis " << pelvis;
     // The same recording as HDF5 streams to the same bytes.
     const std::string h5 = dir.file(pelvis ? "pf.h5" : "f.h5");
     write_recording_hdf5(rec, h5);
     const auto binary = run_cli("estimate " + h5 + body + " --force -o " + dir.file("h.traj.csv"));
     ASSERT_EQ(binary.exit_code, 0) << binary.output;
     EXPECT_THAT(binary.output, Not(HasSubstr("estimated whole")));
-    EXPECT_TRUE(text(dir.file("h.traj.csv")) == a) << "pelvis " << pelvis;
+    EXPECT_TRUE(file_text(dir.file("h.traj.csv")) == a) << "pelvis " << pelvis;
   }
 }
 
-}  // namespace
 // Where the stream cannot hold what waits (pipeline/feet_stream.hpp: a foot silent longer than an open swing may
 // last, 600 s), `estimate` says so and estimates the recording whole: the same file as `gait --trajectory` (which
 // falls back the same way), and nothing of the abandoned stream left behind.
@@ -216,14 +217,10 @@ TEST(Cli, EstimateFallsBackToTheWholeRecordingWhereTheFeetCannotStream) {
   EXPECT_THAT(est.output, HasSubstr("the recording is estimated whole"));
   const auto whole = run_cli("gait " + feet + " -o " + dir.file("s.csv") + " --trajectory " + dir.file("b.traj.csv"));
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
-  const auto text = [](const std::string& path) {
-    std::ostringstream out;
-    out << std::ifstream(path, std::ios::binary).rdbuf();
-    return out.str();
-  };
-  const std::string a = text(dir.file("a.traj.csv"));
+  const std::string a = file_text(dir.file("a.traj.csv"));
   EXPECT_EQ(static_cast<std::size_t>(std::count(a.begin(), a.end(), '\n')), rec.size() + 1);  // header + rows
-  EXPECT_TRUE(a == text(dir.file("b.traj.csv")));
+  EXPECT_TRUE(a == file_text(dir.file("b.traj.csv")));
 }
 
+}  // namespace
 }  // namespace mmocap
