@@ -21,6 +21,14 @@ Eigen::Matrix3d span_of(const Eigen::Matrix3d& sum) {
   return out;
 }
 
+// Eq. 8 over one step, the acceleration linear from a0 to a1 (exact for a constant one, second order where the
+// paper's a_{t-1} alone is first order: a take-off step no longer carries the push-off's force).
+void integrate_step(Eigen::Vector3d& p, Eigen::Vector3d& v, const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
+                    double dt) {
+  p += (v + (2.0 * a0 + a1) * (dt / 6.0)) * dt;
+  v += 0.5 * (a0 + a1) * dt;
+}
+
 }  // namespace
 
 const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput& in) {
@@ -59,10 +67,7 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
       }
       clip_chain_known_ = false;
     }
-    // Eq. 8, taken with the acceleration linear over the step (exact for a constant one, second order
-    // where the paper's a_{t-1} alone is first order: a take-off step no longer carries the push-off's force).
-    pos_ += (vel_ + (2.0 * a_prev_ + a) * (dt / 6.0)) * dt;
-    vel_ += 0.5 * (a_prev_ + a) * dt;
+    integrate_step(pos_, vel_, a_prev_, a, dt);
     pos_filt_ = pos_;
   } else {
     airborne_ = false;
@@ -82,8 +87,7 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
       const double w = 2.0 * std::numbers::pi * p_.velocity_bandwidth_hz;
       const double kp = 2.0 * w;  // critically damped: 2 zeta w with zeta = 1
       const double kv = w * w;
-      pos_filt_ += (vel_ + (2.0 * a_prev_ + a) * (dt / 6.0)) * dt;
-      vel_ += 0.5 * (a_prev_ + a) * dt;
+      integrate_step(pos_filt_, vel_, a_prev_, a, dt);
       const Eigen::Vector3d e = pos_ - pos_filt_;
       const double gp = std::min(1.0, kp * dt);
       pos_filt_ += gp * e;
@@ -106,8 +110,7 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
     // The support foot's roll-off: keep its state, carried by the measured acceleration, for a take-off soon
     // after it. A change of support, a clipped sample or the lookback passing drops it.
     if (carry_) {
-      carry_pos_ += (carry_vel_ + (2.0 * a_prev_ + a) * (dt / 6.0)) * dt;
-      carry_vel_ += 0.5 * (a_prev_ + a) * dt;
+      integrate_step(carry_pos_, carry_vel_, a_prev_, a, dt);
       const bool expired = in.time_s - carry_since_ > p_.takeoff_lookback_s;
       if (in.anchor != carry_side_ || in.acc_clipped || expired) carry_ = false;
     }

@@ -131,9 +131,10 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
     }
   }
   {
-    const ImuSample& f = *imu[index(foot(out_.anchor))];
-    const Eigen::Vector3d w_W = q_WB[index(foot(out_.anchor))] * q_BS_[index(foot(out_.anchor))] *
-                                (f.gyr_S.allFinite() ? f.gyr_S : Eigen::Vector3d::Zero());
+    const std::size_t k = index(foot(out_.anchor));
+    const Eigen::Vector3d& gyr_anchor_S = imu[k]->gyr_S;
+    const Eigen::Vector3d w_W =
+        q_WB[k] * q_BS_[k] * (gyr_anchor_S.allFinite() ? gyr_anchor_S : Eigen::Vector3d::Zero());
     din.anchor_roll_rate_radps = std::hypot(w_W.x(), w_W.y());
   }
   if (headings_turned) disp_.rebase(out_.pose);
