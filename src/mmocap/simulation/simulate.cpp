@@ -126,49 +126,46 @@ std::array<SensorKinematics, kSegmentCount> sensor_kinematics(const MotionPlan& 
   const BodyState sm = evaluate(plan, body, t - h);
   const BodyState s0 = evaluate(plan, body, t);
   const BodyState sp = evaluate(plan, body, t + h);
+  // window_s > 0: the interval's means, the velocity change across it over its length and the orientation change
+  // across it as a rotation vector over its length. Turning them into S at t drops terms of order (omega w)^2 / 24
+  // (0.1 % at 18 rad/s over 10 ms). The edge velocities by central differences over +-he, well inside the interval.
+  const double w = window_s, he = std::min(h, 0.25 * w);
+  std::array<BodyState, 4> edge;  // at t - w/2 - he, t - w/2 + he, t + w/2 - he, t + w/2 + he
+  if (w > 0.0) {
+    edge = {evaluate(plan, body, t - 0.5 * w - he), evaluate(plan, body, t - 0.5 * w + he),
+            evaluate(plan, body, t + 0.5 * w - he), evaluate(plan, body, t + 0.5 * w + he)};
+  }
   std::array<SensorKinematics, kSegmentCount> out;
   for (Segment seg : kSegments) {
     const std::size_t i = index(seg);
     const Eigen::Vector3d p_B = sensor_position(body, seg);
     const Eigen::Quaterniond q_BS = body.sensor(seg).q_BS.value_or(Eigen::Quaterniond::Identity());
-    const Eigen::Vector3d pm = sm.p_W_origin[i] + sm.q_WB[i] * p_B;
-    const Eigen::Vector3d p0 = s0.p_W_origin[i] + s0.q_WB[i] * p_B;
-    const Eigen::Vector3d pp = sp.p_W_origin[i] + sp.q_WB[i] * p_B;
+    auto at = [&](const BodyState& s) { return Eigen::Vector3d(s.p_W_origin[i] + s.q_WB[i] * p_B); };
+    const Eigen::Vector3d pm = at(sm), p0 = at(s0), pp = at(sp);
     SensorKinematics& k = out[i];
     k.p_W = p0;
     k.v_W = (pp - pm) / (2.0 * h);
     k.a_W = (pp - 2.0 * p0 + pm) / (h * h);
     k.q_WS = s0.q_WB[i] * q_BS;
-    const Eigen::AngleAxisd inc(sm.q_WB[i].conjugate() * sp.q_WB[i]);
-    const Eigen::Vector3d omega_B = inc.angle() * inc.axis() / (2.0 * h);
-    k.omega_S = q_BS.conjugate() * omega_B;
-    k.f_S = k.q_WS.conjugate() * (k.a_W - kGravity_W);
-  }
-  if (state_out != nullptr) *state_out = s0;
-  if (window_s > 0.0) {
-    // The interval's means: the velocity change across it over its length, and the orientation change across it
-    // as a rotation vector over its length. Turning them into S at t drops terms of order (omega w)^2 / 24 (0.1 %
-    // at 18 rad/s over 10 ms). The edge velocities by central differences over +-he, well inside the interval.
-    const double w = window_s, he = std::min(h, 0.25 * w);
-    const BodyState a0 = evaluate(plan, body, t - 0.5 * w - he), a1 = evaluate(plan, body, t - 0.5 * w + he);
-    const BodyState b0 = evaluate(plan, body, t + 0.5 * w - he), b1 = evaluate(plan, body, t + 0.5 * w + he);
-    for (Segment seg : kSegments) {
-      const std::size_t i = index(seg);
-      const Eigen::Vector3d p_B = sensor_position(body, seg);
-      const Eigen::Quaterniond q_BS = body.sensor(seg).q_BS.value_or(Eigen::Quaterniond::Identity());
-      auto at = [&](const BodyState& s) { return Eigen::Vector3d(s.p_W_origin[i] + s.q_WB[i] * p_B); };
-      auto mid = [&](const BodyState& x, const BodyState& y) {  // the orientation halfway between two +-h poses
+    if (w > 0.0) {
+      auto mid = [&](const BodyState& x, const BodyState& y) {  // the orientation halfway between two +-he poses
         Eigen::Quaterniond q2 = y.q_WB[i];
         if (x.q_WB[i].coeffs().dot(q2.coeffs()) < 0.0) q2.coeffs() = -q2.coeffs();
         return Eigen::Quaterniond(x.q_WB[i].coeffs() + q2.coeffs()).normalized();
       };
-      const Eigen::Vector3d v_start = (at(a1) - at(a0)) / (2.0 * he), v_end = (at(b1) - at(b0)) / (2.0 * he);
-      SensorKinematics& k = out[i];
+      const Eigen::Vector3d v_start = (at(edge[1]) - at(edge[0])) / (2.0 * he);
+      const Eigen::Vector3d v_end = (at(edge[3]) - at(edge[2])) / (2.0 * he);
       k.f_S = k.q_WS.conjugate() * ((v_end - v_start) / w - kGravity_W);
-      const Eigen::AngleAxisd inc(mid(a0, a1).conjugate() * mid(b0, b1));
+      const Eigen::AngleAxisd inc(mid(edge[0], edge[1]).conjugate() * mid(edge[2], edge[3]));
       k.omega_S = q_BS.conjugate() * (inc.angle() * inc.axis() / w);
+    } else {
+      const Eigen::AngleAxisd inc(sm.q_WB[i].conjugate() * sp.q_WB[i]);
+      const Eigen::Vector3d omega_B = inc.angle() * inc.axis() / (2.0 * h);
+      k.omega_S = q_BS.conjugate() * omega_B;
+      k.f_S = k.q_WS.conjugate() * (k.a_W - kGravity_W);
     }
   }
+  if (state_out != nullptr) *state_out = s0;
   return out;
 }
 
