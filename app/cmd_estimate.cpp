@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -13,6 +12,7 @@
 #include "body_option.hpp"
 #include "commands.hpp"
 #include "feet_reads.hpp"
+#include "lazy_trajectory_writer.hpp"
 #include "overlap.hpp"
 #include "terminal_progress.hpp"
 #include "mmocap/core/error.hpp"
@@ -55,16 +55,6 @@ void print_root_summary(const EstimateConfig& c, std::size_t samples, const Eige
              c.method, end.x(), end.y(), end.z(), flights);
 }
 
-// Each chunk of rows to c.output, the file opened (not yet committed) at the first chunk, whose columns it takes.
-std::function<void(const Trajectory&)> write_to(const EstimateConfig& c, std::unique_ptr<TrajectoryCsvWriter>& writer) {
-  return [&c, &writer](const Trajectory& rows) {
-    if (!writer) {
-      writer = std::make_unique<TrajectoryCsvWriter>(c.output, TrajectoryColumns::of(rows), WriteOptions{c.force});
-    }
-    writer->write(rows);
-  };
-}
-
 // The full suit from the project's CSV: read, estimated and written a chunk at a time (pipeline/estimate_stream.hpp),
 // so that the memory does not grow with the recording, the reading and the writing each on a thread of its own
 // beside the estimate (overlap.hpp).
@@ -72,7 +62,7 @@ void run_streamed(const EstimateConfig& c, RecordingInputStream& stream, const B
                   const pipeline::EstimateOptions& opt, Progress& progress) {
   std::unique_ptr<TrajectoryCsvWriter> writer;
   ReadAhead<Recording> reader([&](Recording& chunk) { return stream.next(chunk, kChunkRows); }, kQueueChunks);
-  WriteBehind<Trajectory> behind(write_to(c, writer), kQueueChunks);
+  WriteBehind<Trajectory> behind(write_lazily(c.output, c.force, writer), kQueueChunks);
   const auto warn = [&] {
     print_warnings(stream.warnings());
   };
@@ -111,7 +101,7 @@ bool run_feet_streamed(const EstimateConfig& c, const RecordingInput& input, con
                        const Body* body, const pipeline::FeetOptions& feet) {
   FeetReads reads(input, kChunkRows, kQueueChunks);
   std::unique_ptr<TrajectoryCsvWriter> writer;
-  WriteBehind<Trajectory> behind(write_to(c, writer), kQueueChunks);
+  WriteBehind<Trajectory> behind(write_lazily(c.output, c.force, writer), kQueueChunks);
   pipeline::StreamedFeet est;
   const auto stream = [&] {
     est = pipeline::estimate_feet_stream(header, reads.open(), body, feet,

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "estimate_flags.hpp"
 #include "feet_reads.hpp"
+#include "lazy_trajectory_writer.hpp"
 #include "mmocap/core/error.hpp"
 #include "mmocap/core/sensor_configuration.hpp"
 #include "mmocap/io/body_json.hpp"
@@ -68,15 +69,7 @@ bool run_gait_streamed(const GaitConfig& c, const RecordingInput& input, const R
   std::unique_ptr<TrajectoryCsvWriter> writer;
   std::optional<WriteBehind<Trajectory>> behind;
   if (!c.trajectory.empty()) {
-    behind.emplace(
-        [&](const Trajectory& rows) {
-          if (!writer) {
-            writer = std::make_unique<TrajectoryCsvWriter>(c.trajectory, TrajectoryColumns::of(rows),
-                                                           WriteOptions{c.force});
-          }
-          writer->write(rows);
-        },
-        kQueueChunks);
+    behind.emplace(write_lazily(c.trajectory, c.force, writer), kQueueChunks);
   }
   std::array<std::optional<Eigen::Vector3d>, 2> start;
   const auto write = [&](const Trajectory& rows) {
