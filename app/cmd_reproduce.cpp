@@ -22,7 +22,7 @@ struct ReproduceConfig {
   std::string align = "start";
   std::string noise = "mems";
   double rate_hz = 100.0;
-  bool integrating = false;
+  std::string sampling = "mean";
   std::string bvh_dir;
   bool no_bvh = false;
   bool beyond = false;
@@ -53,6 +53,7 @@ void run_gap_sweep_command(ReproduceConfig c) {
       c.gap.sensors.push_back(*s);
     }
   }
+  c.gap.sampling = *sim::find_sampling(c.sampling);
   for (const std::string& p : c.params) apply_param(c.gap.estimate, p, "--param");
   const auto t0 = std::chrono::steady_clock::now();
   fmt::print("{}", report::format_gap_sweep(report::run_gap_sweep(c.gap), c.gap));
@@ -69,7 +70,7 @@ void run_reproduce_command(const ReproduceConfig& c) {
   o.first_seed = c.seed;
   o.noise = c.noise;
   o.rate_hz = c.rate_hz;
-  o.integrating_sensors = c.integrating;
+  o.sampling = *sim::find_sampling(c.sampling);
   o.alignment = *evaluation::find_alignment(c.align);
   o.estimate.smooth_orientation = c.smooth;
   o.truth_orientations = c.truth_orientations;
@@ -107,9 +108,11 @@ void add_reproduce_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--noise", c->noise, "Simulator noise preset: ideal, mems or consumer")->capture_default_str();
   cmd->add_option("--rate", c->rate_hz, "Sampling rate, Hz")->check(CLI::Range(20.0, 2000.0))->capture_default_str();
-  cmd->add_flag("--integrating-sensors", c->integrating,
-                "Simulated readings are each sample interval's mean (an anti-aliased or strapdown-integrating "
-                "sensor) instead of point samples");
+  cmd->add_option("--sampling", c->sampling,
+                  "Simulated acc/gyr readings: mean (each sample interval's mean, as an anti-aliased or "
+                  "strapdown-integrating sensor gives) or point (point samples, which alias)")
+      ->check(CLI::IsMember({"mean", "point"}))
+      ->capture_default_str();
   cmd->add_option("--bvh-dir", c->bvh_dir,
                   "Folder of BVH files, each run in the paper's layout as well (the shared CMU clips are always in "
                   "the table beyond the paper)");

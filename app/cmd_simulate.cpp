@@ -43,7 +43,7 @@ struct SimulateArgs {
   bool mag_disturbance = false;
   double drop_rate = 0.0;
   double jitter_s = 0.0;
-  bool integrating = false;
+  std::string sampling = "mean";
   bool force = false;
   bool quiet = false;
   bool list = false;
@@ -117,7 +117,9 @@ void run_simulate(const SimulateArgs& a) {
   cfg.mag_disturbance = a.mag_disturbance;
   cfg.drop_rate = a.drop_rate;
   cfg.jitter_s = a.jitter_s;
-  cfg.integrating_sensors = a.integrating;
+  const auto sampling = sim::find_sampling(a.sampling);
+  if (!sampling) throw InputError("--sampling: expected mean or point, got '" + a.sampling + "'");
+  cfg.sampling = *sampling;
 
   if (a.recording_format != "csv" && a.recording_format != "hdf5") {
     throw InputError("--recording-format: expected csv or hdf5, got '" + a.recording_format + "'");
@@ -174,9 +176,10 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_flag("--mag-disturbance", a->mag_disturbance, "Bend the magnetic field near the floor");
   cmd->add_option("--drop-rate", a->drop_rate, "Probability that a sample is lost (default 0)");
   cmd->add_option("--jitter", a->jitter_s, "Time-stamp jitter, standard deviation in s (default 0)");
-  cmd->add_flag("--integrating-sensors", a->integrating,
-                "Each acc/gyr reading is its sample interval's mean (an anti-aliased or strapdown-integrating sensor "
-                "such as Xsens' SDI output) instead of a point sample");
+  cmd->add_option("--sampling", a->sampling,
+                  "How each acc/gyr reading relates to the motion: mean (default; its sample interval's mean, as an "
+                  "anti-aliased or strapdown-integrating sensor such as Xsens' SDI output gives) or point (the "
+                  "motion's value at the instant: content above half the rate aliases)");
   cmd->add_option("--recording-format", a->recording_format,
                   "csv (PREFIX.csv, default) or hdf5 (PREFIX.h5: the same recording as binary doubles; docs/FORMATS.md)");
   cmd->add_flag("--force", a->force, "Overwrite existing output files");

@@ -329,7 +329,7 @@ py::dict py_strides(const Recording& rec, const std::optional<Body>& body, const
 }
 
 py::tuple py_simulate(const std::string& scenario, std::uint64_t seed, const std::string& noise, double duration_s,
-                      double rate_hz) {
+                      double rate_hz, const std::string& sampling) {
   sim::SimulationConfig cfg;
   const auto s = sim::find_scenario(scenario);
   if (!s) throw InputError("scenario: unknown '" + scenario + "' (mmocap simulate --list names them)");
@@ -337,6 +337,9 @@ py::tuple py_simulate(const std::string& scenario, std::uint64_t seed, const std
   const auto n = sim::find_noise_preset(noise);
   if (!n) throw InputError("noise: expected ideal, mems or consumer, got '" + noise + "'");
   cfg.noise = *n;
+  const auto sm = sim::find_sampling(sampling);
+  if (!sm) throw InputError("sampling: expected mean or point, got '" + sampling + "'");
+  cfg.sampling = *sm;
   cfg.seed = seed;
   check_parameter("simulate", "rate", rate_hz, ParameterRange{0.0, 10000.0, false, true});
   cfg.rate_hz = rate_hz;
@@ -459,6 +462,8 @@ PYBIND11_MODULE(_mmocap, m) {
 
   py::class_<Recording>(m, "Recording", "IMU samples on one time axis (SI units; each sensor in its frame S).")
       .def_readonly("source", &Recording::source, "Where it was read from.")
+      .def_readonly("metadata", &Recording::metadata,
+                    "The file's comment lines without '#' (the simulator's: rate_hz, device, scenario, seed, sampling).")
       .def_readonly("warnings", &Recording::warnings, "Degraded data found on reading, one sentence each.")
       .def_property_readonly("time", [](const Recording& r) { return to_numpy(r.time_s); }, "Sample times, s (N).")
       .def_property_readonly(
@@ -576,9 +581,10 @@ PYBIND11_MODULE(_mmocap, m) {
       "Errors of an estimate against a truth, as `mmocap evaluate` prints them: a dict (metres; agreements as "
       "fractions, None without labels).");
   m.def("simulate", &py_simulate, py::arg("scenario") = "walk-line", py::arg("seed") = 1,
-        py::arg("noise") = "ideal", py::arg("duration") = 0.0, py::arg("rate") = 100.0,
+        py::arg("noise") = "ideal", py::arg("duration") = 0.0, py::arg("rate") = 100.0, py::arg("sampling") = "mean",
         "Seven IMUs on a moving body with exact truth, as `mmocap simulate SCENARIO --seed --noise --duration "
-        "--rate` makes them: returns (recording, truth, body). duration 0: the scenario's own length.");
+        "--rate --sampling` makes them: returns (recording, truth, body). duration 0: the scenario's own length; "
+        "sampling 'mean' (each reading its sample interval's mean) or 'point' (point samples).");
   m.def("strides", &py_strides, py::arg("recording"), py::arg("body") = py::none(), py::arg("params") = Params{},
         "Stride parameters as `mmocap gait` computes them (docs/GAIT.md), from the foot sensors alone: a dict "
         "with 'strides' (one dict per stride and foot: foot, start_s, end_s, ic_s, tc_s, length_m, width_m, "

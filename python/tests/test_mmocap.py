@@ -149,6 +149,13 @@ def test_simulate_and_evaluate(walk):
                                atol=5.01e-7)
     with pytest.raises(mmocap.InputError, match="unknown 'moonwalk'"):
         mmocap.simulate("moonwalk")
+    # Interval means by default, as the CLI; point samples on request, the same motion and truth.
+    rec_p, truth_p, _ = mmocap.simulate("walk-line", seed=4, noise="mems", duration=20.0, sampling="point")
+    assert "sampling=mean" in rec.metadata and "sampling=point" in rec_p.metadata
+    np.testing.assert_array_equal(truth.position, truth_p.position)
+    assert not np.array_equal(rec.acc("pelvis"), rec_p.acc("pelvis"))
+    with pytest.raises(mmocap.InputError, match="sampling: expected mean or point"):
+        mmocap.simulate("walk-line", sampling="integrating")
     with pytest.raises(mmocap.InputError, match="align: expected none, start or start"):
         mmocap.evaluate(res, truth, align="best")
 

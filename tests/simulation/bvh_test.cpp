@@ -425,15 +425,17 @@ TEST(BvhModeSharedData, KneeHasNoTwistAndTheShanksDoNotSpin) {
 namespace mmocap::sim {
 namespace {
 
-// Integrating sensors (SimulationConfig::integrating_sensors): each reading is its sample interval's mean, so the
-// readings' sum telescopes to the sensor point's velocity change over the whole recording, whatever the clip's
-// content above the sampling rate; point samples of CMU 83_45's push-off (a marker spike) miss the pelvis' by 3.3 m/s.
-TEST(BvhMotion, IntegratingSensorsKeepEveryVelocityChange) {
+// Interval means (Sampling::mean, the default): each reading is its sample interval's mean, so the readings' sum
+// telescopes to the sensor point's velocity change over the whole recording, whatever the clip's content above
+// the sampling rate; point samples of CMU 83_45's push-off (a marker spike) miss the pelvis' by 3.3 m/s.
+TEST(BvhModeSharedData, IntervalMeansKeepEveryVelocityChange) {
+  MMOCAP_NEEDS_SHARED_DATA();
   double point_miss = 0.0;
-  for (bool integrating : {true, false}) {
+  for (Sampling sampling : {Sampling::mean, Sampling::point}) {
+    const bool integrating = sampling == Sampling::mean;
     SimulationConfig cfg;
     cfg.bvh_path = test::shared_data("bvh/cmu_83_45_hop_forward.bvh");
-    cfg.integrating_sensors = integrating;
+    cfg.sampling = sampling;
     const Simulation sim = simulate(cfg);
     const std::vector<double>& t = sim.recording.time_s;
     const double dt = 1.0 / cfg.rate_hz;

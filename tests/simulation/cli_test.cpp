@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -118,6 +119,29 @@ TEST_F(SimulateCli, WritesThreeReadableFilesByteIdenticalPerSeed) {
   EXPECT_NEAR(body.leg(Side::left).thigh_length_m, 0.45, 0.05);
 }
 
+// Readings are interval means unless --sampling point says otherwise, and the recording's metadata says which;
+// the truth is the same motion either way.
+TEST_F(SimulateCli, SamplingIsIntervalMeansByDefaultAndRecorded) {
+  ASSERT_EQ(run_cli("simulate jump-vertical --seed 3 -o " + at("m")).code, 0);
+  ASSERT_EQ(run_cli("simulate jump-vertical --seed 3 --sampling point -o " + at("p")).code, 0);
+  ASSERT_EQ(run_cli("simulate jump-vertical --seed 3 --sampling mean -o " + at("e")).code, 0);
+  EXPECT_EQ(slurp(at("m.csv")), slurp(at("e.csv")));
+  EXPECT_EQ(slurp(at("m.truth.csv")), slurp(at("p.truth.csv")));
+  const Recording mean = read_recording_csv(at("m.csv")), point = read_recording_csv(at("p.csv"));
+  auto has = [](const Recording& r, const std::string& line) {
+    return std::find(r.metadata.begin(), r.metadata.end(), line) != r.metadata.end();
+  };
+  EXPECT_TRUE(has(mean, "sampling=mean"));
+  EXPECT_TRUE(has(point, "sampling=point"));
+  ASSERT_EQ(mean.size(), point.size());
+  // The jump's push-off and landing change the acceleration within a sample interval: the two differ there.
+  double largest = 0.0;
+  const auto& a = mean.find("pelvis")->samples;
+  const auto& b = point.find("pelvis")->samples;
+  for (std::size_t i = 0; i < a.size(); ++i) largest = std::max(largest, (a[i].acc_S - b[i].acc_S).norm());
+  EXPECT_GT(largest, 0.1);
+}
+
 TEST_F(SimulateCli, NoMountingsLeavesThemOut) {
   ASSERT_EQ(run_cli("simulate stand --duration 4 --no-mountings --length-error-sd 0 -o " + at("s")).code, 0);
   const Body body = read_body_json(at("s.body.json"));
@@ -143,6 +167,7 @@ TEST_F(SimulateCli, BadInputNamesTheFlag) {
                         Case{"simulate stand --noise perfect -o " + at("h"), "--noise"},
                         Case{"simulate stand --rate 0 -o " + at("h"), "--rate"},
                         Case{"simulate stand --drop-rate 0.7 -o " + at("h"), "--drop-rate"},
+                        Case{"simulate stand --sampling integrating -o " + at("h"), "--sampling"},
                         Case{"simulate stand --duration 1 -o " + at("h"), "--duration"},
                         Case{"simulate stand", "-o PREFIX"}}) {
     const Result r = run_cli(c.args);

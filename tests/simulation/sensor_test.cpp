@@ -16,13 +16,14 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 const Eigen::Vector3d kG_W(0.0, 0.0, -9.81);
 
 Simulation run(Scenario s, std::uint64_t seed, double rate = 100.0, std::optional<double> duration = {},
-               NoisePreset noise = NoisePreset::ideal) {
+               NoisePreset noise = NoisePreset::ideal, Sampling sampling = Sampling::mean) {
   SimulationConfig c;
   c.scenario = s;
   c.seed = seed;
   c.rate_hz = rate;
   c.options.duration_s = duration;
   c.noise = noise;
+  c.sampling = sampling;
   return simulate(c);
 }
 
@@ -134,22 +135,30 @@ TEST(Sensors, DoubleIntegratedSpecificForceReproducesTheSensorPath) {
   }
 }
 
+// The root is ballistic in flight: the pelvis sensor reads (almost) nothing; the legs still move a little. A point
+// sample reads that at every flight instant. An interval mean reads it where its whole interval is in the air
+// (the samples before and after are flight too); the first and last flight samples' intervals reach into the
+// push-off and the landing, whose force they carry in part, as a band-limited sensor's would.
 TEST(Sensors, SpecificForceVanishesInFlight) {
-  for (Scenario s : {Scenario::jump_vertical, Scenario::jump_forward}) {
-    const Simulation sim = run(s, 9);
-    const auto& ph = sim.truth.phase;
-    std::size_t flight_samples = 0;
-    double max_push = 0.0;
-    for (std::size_t i = 0; i < ph.size(); ++i) {
-      if (ph[i] == Phase::jump) max_push = std::max(max_push, sim.recording.sensors[0].samples[i].acc_S.norm());
-      if (ph[i] != Phase::flight) continue;
-      ++flight_samples;
-      EXPECT_EQ(sim.truth.contact[0][i] + sim.truth.contact[1][i], 0);
-      // The root is ballistic: the pelvis sensor reads (almost) nothing; the legs still move a little.
-      EXPECT_LT(sim.recording.sensors[0].samples[i].acc_S.norm(), 0.3) << name(s) << " t " << sim.truth.time_s[i];
+  for (Sampling sampling : {Sampling::mean, Sampling::point}) {
+    for (Scenario s : {Scenario::jump_vertical, Scenario::jump_forward}) {
+      const Simulation sim = run(s, 9, 100.0, {}, NoisePreset::ideal, sampling);
+      const auto& ph = sim.truth.phase;
+      std::size_t flight_samples = 0;
+      double max_push = 0.0;
+      for (std::size_t i = 1; i + 1 < ph.size(); ++i) {
+        if (ph[i] == Phase::jump) max_push = std::max(max_push, sim.recording.sensors[0].samples[i].acc_S.norm());
+        if (ph[i] != Phase::flight) continue;
+        EXPECT_EQ(sim.truth.contact[0][i] + sim.truth.contact[1][i], 0);
+        const bool interval_in_flight = ph[i - 1] == Phase::flight && ph[i + 1] == Phase::flight;
+        if (sampling == Sampling::mean && !interval_in_flight) continue;
+        ++flight_samples;
+        EXPECT_LT(sim.recording.sensors[0].samples[i].acc_S.norm(), 0.3)
+            << name(s) << " " << name(sampling) << " t " << sim.truth.time_s[i];
+      }
+      EXPECT_GT(flight_samples, 3u * 30u) << name(s) << " " << name(sampling);
+      EXPECT_GT(max_push, 15.0) << "push-off above g";
     }
-    EXPECT_GT(flight_samples, 3u * 30u);
-    EXPECT_GT(max_push, 15.0) << "push-off above g";
   }
 }
 

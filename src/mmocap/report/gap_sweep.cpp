@@ -34,6 +34,7 @@ std::vector<GapCase> run_gap_sweep(const GapSweepOptions& options) {
       cfg.scenario = scenario;
       cfg.seed = seed;
       cfg.noise = sim::NoisePreset::mems;
+      cfg.sampling = options.sampling;
       const sim::Simulation s = sim::simulate(cfg);
       const Recording& clean_rec = s.recording;
       const GapErrors clean = errors_of(s, clean_rec, bridged);
@@ -59,10 +60,11 @@ std::string format_gap_sweep(const std::vector<GapCase>& cases, const GapSweepOp
   std::string seeds;
   for (std::uint64_t s : options.seeds) seeds += (seeds.empty() ? "" : ", ") + std::to_string(s);
   std::string out = fmt::format(
-      "Gap sweep: one sensor's samples cut out from {:.0f} % of each recording's duration; MEMS noise, seeds {}; "
+      "Gap sweep: one sensor's samples cut out from {:.0f} % of each recording's duration; MEMS noise ({}), seeds {}; "
       "method {}; horizontal end error and RMSE (m), mean over the seeds (worst seed's end error in brackets).\n"
       "bridged: the gap carried by the other sensors (default); held: the filters' attitudes held, as before.\n\n",
-      100.0 * options.start_fraction, seeds,
+      100.0 * options.start_fraction,
+      sim::description(options.sampling), seeds,
       options.estimate.method == pipeline::Method::zupt ? "zupt" : options.estimate.method == pipeline::Method::paper
                                                                        ? "paper"
                                                                        : "int");

@@ -11,6 +11,7 @@
 
 #include "mmocap/core/segment.hpp"
 #include "mmocap/pipeline/estimate.hpp"
+#include "mmocap/simulation/sampling.hpp"
 #include "mmocap/simulation/scenarios.hpp"
 
 namespace mmocap::report {
@@ -22,6 +23,7 @@ struct GapSweepOptions {
   std::vector<Segment> sensors = {kSegments.begin(), kSegments.end()};
   // Where the gap starts, as a fraction of the recording's duration (the rest of the motion follows it).
   double start_fraction = 0.4;
+  sim::Sampling sampling = sim::Sampling::mean;  // the simulator's readings: interval means or point samples
   pipeline::EstimateOptions estimate = zupt();  // the method and its settings; bridge_gaps is set per row
   static pipeline::EstimateOptions zupt() {
     pipeline::EstimateOptions o;

@@ -53,7 +53,7 @@ std::vector<Experiment> run_reproduce(const ReproduceOptions& o) {
   if (!noise) throw InputError("--noise: unknown preset '" + o.noise + "' (expected ideal, mems or consumer)");
   sim::SimulationConfig base;
   base.rate_hz = o.rate_hz;
-  base.integrating_sensors = o.integrating_sensors;
+  base.sampling = o.sampling;
   base.noise = *noise;
   std::vector<Experiment> out;
   auto scenario = [&](sim::Scenario s) {
@@ -93,7 +93,7 @@ std::vector<BeyondRow> run_beyond(const ReproduceOptions& o, const std::string& 
   if (!noise) throw InputError("--noise: unknown preset '" + o.noise + "' (expected ideal, mems or consumer)");
   sim::SimulationConfig base;
   base.rate_hz = o.rate_hz;
-  base.integrating_sensors = o.integrating_sensors;
+  base.sampling = o.sampling;
   base.noise = *noise;
   struct Case {
     std::string motion;
@@ -160,7 +160,7 @@ std::string format_beyond(const std::vector<BeyondRow>& rows, const ReproduceOpt
   fmt::format_to(out, "\nBeyond the paper (issue 12): RMSE in metres, mean over {} trials (seeds {}..{}), noise {}, "
                       "{} Hz {}, alignment {}\n",
                  o.trials, o.first_seed, o.first_seed + static_cast<std::uint64_t>(o.trials) - 1, o.noise, o.rate_hz,
-                 o.integrating_sensors ? "interval means" : "point samples", evaluation::name(o.alignment));
+                 sim::description(o.sampling), evaluation::name(o.alignment));
   fmt::format_to(out, "ZUPT = Est+ZUPT (estimate's default), Est = the paper's method, INT = double integration; "
                       "hor = horizontal; targets: hor <= 0.10 m (jumps, hops, jacks, rope), <= 0.15 m (walks, runs "
                       "up to 10 m, 1.5 % of the distance beyond), vertical <= {:.2f} m, INT >= {:.0f}x ZUPT's hor\n",
@@ -213,10 +213,10 @@ std::string format_beyond(const std::vector<BeyondRow>& rows, const ReproduceOpt
 std::string format_tables(const std::vector<Experiment>& experiments, const ReproduceOptions& o) {
   std::string s;
   auto out = std::back_inserter(s);
-  fmt::format_to(out, "mmocap reproduce: {} seeded trials per experiment (seeds {}..{}), noise {}, {} Hz, "
+  fmt::format_to(out, "mmocap reproduce: {} seeded trials per experiment (seeds {}..{}), noise {}, {} Hz {}, "
                       "alignment {}\n",
                  o.trials, o.first_seed, o.first_seed + static_cast<std::uint64_t>(o.trials) - 1, o.noise, o.rate_hz,
-                 evaluation::name(o.alignment));
+                 sim::description(o.sampling), evaluation::name(o.alignment));
   fmt::format_to(out, "CoM (root) RMSE, mean +- std over the trials, metres; Est is the paper's method, Est+ZUPT "
                       "the same chain re-anchored on the feet (estimate --method zupt; not in the paper)\n");
   const char* axis_names[] = {"X", "Y", "Z"};

@@ -15,6 +15,7 @@
 #include "mmocap/evaluation/jumps.hpp"
 #include "mmocap/evaluation/metrics.hpp"
 #include "mmocap/pipeline/estimate.hpp"
+#include "mmocap/simulation/sampling.hpp"
 
 namespace mmocap::report {
 
@@ -23,7 +24,7 @@ struct ReproduceOptions {
   std::uint64_t first_seed = 1;          // trial k uses seed first_seed + k
   evaluation::Alignment alignment = evaluation::Alignment::start;
   double rate_hz = 100.0;
-  bool integrating_sensors = false;      // the simulator's readings are interval means (SimulationConfig)
+  sim::Sampling sampling = sim::Sampling::mean;  // the simulator's readings: interval means or point samples
   std::string noise = "mems";            // the simulator's noise preset
   std::vector<std::string> bvh_files;    // BVH-driven experiments (empty: none)
   bool squats = true;                    // also run the squat scenario to count false jumps

@@ -245,6 +245,7 @@ Simulation simulate(const SimulationConfig& cfg) {
   rec.metadata.push_back(cfg.bvh_path.empty() ? fmt::format("scenario={}", name(cfg.scenario))
                                               : fmt::format("bvh={}", cfg.bvh_path));
   rec.metadata.push_back(fmt::format("seed={}", cfg.seed));
+  rec.metadata.push_back(fmt::format("sampling={}", name(cfg.sampling)));
   rec.metadata.push_back("mag_unit=uT");
   rec.time_s.reserve(n);
   for (Segment seg : kSegments) {
@@ -257,7 +258,7 @@ Simulation simulate(const SimulationConfig& cfg) {
   std::normal_distribution<double> nj(0.0, 1.0);
   std::uniform_real_distribution<double> ud(0.0, 1.0);
   const double dt_nominal = 1.0 / cfg.rate_hz;
-  const double window_s = cfg.integrating_sensors ? dt_nominal : 0.0;
+  const double window_s = cfg.sampling == Sampling::mean ? dt_nominal : 0.0;
 
   // The kinematics are a pure function of time: blocks of samples are evaluated on several threads, then
   // consumed in order (the random streams advance sequentially, so the output does not depend on the threads).

@@ -26,6 +26,7 @@
 #include "mmocap/simulation/bvh_motion.hpp"
 #include "mmocap/simulation/magnetic_field.hpp"
 #include "mmocap/simulation/motion.hpp"
+#include "mmocap/simulation/sampling.hpp"
 #include "mmocap/simulation/scenarios.hpp"
 #include "mmocap/simulation/sensor_model.hpp"
 
@@ -48,9 +49,7 @@ struct SimulationConfig {
   MagneticFieldParams field;           // its seed is replaced by one derived from `seed`
   double drop_rate = 0.0;              // probability that a sample is lost (half: one sensor, half: a whole row)
   double jitter_s = 0.0;               // standard deviation of the time-stamp error (clamped to +-0.45 samples)
-  bool integrating_sensors = false;    // true: each acc/gyr reading is the motion's mean over its sample interval
-                                       // (what a sensor with an anti-aliasing band or strapdown integration,
-                                       // Xsens' SDI, outputs); false: point samples (docs/SIMULATOR.md)
+  Sampling sampling = Sampling::mean;  // how each acc/gyr reading relates to the motion (docs/SIMULATOR.md)
 };
 
 struct Simulation {
