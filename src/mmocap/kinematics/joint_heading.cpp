@@ -9,6 +9,13 @@ namespace mmocap::kinematics {
 JointHeadingCheck::JointHeadingCheck(const Body& body, const std::array<Eigen::Quaterniond, kSegmentCount>& q_BS,
                                      const JointHeadingParams& params)
     : p_(params) {
+  // `{}` leaves Eigen's vectors uninitialised (their default constructor is user-provided): the low-passes and the
+  // previous rates start at zero here, so that the first frame's k = 1 sets each low-pass to its input exactly.
+  // Before, valgrind saw them read uninitialised, and the same walk-backward trial ended 0.114 or 2.21 m off.
+  for (auto& joint : lp_) {
+    for (Eigen::Vector2d& v : joint) v.setZero();
+  }
+  for (Eigen::Vector3d& v : omega_prev_S_) v.setZero();
   for (Segment seg : kSegments) {
     z_S_[index(seg)] = q_BS[index(seg)].conjugate() * Eigen::Vector3d::UnitZ();
   }

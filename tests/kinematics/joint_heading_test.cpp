@@ -1,0 +1,85 @@
+// JointHeadingCheck starts from its own state, not from whatever its memory held: a check built over memory full
+// of garbage decides exactly as one built over zeroed memory. (Its low-passes are Eigen vectors, which `{}` does
+// not zero; valgrind found them read uninitialised, and the same simulated walk-backward trial ended 0.114 or
+// 2.21 m off from run to run.)
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstring>
+#include <new>
+#include <numbers>
+
+#include "mmocap/kinematics/joint_heading.hpp"
+#include "mmocap/simulation/simulate.hpp"
+
+namespace mmocap::kinematics {
+namespace {
+
+struct Decisions {
+  std::array<double, kSegmentCount> correction_rad{};
+  std::array<double, JointHeadingCheck::kJoints> delta_rad{}, evidence{};
+  std::array<bool, JointHeadingCheck::kJoints> decided{};
+};
+
+// The check over a buffer whose every byte is `fill`, fed the first 6 s of a simulated walk with the legs'
+// frames turned round (so that the joints have something to decide).
+Decisions run_over(unsigned char fill, const sim::Simulation& s, const std::array<Eigen::Quaterniond, kSegmentCount>& q_BS) {
+  alignas(JointHeadingCheck) unsigned char buffer[sizeof(JointHeadingCheck)];
+  std::memset(buffer, fill, sizeof buffer);
+  auto* check = new (buffer) JointHeadingCheck(s.measured_body, q_BS);
+  const std::size_t n = std::min<std::size_t>(s.recording.size(), 600);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::array<Eigen::Quaterniond, kSegmentCount> q_WS;
+    std::array<const ImuSample*, kSegmentCount> imu{};
+    for (std::size_t k = 0; k < kSegmentCount; ++k) {
+      q_WS[k] = s.truth.q_WB[k][i] * q_BS[k];
+      imu[k] = &s.recording.sensors[k].samples[i];
+    }
+    check->update(i == 0 ? 0.0 : s.recording.time_s[i] - s.recording.time_s[i - 1], q_WS, imu);
+  }
+  Decisions d;
+  d.correction_rad = check->correction_rad();
+  for (std::size_t j = 0; j < JointHeadingCheck::kJoints; ++j) {
+    d.delta_rad[j] = check->joint_delta_rad(j);
+    d.evidence[j] = check->joint_evidence(j);
+    d.decided[j] = check->decided(j);
+  }
+  check->~JointHeadingCheck();
+  return d;
+}
+
+TEST(JointHeadingCheck, StartsFromItsOwnStateWhateverItsMemoryHeld) {
+  sim::SimulationConfig cfg;
+  cfg.scenario = sim::Scenario::walk_backward;
+  cfg.seed = 5;
+  cfg.noise = sim::NoisePreset::mems;
+  const sim::Simulation s = sim::simulate(cfg);
+  // The thighs' and shanks' frames turned by 180 degrees about their own z, as the body file could say.
+  std::array<Eigen::Quaterniond, kSegmentCount> q_BS;
+  const Eigen::Quaterniond q_turned(Eigen::AngleAxisd(-std::numbers::pi, Eigen::Vector3d::UnitZ()));
+  for (Segment seg : kSegments) {
+    q_BS[index(seg)] = *s.true_body.sensor(seg).q_BS;
+    if (seg != Segment::pelvis && seg != Segment::foot_l && seg != Segment::foot_r) {
+      q_BS[index(seg)] = q_turned * q_BS[index(seg)];
+    }
+  }
+  const Decisions zeroed = run_over(0x00, s, q_BS);
+  std::size_t decided = 0;
+  for (bool b : zeroed.decided) decided += b ? 1 : 0;
+  EXPECT_GE(decided, 4u) << "the walk gives the joints enough to decide";
+  for (unsigned char fill : {static_cast<unsigned char>(0x7f), static_cast<unsigned char>(0xff), static_cast<unsigned char>(0x41)}) {
+    const Decisions garbage = run_over(fill, s, q_BS);
+    for (std::size_t j = 0; j < JointHeadingCheck::kJoints; ++j) {
+      EXPECT_EQ(garbage.decided[j], zeroed.decided[j]) << "joint " << j << " fill " << int(fill);
+      EXPECT_EQ(garbage.delta_rad[j], zeroed.delta_rad[j]) << "joint " << j << " fill " << int(fill);
+      EXPECT_EQ(garbage.evidence[j], zeroed.evidence[j]) << "joint " << j << " fill " << int(fill);
+    }
+    for (std::size_t k = 0; k < kSegmentCount; ++k) {
+      EXPECT_EQ(garbage.correction_rad[k], zeroed.correction_rad[k]) << name(kSegments[k]) << " fill " << int(fill);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mmocap::kinematics
