@@ -240,22 +240,22 @@ Eigen::Matrix3d CkfFilter::propagate(const Eigen::Vector3d& gyr_S, double h) {
   // P <- F P F' + Q with F = [I, G; 0, I], G = -R_NS h, written out by blocks. R_NS is the attitude at the end of
   // the step (the one the corrections use: one rotation matrix per sample); at its start it differs by the step's
   // rotation, a second-order change of P (BROAD's figures the same to the printed digit, docs/PERFORMANCE.md).
-  const Eigen::Matrix3d G = -R_NS * step;
-  const Eigen::Matrix3d A = st.P.topLeftCorner<3, 3>();
-  const Eigen::Matrix3d B = st.P.topRightCorner<3, 3>();
-  const Eigen::Matrix3d C = st.P.bottomRightCorner<3, 3>();
+  const Eigen::Matrix3d G = R_NS * -step;
+  // The blocks of P updated in place (copying them out and back was ~40 of the ~485 instructions here).
+  auto A = st.P.topLeftCorner<3, 3>();
+  auto B = st.P.topRightCorner<3, 3>();
+  auto C = st.P.bottomRightCorner<3, 3>();
   const Eigen::Matrix3d GC = G * C;
   // A + G B' + B G' + G C G' = A + (W + W') with W = G (B + G C / 2)': one 3x3 product fewer, and exactly
   // symmetric (P stays symmetric from sample to sample, see apply_downdate).
   const Eigen::Matrix3d W = G * (B + 0.5 * GC).transpose();
-  Eigen::Matrix3d A_new = A + (W + W.transpose());
+  A += W + W.transpose();
   const double rate_noise = params_.gyr_noise * params_.gyr_noise +
                             params_.gyr_scale_noise * params_.gyr_scale_noise * omega_S.squaredNorm();
-  A_new.diagonal().array() += rate_noise * h;
-  st.P.topLeftCorner<3, 3>() = A_new;
-  st.P.topRightCorner<3, 3>() = B + GC;
-  st.P.bottomLeftCorner<3, 3>() = (B + GC).transpose();
-  st.P.bottomRightCorner<3, 3>().diagonal().array() += params_.bias_noise * params_.bias_noise * h;
+  A.diagonal().array() += rate_noise * h;
+  B += GC;
+  st.P.bottomLeftCorner<3, 3>() = B.transpose();
+  C.diagonal().array() += params_.bias_noise * params_.bias_noise * h;
   return R_NS;
 }
 
@@ -306,8 +306,9 @@ void CkfFilter::update_inclination(const Eigen::Matrix3d& R_NS, const Eigen::Vec
   if (st.f_lp_N.squaredNorm() == 0.0) st.f_lp_N = f_N;  // a reversed pass (start_reversed) starts here
   const double k = st.gains().k_acc;
   st.f_lp_N += k * (f_N - st.f_lp_N);
-  // D = J - LP(J) with J the running integral of R_NS dt, kept as D <- (1 - k)(D + R_NS h).
-  st.lag_D = (1.0 - k) * (st.lag_D + R_NS * h);
+  // D = J - LP(J) with J the running integral of R_NS dt, kept as D <- (1 - k)(D + R_NS h); only its top two rows
+  // (the tilt's x and y) enter H, so only they are kept (the third stays 0).
+  st.lag_D.topRows<2>() = (1.0 - k) * (st.lag_D.topRows<2>() + R_NS.topRows<2>() * h);
   // Tilt error: the rotation (about the horizontal axis (f x z) / |f x z|) that takes f_lp onto up.
   const Eigen::Vector3d& f = st.f_lp_N;
   const double n2 = f.squaredNorm();
@@ -329,7 +330,7 @@ void CkfFilter::update_inclination(const Eigen::Matrix3d& R_NS, const Eigen::Vec
   // The low-pass lags: while the bias drives the tilt error (d/dt dtheta = -R_NS db), the low-passed tilt is
   // dtheta + D db, with D the low-passed integral of R_NS over the filter's memory (see propagate()).
   // H = [I2, 0, D2] (D2 the top rows of D), used by its blocks: P H' = P.cols(0,1) + P.cols(3..5) D2'.
-  const Eigen::Matrix<double, 2, 3> D2 = st.lag_D.topRows<2>();
+  const auto D2 = st.lag_D.topRows<2>();
   y -= dx_.head<2>() + D2 * dx_.tail<3>();  // relative to the corrections of this sample not yet applied
   const Eigen::Matrix<double, 6, 2> PHt = st.P.leftCols<2>() + st.P.rightCols<3>() * D2.transpose();
 

@@ -104,7 +104,8 @@ const FrameOutput* StreamingEstimator::update(double time_s, const std::array<co
     }
     filters_[s].update(acc_compensation_ ? comp_[s] : *imu[s], dt);
     all = all && filters_[s].initialised();
-    q_ES_[s] = filters_[s].q_ES();
+    // The filters run in NWU (make_filters), so q_ES is their q_NS: q_ES() would multiply it by the identity.
+    q_ES_[s] = filters_[s].state().q_NS;
   }
   if (!all) return nullptr;
   if (!q_WE_) {
