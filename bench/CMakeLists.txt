@@ -15,3 +15,10 @@ endforeach()
 add_executable(mmocap_scaling_figure figures/scaling_figure.cpp)
 target_link_libraries(mmocap_scaling_figure PRIVATE mmocap::mmocap CLI11::CLI11 fmt::fmt)
 mmocap_target_options(mmocap_scaling_figure)
+
+# Not a benchmark: hashes of the filters' and the streamed pipeline's outputs, to compare two builds to the bit.
+add_executable(mmocap_output_hash tools/output_hash.cpp)
+target_link_libraries(mmocap_output_hash PRIVATE mmocap::mmocap)
+get_filename_component(shared_data "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
+target_compile_definitions(mmocap_output_hash PRIVATE MMOCAP_SHARED_DATA="${shared_data}")
+mmocap_target_options(mmocap_output_hash)
