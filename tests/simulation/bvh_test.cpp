@@ -142,6 +142,24 @@ TEST(BvhModeSharedData, SegmentLengthsConstant) {
   }
 }
 
+// Each foot's sole length in the body file comes from its ankle -> toe tip reach along the ground where it stands
+// flat, not at the first frame: the runs start in stride, and 16_35's right foot, pointed down there, came out
+// 2 cm long (09_03's 3.6 cm), a sole that could not roll over its toe (docs/METHOD.md, "Where the error comes
+// from"). Two feet of one person are of a human length and within a fifth of each other (the clips' skeletons
+// differ by up to a tenth: 131_01 0.247 / 0.223 m).
+TEST(BvhModeSharedData, FeetAreMeasuredWhereTheyStandFlat) {
+  MMOCAP_NEEDS_SHARED_DATA();
+  for (const char* file : {"cmu_16_15_walk.bvh", "cmu_131_01_start_walk_stop_meters.bvh", "cmu_16_35_run.bvh",
+                           "cmu_09_03_run.bvh", "cmu_16_06_forward_jump.bvh", "cmu_83_45_hop_forward.bvh"}) {
+    SimulationConfig cfg;
+    cfg.bvh_path = test::shared_data("bvh/") + file;
+    const Simulation sim = simulate(cfg);
+    const double l = sim.true_body.leg(Side::left).foot.length_m, r = sim.true_body.leg(Side::right).foot.length_m;
+    EXPECT_GT(std::min(l, r), 0.15) << file;
+    EXPECT_GT(std::min(l, r), 0.8 * std::max(l, r)) << file;
+  }
+}
+
 }  // namespace
 }  // namespace mmocap::sim
 

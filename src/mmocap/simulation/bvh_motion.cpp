@@ -218,7 +218,6 @@ class BvhMotion final : public ExternalMotion {
       thigh_[s] = (frames[0].hip[s] - frames[0].knee[s]).norm();
       shank_[s] = (frames[0].knee[s] - frames[0].ankle[s]).norm();
       foot_[s] = (frames[0].toe[s] - frames[0].ankle[s]).norm();
-      toe_reach_[s] = (frames[0].toe_end[s] - frames[0].ankle[s]).head<2>().norm();
     }
     hip_width_ = (frames[0].hip[0] - frames[0].hip[1]).norm();
     // Every coordinate low-passed without phase shift, then C2 through every frame.
@@ -253,16 +252,20 @@ class BvhMotion final : public ExternalMotion {
       toe_[s] = track_of([s](const Points& p) { return p.toe[s]; });
     }
     up_ = track_of([](const Points& p) { return p.up; });
-    // Foot: its flat angle (ankle -> ball elevation in the lowest tenth of its frames), and the heights of the
-    // ankle and of the ball of the foot when it stands flat (their median over those frames).
+    // Foot: its flat angle (ankle -> ball elevation in the lowest tenth of its frames), the heights of the
+    // ankle and of the ball of the foot when it stands flat, and the ankle -> toe tip reach along the ground
+    // (their median over those frames). The reach is taken flat, not at the first frame: the runs start in
+    // stride, 16_35's right foot pointed down, and its reach there (1.5 cm against 17.8 for the left foot) made
+    // the body file's foot 2 cm long, so the estimator's sole could not roll over its toe (docs/METHOD.md).
     for (std::size_t s = 0; s < 2; ++s) {
       struct Low {
-        double ankle_z, elevation, ball_z;
+        double ankle_z, elevation, ball_z, reach;
       };
       std::vector<Low> lows;
       for (const Points& p : frames) {
         const Eigen::Vector3d u = p.toe[s] - p.ankle[s];
-        lows.push_back({p.ankle[s].z(), std::atan2(-u.z(), u.head<2>().norm()), p.toe[s].z()});
+        lows.push_back({p.ankle[s].z(), std::atan2(-u.z(), u.head<2>().norm()), p.toe[s].z(),
+                        (p.toe_end[s] - p.ankle[s]).head<2>().norm()});
       }
       std::sort(lows.begin(), lows.end(), [](const Low& a, const Low& b) { return a.ankle_z < b.ankle_z; });
       const std::size_t m = std::max<std::size_t>(1, lows.size() / 10);
@@ -275,6 +278,7 @@ class BvhMotion final : public ExternalMotion {
       foot_drop_[s] = median(&Low::elevation);
       ankle_height_[s] = lows[m / 2].ankle_z;
       ball_height_[s] = median(&Low::ball_z);
+      toe_reach_[s] = median(&Low::reach);
     }
     label_contacts_and_phases(clip);
     // Each segment frame turned about its own z so that its x faces W's X at the first frame, the calibration
