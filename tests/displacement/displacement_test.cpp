@@ -263,6 +263,45 @@ TEST(Displacement, ATakeOffSoonAfterTheSupportFootRollsOffStartsFromTheRollOff) 
   EXPECT_LT((two_feet.p - no_roll_off.p).norm(), 1e-12);
 }
 
+// The root's force dips below the flight threshold for a frame after the roll-off and comes back before the
+// feet have confirmed a flight (the CMU runs' pelvis, whose markers are not ballistic while the foot leaves): the
+// roll-off state goes on being carried through the dip, and the take-off that follows starts from it, not from
+// the chain's state after the dip. A confirmed flight's landing drops it.
+TEST(Displacement, ARollOffStateIsCarriedThroughADipThatIsNoFlight) {
+  const auto model = corner_model();
+  const Orientations o = turned(Eigen::Quaterniond::Identity());
+  const double dt = 0.01;
+  const int roll_off = 100, dip = 102, take_off = 105;
+  const Eigen::Vector3d a_up(0.0, 0.0, 20.0);
+  auto run = [&](bool with_dip, double roll_rate_radps, Eigen::Vector3d* v_roll_off) {
+    PatternAwareDisplacement disp(model, DisplacementParams{0.0, 1.0});
+    kinematics::BodyPose pose = kinematics::calc_body_pose(model, o);
+    pose.legs[index(Side::right)].contact.z() += 0.1;
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (int i = 0; i <= take_off; ++i) {
+      DisplacementInput in;
+      in.time_s = i * dt;
+      in.pose = &pose;
+      in.q_WB = &o;
+      in.phase = Phase::run;
+      in.airborne = i >= take_off || (with_dip && i == dip);
+      in.flight_confirmed = i >= take_off;
+      in.anchor = Side::left;
+      in.a_W_root = i >= roll_off ? a_up : Eigen::Vector3d::Zero();
+      in.anchor_roll_rate_radps = i >= roll_off ? roll_rate_radps : 1.0;
+      p = disp.update(in);
+      if (i == roll_off && v_roll_off) *v_roll_off = disp.velocity();
+    }
+    return p;
+  };
+  Eigen::Vector3d v0 = Eigen::Vector3d::Zero();
+  const Eigen::Vector3d through_dip = run(true, 8.0, &v0);
+  const double T = (take_off - roll_off) * dt;
+  EXPECT_LT((through_dip - (v0 * T + 0.5 * a_up * T * T)).norm(), 1e-9);
+  EXPECT_LT((through_dip - run(false, 8.0, nullptr)).norm(), 1e-9);  // as without the dip
+  EXPECT_GT((through_dip - run(true, 3.0, nullptr)).norm(), 0.01);    // no roll-off: the chain's state
+}
+
 TEST(IntegrationBaseline, DoubleIntegratesFromRest) {
   IntegrationBaseline integ;
   Eigen::Vector3d p;

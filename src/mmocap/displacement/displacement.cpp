@@ -58,7 +58,6 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
         pos_ = carry_pos_;
         vel_ = carry_vel_;
       }
-      carry_ = false;
       if (acc_lost_ && clip_chain_known_) {
         // The last ground frame clipped and no measured one followed before the take-off: along the clipped
         // axes the best take-off velocity left is the chain's over that frame.
@@ -69,6 +68,14 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
     }
     integrate_step(pos_, vel_, a_prev_, a, dt);
     pos_filt_ = pos_;
+    // A confirmed flight has used the roll-off state; an unconfirmed stretch may be a dip of the root's force
+    // before the lift (the CMU runs' pelvis reads free fall for a frame, then 5-10 m/s^2 again while the foot
+    // leaves): the state goes on being carried, and the take-off that follows starts from it.
+    if (in.flight_confirmed) carry_ = false;
+    if (carry_) {
+      carry_pos_ = pos_;
+      carry_vel_ = vel_;
+    }
   } else {
     airborne_ = false;
     const Eigen::Vector3d pos_before = pos_;

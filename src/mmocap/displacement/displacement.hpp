@@ -61,6 +61,10 @@ struct DisplacementInput {
   Eigen::Vector3d a_W_root = Eigen::Vector3d::Zero();  // root's acceleration in W, gravity removed, m/s^2
   Phase phase = Phase::stand;
   bool airborne = false;                               // integrate (eq. 8) instead of the chain
+  // The airborne stretch is a confirmed flight (both feet have left the ground, gait::GaitPattern::in_flight()).
+  // One that returns to the ground unconfirmed was a dip of the root's force, not a take-off: a roll-off state
+  // carried into it goes on being carried.
+  bool flight_confirmed = false;
   Side anchor = Side::left;                            // support leg
   // a_W_root is no measurement at this frame (the pelvis accelerometer clipped, pelvis_saturation_mps2): the last
   // acceleration is held, and at the next measured sample on the ground the take-off filter takes the chain's

@@ -121,6 +121,7 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
   din.a_W_root = a_W_root;
   din.phase = out_.phase;
   din.airborne = gait_.airborne();
+  din.flight_confirmed = gait_.in_flight();
   din.anchor = out_.anchor;
   din.acc_clipped = clipped;
   if (clipped) {  // the clipped axes' directions in W
