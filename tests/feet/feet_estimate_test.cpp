@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "input_error.hpp"
 #include "test_paths.hpp"
@@ -140,6 +141,48 @@ TEST(FeetAlone, SimulatedRunStridesWithinTwoPercent) {
   EXPECT_GT(run, feet.trajectory.size() / 4);
   // No stride width without the feet's start apart.
   for (const auto& st : strides) EXPECT_TRUE(std::isnan(st.width_m));
+}
+
+// A clipped reading is short of the truth: the feet alone have no chain to restore what it lost, so the landing
+// takes the part of the swing's velocity error that fits the clipped axes as a step at the clipped sample
+// (pipeline/feet_steps.hpp, clip_step), the rest linear in time. Readings clipped at 4.1 g on a simulated walk
+// (ideal sensors: the clipping is the only error) against the same with no room for a lost impulse
+// (clip_peak_max_mps2 at the range: the whole error linear, as before): 3.6 -> 2.1 mm mean (94 samples clipped,
+// seed 1). Clipped at 3.6 g (235 samples, several runs a swing, the step at the last) it takes only 23 % off.
+TEST(FeetAlone, AClippedSwingsLostImpulseIsAStepWhereItClipped) {
+  auto s = simulate_with(sim::Scenario::walk_line, 1, {Segment::foot_l, Segment::foot_r}, sim::NoisePreset::ideal);
+  constexpr double kRange = 40.0;  // m/s^2 (4.1 g: the walk's swings peak at 4.6 g)
+  std::size_t clipped = 0;
+  for (auto& series : s.recording.sensors) {
+    for (auto& sample : series.samples) {
+      clipped += sample.acc_S.cwiseAbs().maxCoeff() > kRange ? 1 : 0;
+      sample.acc_S = sample.acc_S.cwiseMax(-kRange).cwiseMin(kRange);
+    }
+  }
+  ASSERT_GT(clipped, 20u);
+  const auto truth = true_strides(s.truth);
+  const auto mean_error = [&](double peak_max) {
+    pipeline::FeetOptions opt;
+    opt.foot_ins.saturation_mps2 = kRange;
+    opt.foot_ins.clip_peak_max_mps2 = peak_max;
+    const auto feet = pipeline::estimate_feet(s.recording, nullptr, opt);
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (const TrueStride& t : truth) {
+      for (const gait::Stride& st : feet.strides) {
+        if (st.foot != t.foot || std::abs(st.ic_s - t.ic_s) > 0.25) continue;
+        sum += std::abs(st.length_m - t.length_m);
+        ++n;
+        break;
+      }
+    }
+    EXPECT_EQ(n, truth.size());
+    return sum / static_cast<double>(std::max<std::size_t>(n, 1));
+  };
+  const double linear = mean_error(kRange), stepped = mean_error(300.0);
+  std::printf("clipped at 4.1 g: %zu samples; stride length mean abs error linear %.4f m, with the step %.4f m\n",
+              clipped, linear, stepped);
+  EXPECT_LT(stepped, 0.7 * linear);
 }
 
 TEST(FeetAlone, RollingFeetGetAZeroVelocityInstantPerCycle) {

@@ -17,6 +17,7 @@
 //   rows.standing(j)   the still test's stance flag (std::uint8_t&, set in place)
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -71,10 +72,50 @@ class StanceGravity {
   std::size_t count_ = 0;
 };
 
+// The part of a swing's velocity error at landing, v_err (E, m/s), that its clipped samples lost: the feet alone
+// have no chain to restore a clipped run (FootIns::update_with_chain), but a reading clipped at +range is short of
+// the truth, so the strapdown's velocity lacks +lost_S along that axis of S from that sample on, and its error
+// holds -q_nom lost_S. lost_S is what of v_err fits that: along the clipped axes only, with their signs, at most
+// what the clipped samples could have hidden ((clip_peak_max_mps2 - |f_j|) dt each), turned with the orientation
+// at the swing's last clipped sample; the error is a step there (its time in t_step), the rest linear. Zero where
+// no sample of the swing (last_stand, last] clipped (FootInsParams::saturation_mps2).
+struct ClipStep {
+  Eigen::Vector3d v_E = Eigen::Vector3d::Zero();
+  double t_s = 0.0;
+};
+template <typename Rows>
+ClipStep clip_step(Rows& rows, std::size_t last_stand, std::size_t last, const Eigen::Vector3d& v_err,
+                   const displacement::FootInsParams& fp) {
+  ClipStep out;
+  Eigen::Vector3d room_up = Eigen::Vector3d::Zero(), room_down = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  bool clipped = false;
+  std::size_t prev = last_stand;
+  for (std::size_t j = last_stand + 1; j <= last; ++j) {
+    if (!rows.measured(j)) continue;
+    const Eigen::Vector3d& f = rows.imu(j).acc_S;
+    const double dt = rows.t(j) - rows.t(prev);
+    prev = j;
+    if (f.cwiseAbs().maxCoeff() < fp.saturation_mps2) continue;
+    for (Eigen::Index k = 0; k < 3; ++k) {
+      if (std::abs(f(k)) < fp.saturation_mps2) continue;
+      (f(k) > 0 ? room_up : room_down)(k) += std::max(0.0, fp.clip_peak_max_mps2 - std::abs(f(k))) * dt;
+    }
+    clipped = true;
+    q = rows.q_nom(j);
+    out.t_s = rows.t(j);
+  }
+  if (!clipped) return out;
+  Eigen::Vector3d lost_S = -(q.conjugate() * v_err);
+  for (Eigen::Index k = 0; k < 3; ++k) lost_S(k) = std::clamp(lost_S(k), -room_down(k), room_up(k));
+  out.v_E = -(q * lost_S);
+  return out;
+}
+
 // The landing of the swing (last_stand, last] that `ins` has just ended (ins.standing(), it was swinging before
 // the sample after `last`): its velocity error at landing (against v_rest, the true velocity there: zero, or the
 // rolling foot's) spread over the swing's samples, by the per-stride smoother (options.swing_smoother.enabled) or
-// linear in FootIns::swing_weight, then what the landing moves beyond that (the strapdown's own landing, or
+// linear in FootIns::swing_weight less what clipped samples lost (a step there, clip_step), then what the landing moves beyond that (the strapdown's own landing, or
 // foot_ins.level_ground's height) linear in time. epoch: ins.epoch() before the sample that ended the swing; a
 // swing the strapdown restarted after (no trusted landing) holds the last standing position instead. shift: where
 // the corrected landings lie beyond the strapdown's positions, updated. Returns whether the swing landed.
@@ -90,6 +131,7 @@ bool correct_landing(Rows& rows, std::size_t last_stand, std::size_t last, std::
     return false;
   }
   bool smoothed = false;
+  Eigen::Vector3d target;
   if (options.swing_smoother.enabled) {
     // The forward pass over the swing's samples, then the backward one. A dropped sample (no sample, or no
     // orientation: the strapdown skipped it) holds the one before it, as the strapdown's integration steps over it.
@@ -118,17 +160,30 @@ bool correct_landing(Rows& rows, std::size_t last_stand, std::size_t last, std::
   }
   if (!smoothed) {
     // Linear in time by default (FootIns::swing_weight), as the strapdown's own landing.
-    const Eigen::Vector3d rate = (rows.v(last) - v_rest) / rows.w(last);
+    // What clipped samples lost is a step where they were (clip_step), the rest of the error linear.
+    const ClipStep step = clip_step(rows, last_stand, last, rows.v(last) - v_rest, fp);
+    const Eigen::Vector3d rate = (rows.v(last) - v_rest - step.v_E) / rows.w(last);
     double moment = 0.0;
     for (std::size_t j = last_stand + 1; j <= last; ++j) {
       moment += rows.w(j) * (rows.t(j) - rows.t(j - 1));
       rows.p(j) -= rate * moment;
       rows.v(j) -= rate * rows.w(j);
+      if (!step.v_E.isZero(0.0) && rows.t(j) >= step.t_s) {
+        rows.p(j) -= step.v_E * (rows.t(j) - step.t_s);
+        rows.v(j) -= step.v_E;
+      }
     }
+    target = ins.position() + shift;
+    if (!step.v_E.isZero(0.0)) {
+      // The strapdown's own landing took all of the error as linear: the step's part lands elsewhere by this.
+      target += step.v_E * (moment / rows.w(last) - (rows.t(last) - step.t_s));
+      target.z() = displacement::level_stance(fp, rows.p(last_stand).z(), target.z());
+    }
+  } else {
+    target = rows.p(last);
+    target.z() = displacement::level_stance(fp, rows.p(last_stand).z(), target.z());
   }
   // Where the landing goes beyond that: foot_ins.level_ground's height, spread linearly in time.
-  Eigen::Vector3d target = smoothed ? rows.p(last) : Eigen::Vector3d(ins.position() + shift);
-  if (smoothed) target.z() = displacement::level_stance(fp, rows.p(last_stand).z(), target.z());
   const Eigen::Vector3d rest = target - rows.p(last);
   for (std::size_t j = last_stand + 1; j <= last; ++j) rows.p(j) += rest * (rows.t(j) - t0) / T;
   shift = target - ins.position();
