@@ -222,7 +222,8 @@ TEST(Displacement, APushOffThatClippedIsRestoredBeforeATakeOffAndOnEveryClippedA
 // The support foot rolls off (its rate about the horizontal rises through takeoff_roll_rate_radps) while the
 // chain still stands on it: the chain holds the root still, the pelvis reads +20 m/s^2 upwards (the body
 // leaving). A take-off soon after starts from the roll-off's state carried by that acceleration, not from the
-// chain's; with the other foot down too (a two-footed push-off), or without the roll-off, from the chain's.
+// chain's, with the other foot up or down too (a two-footed push-off rolls off over the toes as well); without
+// the roll-off, from the chain's.
 TEST(Displacement, ATakeOffSoonAfterTheSupportFootRollsOffStartsFromTheRollOff) {
   const auto model = corner_model();
   const Orientations o = turned(Eigen::Quaterniond::Identity());
@@ -260,7 +261,8 @@ TEST(Displacement, ATakeOffSoonAfterTheSupportFootRollsOffStartsFromTheRollOff) 
   const Result no_roll_off = run(3.0, 0.1);
   const Result two_feet = run(8.0, 0.0);
   EXPECT_GT((carried.p - no_roll_off.p).norm(), 0.01);
-  EXPECT_LT((two_feet.p - no_roll_off.p).norm(), 1e-12);
+  EXPECT_LT((two_feet.p - (two_feet.v_roll_off * T + 0.5 * a_up * T * T)).norm(), 1e-9);
+  EXPECT_GT((two_feet.p - no_roll_off.p).norm(), 0.01);
 }
 
 // The root's force dips below the flight threshold for a frame after the roll-off and comes back before the
@@ -273,7 +275,7 @@ TEST(Displacement, ARollOffStateIsCarriedThroughADipThatIsNoFlight) {
   const double dt = 0.01;
   const int roll_off = 100, dip = 102, take_off = 105;
   const Eigen::Vector3d a_up(0.0, 0.0, 20.0);
-  auto run = [&](bool with_dip, double roll_rate_radps, Eigen::Vector3d* v_roll_off) {
+  auto run = [&](bool with_dip, double roll_rate_radps, Eigen::Vector3d* v_roll_off, bool dip_clipped = false) {
     PatternAwareDisplacement disp(model, DisplacementParams{0.0, 1.0});
     kinematics::BodyPose pose = kinematics::calc_body_pose(model, o);
     pose.legs[index(Side::right)].contact.z() += 0.1;
@@ -286,6 +288,7 @@ TEST(Displacement, ARollOffStateIsCarriedThroughADipThatIsNoFlight) {
       in.phase = Phase::run;
       in.airborne = i >= take_off || (with_dip && i == dip);
       in.flight_confirmed = i >= take_off;
+      in.acc_clipped = dip_clipped && i == dip;
       in.anchor = Side::left;
       in.a_W_root = i >= roll_off ? a_up : Eigen::Vector3d::Zero();
       in.anchor_roll_rate_radps = i >= roll_off ? roll_rate_radps : 1.0;
@@ -300,6 +303,9 @@ TEST(Displacement, ARollOffStateIsCarriedThroughADipThatIsNoFlight) {
   EXPECT_LT((through_dip - (v0 * T + 0.5 * a_up * T * T)).norm(), 1e-9);
   EXPECT_LT((through_dip - run(false, 8.0, nullptr)).norm(), 1e-9);  // as without the dip
   EXPECT_GT((through_dip - run(true, 3.0, nullptr)).norm(), 0.01);    // no roll-off: the chain's state
+  // A clipped sample in the dip drops the carried state, as one on the ground does: the take-off starts from the
+  // filter's state, which the chain's velocity over the next measured frame has corrected.
+  EXPECT_GT((through_dip - run(true, 8.0, nullptr, true)).norm(), 0.01);
 }
 
 TEST(IntegrationBaseline, DoubleIntegratesFromRest) {

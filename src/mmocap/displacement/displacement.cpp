@@ -71,7 +71,7 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
     // A confirmed flight has used the roll-off state; an unconfirmed stretch may be a dip of the root's force
     // before the lift (the CMU runs' pelvis reads free fall for a frame, then 5-10 m/s^2 again while the foot
     // leaves): the state goes on being carried, and the take-off that follows starts from it.
-    if (in.flight_confirmed) carry_ = false;
+    if (in.flight_confirmed || in.acc_clipped) carry_ = false;  // a clipped sample drops it, as on the ground
     if (carry_) {
       carry_pos_ = pos_;
       carry_vel_ = vel_;
@@ -122,9 +122,7 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
       if (in.anchor != carry_side_ || in.acc_clipped || expired) carry_ = false;
     }
     const bool rolled = p_.takeoff_roll_rate_radps > 0 && in.anchor_roll_rate_radps >= p_.takeoff_roll_rate_radps;
-    const double other_up_m = pose.leg(other(in.anchor)).contact.z() - pose.leg(in.anchor).contact.z();
-    const bool one_foot = other_up_m > p_.takeoff_other_up_m;
-    if (rolled && !rolled_ && !carry_ && !in.acc_clipped && one_foot) {
+    if (rolled && !rolled_ && !carry_ && !in.acc_clipped) {
       carry_ = true;
       carry_since_ = in.time_s;
       carry_side_ = in.anchor;

@@ -48,10 +48,10 @@ struct DisplacementParams {
   // turning over its toe). If the root takes off within takeoff_lookback_s of it, the flight starts from the
   // state at the roll-off, carried by the measured acceleration, not from the chain's in between: the chain
   // stands on a rigid sole at a toe that leaves the ground before the pelvis reads free fall (docs/METHOD.md,
-  // "Take-off at the roll-off"). <= 0 turns it off, rad/s.
+  // "Take-off at the roll-off"). From a stance on one foot or on both: a two-footed jump rolls off over the toes
+  // too. <= 0 turns it off, rad/s.
   double takeoff_roll_rate_radps = 6.0;
   double takeoff_lookback_s = 0.12;  // the longest roll-off -> take-off stretch carried so, s
-  double takeoff_other_up_m = 0.03;  // ... from a stance on one foot: the other contact this much higher, m
 };
 
 struct DisplacementInput {
@@ -61,10 +61,11 @@ struct DisplacementInput {
   Eigen::Vector3d a_W_root = Eigen::Vector3d::Zero();  // root's acceleration in W, gravity removed, m/s^2
   Phase phase = Phase::stand;
   bool airborne = false;                               // integrate (eq. 8) instead of the chain
-  // The airborne stretch is a confirmed flight (both feet have left the ground, gait::GaitPattern::in_flight()).
-  // One that returns to the ground unconfirmed was a dip of the root's force, not a take-off: a roll-off state
-  // carried into it goes on being carried.
-  bool flight_confirmed = false;
+  // The airborne stretch is a confirmed flight (both feet have left the ground: the pipeline sets it from
+  // gait::GaitPatternDetector::in_flight(); a caller that does not treats every airborne stretch as one). One that
+  // returns to the ground unconfirmed was a dip of the root's force, not a take-off: a roll-off state carried into
+  // it goes on being carried.
+  bool flight_confirmed = true;
   Side anchor = Side::left;                            // support leg
   // a_W_root is no measurement at this frame (the pelvis accelerometer clipped, pelvis_saturation_mps2): the last
   // acceleration is held, and at the next measured sample on the ground the take-off filter takes the chain's

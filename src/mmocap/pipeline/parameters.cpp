@@ -145,8 +145,6 @@ constexpr std::array kFields = {
           "support foot's rate about the horizontal rising through this: a take-off soon after starts from there; <= 0 off, rad/s", kFinite},
     Field{"displacement.takeoff_lookback_s", [](PipelineParams& p) -> double& { return p.displacement.takeoff_lookback_s; },
           "... within this, s", kNonNegative},
-    Field{"displacement.takeoff_other_up_m", [](PipelineParams& p) -> double& { return p.displacement.takeoff_other_up_m; },
-          "... from a stance on one foot, the other contact this much higher, m", kFinite},
     Field{"foot_ins.max_gyro_rad_s", [](PipelineParams& p) -> double& { return p.foot_ins.max_gyro_rad_s; },
           "a foot sample is still below this |omega|, rad/s", kPositive},
     Field{"foot_ins.max_acc_deviation_m_s2", [](PipelineParams& p) -> double& { return p.foot_ins.max_acc_deviation_m_s2; },
