@@ -188,8 +188,11 @@ TEST(Simulated, FootStrapdownFollowsTheTrueFootAroundTheCircle) {
 // check turns them back within the first steps. With the frames as they should be it changes nothing.
 // Pinned to point samples: with the interval means (the simulator's default since session 11) this seed's turned
 // legs end at 0.33 m (0.109 with point samples) and seed 14's at 0.107 (0.072), while seeds 1, 3-5 and 11-13, 15
-// and the side-step, figure-eight and start-stop scenarios stay within 7 mm of point samples: the check's own
-// weakness on some seeds (docs/METHOD.md "The joints check"), not something point samples need.
+// and the side-step, figure-eight and start-stop scenarios stay within 7 mm of point samples. Measured (lead,
+// session 11): in both samplings the turned legs put the root 0.39 m off in the first second of walking, before
+// the joints decide (t 4.0-4.8 s); with point samples the feet's anchoring takes it back within 0.5 s, with
+// interval means its gate keeps refusing it. The weakness is the check's delay and the anchoring's gate, not
+// anything point samples need (docs/METHOD.md "The joints check").
 TEST(Simulated, LegFramesFacingBackwardAtTheStartAreTurnedRoundByTheJoints) {
   sim::SimulationConfig cfg;
   cfg.scenario = sim::Scenario::walk_backward;
