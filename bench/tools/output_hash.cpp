@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -49,9 +50,13 @@ void add_filter(Fnv1a& h, const CkfFilter& f) {
 
 std::uint64_t hash_ckf(int config) {
   std::vector<std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(std::string(MMOCAP_SHARED_DATA) + "/broad")) {
+  const std::string folder = std::string(MMOCAP_SHARED_DATA) + "/broad";
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(folder, ec)) {
     if (e.path().extension() == ".hdf5") files.push_back(e.path().string());
   }
+  // Two builds without the data would otherwise print the same (empty) hash and seem to agree.
+  if (files.empty()) throw std::runtime_error(folder + ": no BROAD trials (*.hdf5) to hash");
   std::sort(files.begin(), files.end());
   Fnv1a h;
   for (const std::string& file : files) {
@@ -89,6 +94,7 @@ std::uint64_t hash_stream(sim::Scenario scenario) {
   sim::SimulationConfig cfg;
   cfg.scenario = scenario;
   cfg.noise = sim::NoisePreset::mems;
+  cfg.sampling = sim::Sampling::mean;  // pinned: a change of the simulator's default is no change of the estimator
   cfg.options.duration_s = 30.0;
   const sim::Simulation s = sim::simulate(cfg);
   const auto series = require_body_sensors(s.recording);
@@ -98,7 +104,9 @@ std::uint64_t hash_stream(sim::Scenario scenario) {
   std::array<const ImuSample*, kSegmentCount> imu{};
   Fnv1a h;
   for (std::size_t i = 0; i < s.recording.size(); ++i) {
-    for (std::size_t k = 0; k < kSegmentCount; ++k) imu[k] = (i % 503 == 7 && k == 3) ? nullptr : &series[k]->samples[i];
+    for (std::size_t k = 0; k < kSegmentCount; ++k) {
+      imu[k] = (i % 503 == 7 && k == 3) ? nullptr : &series[k]->samples[i];  // one sensor dropped now and then
+    }
     const pipeline::FrameOutput* f = est.update(s.recording.time_s[i], imu);
     if (!f) continue;
     for (const Eigen::Vector3d* v : {&f->p_W_root, &f->p_W_root_int, &f->p_W_root_zupt}) {
@@ -114,7 +122,7 @@ std::uint64_t hash_stream(sim::Scenario scenario) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   const std::string what = argc > 1 ? argv[1] : "";
   if (what != "stream") {
     for (int config = 0; config < 4; ++config) {
@@ -127,4 +135,7 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(hash_stream(sim::Scenario::walk_circle)));
   }
   return 0;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "mmocap_output_hash: %s\n", e.what());
+  return 1;
 }

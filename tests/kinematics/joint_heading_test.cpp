@@ -23,20 +23,24 @@ struct Decisions {
 };
 
 // The check over a buffer whose every byte is `fill`, fed the first 6 s of a simulated walk with the legs'
-// frames turned round (so that the joints have something to decide).
-Decisions run_over(unsigned char fill, const sim::Simulation& s, const std::array<Eigen::Quaterniond, kSegmentCount>& q_BS) {
+// frames turned round (so that the joints have something to decide), from frame `start` on; the segments
+// `missing` marks have no inertial sample at that first frame.
+Decisions run_over(unsigned char fill, const sim::Simulation& s,
+                   const std::array<Eigen::Quaterniond, kSegmentCount>& q_BS, std::size_t start = 0,
+                   const std::array<bool, kSegmentCount>& missing = {}) {
   alignas(JointHeadingCheck) unsigned char buffer[sizeof(JointHeadingCheck)];
   std::memset(buffer, fill, sizeof buffer);
   auto* check = new (buffer) JointHeadingCheck(s.measured_body, q_BS);
   const std::size_t n = std::min<std::size_t>(s.recording.size(), 600);
-  for (std::size_t i = 0; i < n; ++i) {
+  const ImuSample none;  // NaN throughout: no sample
+  for (std::size_t i = start; i < n; ++i) {
     std::array<Eigen::Quaterniond, kSegmentCount> q_WS;
     std::array<const ImuSample*, kSegmentCount> imu{};
     for (std::size_t k = 0; k < kSegmentCount; ++k) {
       q_WS[k] = s.truth.q_WB[k][i] * q_BS[k];
-      imu[k] = &s.recording.sensors[k].samples[i];
+      imu[k] = i == start && missing[k] ? &none : &s.recording.sensors[k].samples[i];
     }
-    check->update(i == 0 ? 0.0 : s.recording.time_s[i] - s.recording.time_s[i - 1], q_WS, imu);
+    check->update(i == start ? 0.0 : s.recording.time_s[i] - s.recording.time_s[i - 1], q_WS, imu);
   }
   Decisions d;
   d.correction_rad = check->correction_rad();
@@ -68,8 +72,8 @@ TEST(JointHeadingCheck, StartsFromItsOwnStateWhateverItsMemoryHeld) {
   std::size_t decided = 0;
   for (bool b : zeroed.decided) decided += b ? 1 : 0;
   EXPECT_GE(decided, 4u) << "the walk gives the joints enough to decide";
-  for (unsigned char fill : {static_cast<unsigned char>(0x7f), static_cast<unsigned char>(0xff), static_cast<unsigned char>(0x41)}) {
-    const Decisions garbage = run_over(fill, s, q_BS);
+  for (int fill : {0x7f, 0xff, 0x41}) {
+    const Decisions garbage = run_over(static_cast<unsigned char>(fill), s, q_BS);
     for (std::size_t j = 0; j < JointHeadingCheck::kJoints; ++j) {
       EXPECT_EQ(garbage.decided[j], zeroed.decided[j]) << "joint " << j << " fill " << int(fill);
       EXPECT_EQ(garbage.delta_rad[j], zeroed.delta_rad[j]) << "joint " << j << " fill " << int(fill);
@@ -79,6 +83,28 @@ TEST(JointHeadingCheck, StartsFromItsOwnStateWhateverItsMemoryHeld) {
       EXPECT_EQ(garbage.correction_rad[k], zeroed.correction_rad[k]) << name(kSegments[k]) << " fill " << int(fill);
     }
   }
+}
+
+// A sensor without a sample at the first frame (dropped) starts its joints at its own first sample: no angular
+// acceleration differenced against a rate it never had (its first rate over dt would be a spike of ~100 omega),
+// and the joints' low-passes start at their first input. The left thigh and shank missing at frame 0: their knee
+// decides from frame 1 on exactly as in a check that starts at frame 1 with every sensor.
+TEST(JointHeadingCheck, ASensorMissingAtTheFirstFrameStartsAtItsOwnFirstSample) {
+  sim::SimulationConfig cfg;
+  cfg.scenario = sim::Scenario::walk_backward;
+  cfg.seed = 5;
+  cfg.noise = sim::NoisePreset::mems;
+  const sim::Simulation s = sim::simulate(cfg);
+  std::array<Eigen::Quaterniond, kSegmentCount> q_BS;
+  for (Segment seg : kSegments) q_BS[index(seg)] = *s.true_body.sensor(seg).q_BS;
+  const std::size_t knee = 1;  // joints: left hip, knee, ankle, then right
+  std::array<bool, kSegmentCount> leg_missing{};
+  leg_missing[index(Segment::thigh_l)] = leg_missing[index(Segment::shank_l)] = true;
+  const Decisions late = run_over(0x00, s, q_BS, 1);
+  const Decisions missing = run_over(0x00, s, q_BS, 0, leg_missing);
+  ASSERT_GT(late.evidence[knee], 0.0);
+  EXPECT_EQ(missing.evidence[knee], late.evidence[knee]);
+  EXPECT_EQ(missing.delta_rad[knee], late.delta_rad[knee]);
 }
 
 }  // namespace

@@ -72,11 +72,14 @@ bool JointHeadingCheck::update(double dt, const std::array<Eigen::Quaterniond, k
   auto horizontal = [&](Segment seg, const Eigen::Vector3d& r_S) -> Eigen::Vector2d {
     const std::size_t i = index(seg);
     const Eigen::Vector3d& w = imu[i]->gyr_S;
-    const Eigen::Vector3d alpha = first ? Eigen::Vector3d::Zero() : Eigen::Vector3d((w - omega_prev_S_[i]) / dt);
+    // Differenced only against a rate this sensor had at the previous frame (one missing at the first frame, or
+    // dropped, has none: its first rate over dt would read as a spike of angular acceleration).
+    const bool have_prev = !first && had_rate_[i];
+    const Eigen::Vector3d alpha = have_prev ? Eigen::Vector3d((w - omega_prev_S_[i]) / dt) : Eigen::Vector3d::Zero();
     const Eigen::Vector3d f = imu[i]->acc_S + alpha.cross(r_S) + w.cross(w.cross(r_S));
     return (q_WS[i] * f).head<2>();
   };
-  const double k = first ? 1.0 : 1.0 - std::exp(-dt / p_.highpass_s);
+  const double k_run = first ? 1.0 : 1.0 - std::exp(-dt / p_.highpass_s);
   bool decided_now = false;
   for (std::size_t j = 0; j < kJoints; ++j) {
     const Joint& jt = joints_[j];
@@ -84,6 +87,10 @@ bool JointHeadingCheck::update(double dt, const std::array<Eigen::Quaterniond, k
     if (jt.parent == Segment::pelvis) decided_now = update_hip(j, dt, q_WS, ok) || decided_now;
     const std::array<Eigen::Vector2d, 2> h = {horizontal(jt.parent, jt.r_S_parent),
                                               horizontal(jt.child, jt.r_S_child)};
+    // A joint's low-passes start at their first input, the first frame both its segments have (k = 1).
+    const bool joint_first = first || !lp_started_[j];
+    const double k = joint_first ? 1.0 : k_run;
+    lp_started_[j] = true;
     std::array<std::complex<double>, 2> z;
     for (std::size_t m = 0; m < 2; ++m) {
       lp_[j][m] += k * (h[m] - lp_[j][m]);
@@ -93,7 +100,7 @@ bool JointHeadingCheck::update(double dt, const std::array<Eigen::Quaterniond, k
     // Only motion counts: standing's sway and the filters' noise are a few tenths of a m/s^2 and can look
     // coherent for seconds.
     const double w = std::abs(z[0]) * std::abs(z[1]);
-    if (first || decided_[j] || w < p_.min_product_m2ps4) continue;
+    if (joint_first || decided_[j] || w < p_.min_product_m2ps4) continue;
     sum_[j] += z[0] * std::conj(z[1]) * dt;
     norm_[j] += w * dt;
     if (norm_[j] >= p_.min_evidence && joint_coherence(j) >= p_.min_coherence) {
@@ -106,6 +113,7 @@ bool JointHeadingCheck::update(double dt, const std::array<Eigen::Quaterniond, k
     }
   }
   for (std::size_t i = 0; i < kSegmentCount; ++i) {
+    had_rate_[i] = ok[i];
     if (ok[i]) omega_prev_S_[i] = imu[i]->gyr_S;
   }
   started_ = true;

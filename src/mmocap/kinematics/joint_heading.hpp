@@ -83,6 +83,8 @@ class JointHeadingCheck {
   Eigen::Vector3d y_S_pelvis_ = Eigen::Vector3d::UnitY();  // the pelvis' y (left) in its sensor's frame
   bool started_ = false;
   std::array<Eigen::Vector3d, kSegmentCount> omega_prev_S_{};
+  std::array<bool, kSegmentCount> had_rate_{};     // omega_prev_S_ is the previous frame's rate
+  std::array<bool, kJoints> lp_started_{};          // the joint's low-passes have had their first input
   std::array<std::array<Eigen::Vector2d, 2>, kJoints> lp_{};  // low-passes of parent and child (high-pass state)
   std::array<double, 2> bend_sum_{}, bend_norm_{};  // the hips' knee-bend test, per side: sum b dt, sum |b| dt
   std::array<std::complex<double>, kJoints> sum_{};

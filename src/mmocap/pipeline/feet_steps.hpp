@@ -77,7 +77,7 @@ class StanceGravity {
 // the truth, so the strapdown's velocity lacks +lost_S along that axis of S from that sample on, and its error
 // holds -q_nom lost_S. lost_S is what of v_err fits that: along the clipped axes only, with their signs, at most
 // what the clipped samples could have hidden ((clip_peak_max_mps2 - |f_j|) dt each), turned with the orientation
-// at the swing's last clipped sample; the error is a step there (its time in t_step), the rest linear. Zero where
+// at the swing's last clipped sample; the error is a step there (its time in t_s), the rest linear. Zero where
 // no sample of the swing (last_stand, last] clipped (FootInsParams::saturation_mps2).
 struct ClipStep {
   Eigen::Vector3d v_E = Eigen::Vector3d::Zero();
@@ -115,8 +115,8 @@ ClipStep clip_step(Rows& rows, std::size_t last_stand, std::size_t last, const E
 // The landing of the swing (last_stand, last] that `ins` has just ended (ins.standing(), it was swinging before
 // the sample after `last`): its velocity error at landing (against v_rest, the true velocity there: zero, or the
 // rolling foot's) spread over the swing's samples, by the per-stride smoother (options.swing_smoother.enabled) or
-// linear in FootIns::swing_weight less what clipped samples lost (a step there, clip_step), then what the landing moves beyond that (the strapdown's own landing, or
-// foot_ins.level_ground's height) linear in time. epoch: ins.epoch() before the sample that ended the swing; a
+// linear in FootIns::swing_weight less what clipped samples lost (a step there, clip_step), then what the landing
+// moves beyond that (the strapdown's own landing, or foot_ins.level_ground's height) linear in time. epoch: ins.epoch() before the sample that ended the swing; a
 // swing the strapdown restarted after (no trusted landing) holds the last standing position instead. shift: where
 // the corrected landings lie beyond the strapdown's positions, updated. Returns whether the swing landed.
 template <typename Rows>
