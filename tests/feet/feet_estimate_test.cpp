@@ -191,9 +191,9 @@ TEST(FeetAlone, RollingFeetGetAZeroVelocityInstantPerCycle) {
   // the still test alone stands them at the start and the end only; each contact's least-motion instant
   // (displacement/rolling_rest.hpp) ends a stride. Measured: 7 of 7 strides, 3.4 % total (docs/GAIT.md; 4.0 % with
   // zero velocity at the instants instead of the rolling foot's omega x lever arm).
-  // The still test alone: with point samples foot_r never passes it (the estimate refuses); with the interval
+  // The still test alone: with point samples foot_r never passes it (the estimate refused); with the interval
   // means (the simulator's default since session 11) it passes once more in seeds 1 and 3, which ends one stride
-  // of the seven, so what is asserted is that it ends at most one.
+  // of the seven: at most one.
   const auto s = simulate_with(sim::Scenario::walk_line, 1, {Segment::foot_l, Segment::foot_r}, sim::NoisePreset::mems,
                                test::shared_data("bvh/cmu_16_15_walk.bvh"));
   const auto truth = true_strides(s.truth);
@@ -201,11 +201,8 @@ TEST(FeetAlone, RollingFeetGetAZeroVelocityInstantPerCycle) {
   still_test_only.rolling_rest.reset();
   const std::string refusal =
       test::input_error_of([&] { pipeline::estimate_feet(s.recording, nullptr, still_test_only); });
-  if (refusal != "no error") {
-    EXPECT_NE(refusal.find("never stands still"), std::string::npos) << refusal;
-  } else {
-    EXPECT_LE(compare(pipeline::estimate_feet(s.recording, nullptr, still_test_only).strides, truth).matched, 1u);
-  }
+  ASSERT_EQ(refusal, "no error");
+  EXPECT_LE(compare(pipeline::estimate_feet(s.recording, nullptr, still_test_only).strides, truth).matched, 1u);
   const auto feet = pipeline::estimate_feet(s.recording, nullptr);
   const StrideComparison c = compare(feet.strides, truth);
   EXPECT_EQ(c.matched, truth.size());

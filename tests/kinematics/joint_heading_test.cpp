@@ -53,12 +53,16 @@ Decisions run_over(unsigned char fill, const sim::Simulation& s,
   return d;
 }
 
-TEST(JointHeadingCheck, StartsFromItsOwnStateWhateverItsMemoryHeld) {
+sim::Simulation walk_backward() {
   sim::SimulationConfig cfg;
   cfg.scenario = sim::Scenario::walk_backward;
   cfg.seed = 5;
   cfg.noise = sim::NoisePreset::mems;
-  const sim::Simulation s = sim::simulate(cfg);
+  return sim::simulate(cfg);
+}
+
+TEST(JointHeadingCheck, StartsFromItsOwnStateWhateverItsMemoryHeld) {
+  const sim::Simulation s = walk_backward();
   // The thighs' and shanks' frames turned by 180 degrees about their own z, as the body file could say.
   std::array<Eigen::Quaterniond, kSegmentCount> q_BS;
   const Eigen::Quaterniond q_turned(Eigen::AngleAxisd(-std::numbers::pi, Eigen::Vector3d::UnitZ()));
@@ -90,11 +94,7 @@ TEST(JointHeadingCheck, StartsFromItsOwnStateWhateverItsMemoryHeld) {
 // and the joints' low-passes start at their first input. The left thigh and shank missing at frame 0: their knee
 // decides from frame 1 on exactly as in a check that starts at frame 1 with every sensor.
 TEST(JointHeadingCheck, ASensorMissingAtTheFirstFrameStartsAtItsOwnFirstSample) {
-  sim::SimulationConfig cfg;
-  cfg.scenario = sim::Scenario::walk_backward;
-  cfg.seed = 5;
-  cfg.noise = sim::NoisePreset::mems;
-  const sim::Simulation s = sim::simulate(cfg);
+  const sim::Simulation s = walk_backward();
   std::array<Eigen::Quaterniond, kSegmentCount> q_BS;
   for (Segment seg : kSegments) q_BS[index(seg)] = *s.true_body.sensor(seg).q_BS;
   const std::size_t knee = 1;  // joints: left hip, knee, ankle, then right
