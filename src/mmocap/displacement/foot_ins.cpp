@@ -134,12 +134,8 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
         clip_q_ = q_swing_;
         clip_time_sum_ = 0.0;
       }
-      for (Eigen::Index j = 0; j < 3; ++j) {
-        if (std::abs(f_S(j)) < params_.saturation_mps2) continue;
-        // The trapezoid takes a sample's reading over dt in all (half a step either side).
-        const double room = std::max(0.0, params_.clip_peak_max_mps2 - std::abs(f_S(j))) * dt;
-        (f_S(j) > 0 ? clip_room_up_S_ : clip_room_down_S_)(j) += room;
-      }
+      // The trapezoid takes a sample's reading over dt in all (half a step either side).
+      add_clip_room(params_, f_S, dt, clip_room_up_S_, clip_room_down_S_);
       clip_time_sum_ += time_s;
       ++clip_samples_;
     } else if (clip_samples_ > 0) {

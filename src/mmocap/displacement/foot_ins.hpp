@@ -41,6 +41,8 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace mmocap::displacement {
@@ -92,6 +94,16 @@ struct FootInsParams {
   // foot at rest); 0: off, the swing starts at rest where the still test ends, m/s.
   double stance_end_band_mps = 0.0;
 };
+
+// What a clipped sample f_S (m/s^2, in S) over dt (s) could have hidden, added per axis of S to the rooms of the
+// axes clipped at +range (up) and at -range (down): (clip_peak_max_mps2 - |f|) dt each, m/s.
+inline void add_clip_room(const FootInsParams& p, const Eigen::Vector3d& f_S, double dt, Eigen::Vector3d& up,
+                          Eigen::Vector3d& down) {
+  for (Eigen::Index k = 0; k < 3; ++k) {
+    if (std::abs(f_S(k)) < p.saturation_mps2) continue;
+    (f_S(k) > 0 ? up : down)(k) += std::max(0.0, p.clip_peak_max_mps2 - std::abs(f_S(k))) * dt;
+  }
+}
 
 // The still test of one sample: |omega_S| < max_gyro_rad_s and ||f_S| - g| < max_acc_deviation_m_s2, g the
 // foot's own |f| at rest (m/s^2). A foot stands once its samples have been still for min_still_s in a row.

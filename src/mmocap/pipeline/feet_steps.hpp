@@ -97,10 +97,7 @@ ClipStep clip_step(Rows& rows, std::size_t last_stand, std::size_t last, const E
     const double dt = rows.t(j) - rows.t(prev);
     prev = j;
     if (f.cwiseAbs().maxCoeff() < fp.saturation_mps2) continue;
-    for (Eigen::Index k = 0; k < 3; ++k) {
-      if (std::abs(f(k)) < fp.saturation_mps2) continue;
-      (f(k) > 0 ? room_up : room_down)(k) += std::max(0.0, fp.clip_peak_max_mps2 - std::abs(f(k))) * dt;
-    }
+    displacement::add_clip_room(fp, f, dt, room_up, room_down);
     clipped = true;
     q = rows.q_nom(j);
     out.t_s = rows.t(j);
