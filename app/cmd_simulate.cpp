@@ -177,9 +177,10 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--drop-rate", a->drop_rate, "Probability that a sample is lost (default 0)");
   cmd->add_option("--jitter", a->jitter_s, "Time-stamp jitter, standard deviation in s (default 0)");
   cmd->add_option("--sampling", a->sampling,
-                  "How each acc/gyr reading relates to the motion: mean (default; its sample interval's mean, as an "
+                  "How each acc/gyr reading relates to the motion: mean (its sample interval's mean, as an "
                   "anti-aliased or strapdown-integrating sensor such as Xsens' SDI output gives) or point (the "
-                  "motion's value at the instant: content above half the rate aliases)");
+                  "motion's value at the instant: content above half the rate aliases)")
+      ->capture_default_str();
   cmd->add_option("--recording-format", a->recording_format,
                   "csv (PREFIX.csv, default) or hdf5 (PREFIX.h5: the same recording as binary doubles; docs/FORMATS.md)");
   cmd->add_flag("--force", a->force, "Overwrite existing output files");

@@ -169,26 +169,6 @@ std::array<SensorKinematics, kSegmentCount> sensor_kinematics(const MotionPlan& 
   return out;
 }
 
-IdealSignals ideal_signals(const MotionPlan& plan, const Body& body, const std::vector<double>& time_s) {
-  IdealSignals s;
-  for (std::size_t k = 0; k < kSegmentCount; ++k) {
-    s.acc[k].resize(time_s.size());
-    s.gyr[k].resize(time_s.size());
-    s.p_W[k].resize(time_s.size());
-    s.q_WS[k].resize(time_s.size());
-  }
-  for (std::size_t i = 0; i < time_s.size(); ++i) {
-    const auto kin = sensor_kinematics(plan, body, time_s[i]);
-    for (std::size_t k = 0; k < kSegmentCount; ++k) {
-      s.acc[k][i] = kin[k].f_S;
-      s.gyr[k][i] = kin[k].omega_S;
-      s.p_W[k][i] = kin[k].p_W;
-      s.q_WS[k][i] = kin[k].q_WS;
-    }
-  }
-  return s;
-}
-
 Simulation simulate(const SimulationConfig& cfg) {
   if (!(cfg.rate_hz > 0.0)) throw std::invalid_argument("simulate: rate_hz must be > 0");
   if (!(cfg.drop_rate >= 0.0 && cfg.drop_rate < 1.0)) throw std::invalid_argument("simulate: drop_rate in [0, 1)");

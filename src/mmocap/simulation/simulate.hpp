@@ -4,12 +4,16 @@
 //   SimulationConfig cfg;  cfg.scenario = Scenario::walk_circle;  cfg.seed = 7;  cfg.noise = NoisePreset::mems;
 //   Simulation sim = simulate(cfg);   // sim.recording, sim.truth, sim.true_body, sim.measured_body
 //
-// Physics (docs/CONVENTIONS.md): each sensor S sits on its segment B at p_B_sensor with rotation q_BS. It reads
+// Physics (docs/CONVENTIONS.md): each sensor S sits on its segment B at p_B_sensor with rotation q_BS. At an
+// instant t the motion gives
 //   acc: f_S = R_SW (a_W(sensor point) - g_W), g_W = [0, 0, -9.81]   (lever arm included: the sensor point's own
 //        acceleration, not the segment origin's)
 //   gyr: omega_S = R_SB omega_B (the segment's angular velocity)
 //   mag: m_S = R_SW B_W(sensor point), microtesla
-// then the channel errors of SensorErrorModel. Truth positions are in W, whose origin is the root's first
+// and a reading is, by config.sampling (sampling.hpp, docs/SIMULATOR.md "Sampling"), either the mean of f_S and
+// omega_S over the sample's interval (the default: what an anti-aliased or integrating sensor gives) or their value
+// at the sampling instant (point samples, which alias); mag is always a point sample. Then the channel errors of
+// SensorErrorModel. Truth positions are in W, whose origin is the root's first
 // position (the floor lies at z = -upright root height).
 //
 // Every random stream has its own seed derived from `seed` (motion variation, mountings, tape measure, field,
@@ -85,12 +89,5 @@ struct SensorKinematics {
 // point's velocity and of the segment's orientation across it, turned into S at t); p_W, v_W, q_WS stay at t.
 std::array<SensorKinematics, kSegmentCount> sensor_kinematics(const MotionPlan& plan, const Body& true_body, double t_s,
                                                               BodyState* state_out = nullptr, double window_s = 0.0);
-
-// Ideal readings for a time axis (true instants); parallel arrays per segment.
-struct IdealSignals {
-  std::array<std::vector<Eigen::Vector3d>, kSegmentCount> acc, gyr, p_W;
-  std::array<std::vector<Eigen::Quaterniond>, kSegmentCount> q_WS;
-};
-IdealSignals ideal_signals(const MotionPlan& plan, const Body& true_body, const std::vector<double>& time_s);
 
 }  // namespace mmocap::sim
