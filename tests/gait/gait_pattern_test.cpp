@@ -108,6 +108,33 @@ TEST_P(GaitPatternAtRate, JumpIsPushFlightLanding) {
 
 INSTANTIATE_TEST_SUITE_P(Rates, GaitPatternAtRate, ::testing::Values(60.0, 100.0, 400.0, 1000.0));
 
+// The jump above with a pelvis that is not ballistic through the second half of its flight (a CMU clip's markers
+// read 5-10 m/s^2 in the air): from 1.45 s its force ramps up to 6 m/s^2, the feet still out of the band.
+Signals jump_with_a_heavy_flight(double t) {
+  Signals s = jump(t);
+  if (t >= 1.45 && t < 1.7) s.root_z = 6.0 * std::min(1.0, (t - 1.45) / 0.1);
+  return s;
+}
+
+double landing_time(const GaitPatternParams& params) {
+  const double rate = 100.0;
+  GaitPatternDetector det(params);
+  const auto phases = run(rate, 3.0, jump_with_a_heavy_flight, det);
+  EXPECT_EQ(det.jumps(), 1u);
+  std::size_t last = 0;
+  for (std::size_t i = 0; i < phases.size(); ++i) {
+    if (phases[i] == Phase::flight) last = i;
+  }
+  return static_cast<double>(last + 1) / rate;
+}
+
+TEST(GaitPattern, AFlightMayBeHeldToLandWhenTheLegsTakeTheWeight) {
+  EXPECT_LT(landing_time({}), 1.6);  // the default lands at 5 m/s^2, 0.1 s before the feet are down
+  GaitPatternParams weight;
+  weight.land_confirmed_acc_mps2 = 9.0;
+  EXPECT_NEAR(landing_time(weight), 1.7, 0.03);
+}
+
 TEST(GaitPattern, FastSquatWithFeetOnTheGroundIsNoJump) {
   GaitPatternDetector det;
   // The root drops almost into free fall and pushes back up hard, but the feet stay still at g.

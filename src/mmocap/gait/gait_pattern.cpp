@@ -101,14 +101,18 @@ Phase GaitPatternDetector::update(const GaitInput& raw) {
         enter(Mode::ground);  // a push that never left the ground
       }
       break;
-    case Mode::flight:
+    case Mode::flight: {
       if (!confirmed_ && feet_off) {
         confirmed_ = true;
         counted_ = !running_;  // a running stride is no jump; the landing tells which it was
         if (counted_) ++jumps_;
       }
-      if (a > p_.land_acc_mps2 || slope > p_.rise_slope_mps3) {
-        if (confirmed_ && t - mode_since_ >= p_.min_flight_s - 1e-9) {
+      // A flight (confirmed, min_flight_s long) may be held to land only when the legs take the weight; a shorter
+      // or unconfirmed stretch is over as soon as the force is back past land_acc_mps2.
+      const bool flight = confirmed_ && t - mode_since_ >= p_.min_flight_s - 1e-9;
+      const double land_acc = flight && p_.land_confirmed_acc_mps2 > 0 ? p_.land_confirmed_acc_mps2 : p_.land_acc_mps2;
+      if (a > land_acc || slope > p_.rise_slope_mps3) {
+        if (flight) {
           events_.end_of_jump = true;
           // A running stride: from one foot, the other in the air, onto the other foot.
           running_ = takeoff_single_ && one_foot && lower != takeoff_side_;
@@ -131,6 +135,7 @@ Phase GaitPatternDetector::update(const GaitInput& raw) {
         }
       }
       break;
+    }
     case Mode::landing:
     case Mode::run: {
       const double dur = t - mode_since_;

@@ -52,6 +52,12 @@ struct GaitPatternParams {
   double edge_window_s = 0.02;      // the slope is the change over this window (two samples at 100 Hz)
   double flight_acc_mps2 = 3.0;     // flight: root's vertical specific force below this (free fall reads 0)
   double land_acc_mps2 = 5.0;       // end of flight: root's vertical specific force above this
+  // The same for a flight (confirmed by the feet and min_flight_s long), m/s^2: it lands when the legs take the
+  // weight (the force back near g), not when the pelvis reads 5 m/s^2 in the air (the CMU clips' markers are not
+  // ballistic, 5-10 m/s^2 through their flights: touch-downs seen early, the chain standing on a foot still in the
+  // air). A shorter or unconfirmed stretch keeps land_acc_mps2. <= 0 (the default): land_acc_mps2 for all; 9 is
+  // better on every jump and run but CMU 131_01's held-out seeds lose 12 mm (docs/METHOD.md, "Landing").
+  double land_confirmed_acc_mps2 = 0.0;
   double foot_band_mps2 = 2.5;      // e of the paper: a foot with | |f| - g | < e may be on the ground
   double push_max_s = 0.6;          // a push-off that does not take off within this is no jump, s
   double min_flight_s = 0.05;       // an airborne stretch shorter than this is no flight (a hop of 3 mm), s

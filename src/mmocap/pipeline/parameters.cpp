@@ -69,6 +69,8 @@ constexpr std::array kFields = {
           "flight: root's vertical specific force below this (free fall reads 0)", kPositive},
     Field{"gait.land_acc_mps2", [](PipelineParams& p) -> double& { return p.gait.land_acc_mps2; },
           "end of flight: root's vertical specific force above this", kPositive},
+    Field{"gait.land_confirmed_acc_mps2", [](PipelineParams& p) -> double& { return p.gait.land_confirmed_acc_mps2; },
+          "the same once the feet have confirmed the flight (<= 0: gait.land_acc_mps2), m/s^2", kFinite},
     Field{"gait.foot_band_mps2", [](PipelineParams& p) -> double& { return p.gait.foot_band_mps2; },
           "e of the paper: a foot with | |f| - g | < e may be on the ground", kPositive},
     Field{"gait.push_max_s", [](PipelineParams& p) -> double& { return p.gait.push_max_s; },
