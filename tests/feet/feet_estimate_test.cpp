@@ -68,17 +68,17 @@ std::vector<TrueStride> true_strides(const Trajectory& truth) {
   return out;
 }
 
-// Relative error of the total stride length against the truth's, over the strides matched by their initial
-// contact (within 0.25 s).
+// The stride lengths against the truth's, over the strides matched by their initial contact (within 0.25 s).
 struct StrideComparison {
   std::size_t matched = 0, truth = 0;
-  double total_error = 0.0;    // |sum ours - sum truth| / sum truth
-  double max_rel_error = 0.0;  // worst single stride
+  double total_error = 0.0;       // |sum ours - sum truth| / sum truth
+  double max_rel_error = 0.0;     // worst single stride
+  double mean_abs_error_m = 0.0;  // mean |ours - truth| over the matched strides, m (0 with none matched)
 };
 StrideComparison compare(const std::vector<gait::Stride>& ours, const std::vector<TrueStride>& truth) {
   StrideComparison c;
   c.truth = truth.size();
-  double sum_ours = 0, sum_truth = 0;
+  double sum_ours = 0, sum_truth = 0, sum_abs = 0;
   for (const TrueStride& t : truth) {
     for (const gait::Stride& s : ours) {
       if (s.foot != t.foot || std::abs(s.ic_s - t.ic_s) > 0.25) continue;
@@ -86,10 +86,12 @@ StrideComparison compare(const std::vector<gait::Stride>& ours, const std::vecto
       sum_ours += s.length_m;
       sum_truth += t.length_m;
       c.max_rel_error = std::max(c.max_rel_error, std::abs(s.length_m - t.length_m) / t.length_m);
+      sum_abs += std::abs(s.length_m - t.length_m);
       break;
     }
   }
   c.total_error = sum_truth > 0 ? std::abs(sum_ours - sum_truth) / sum_truth : 1.0;
+  c.mean_abs_error_m = c.matched > 0 ? sum_abs / static_cast<double>(c.matched) : 0.0;
   return c;
 }
 
@@ -165,19 +167,9 @@ TEST(FeetAlone, AClippedSwingsLostImpulseIsAStepWhereItClipped) {
     pipeline::FeetOptions opt;
     opt.foot_ins.saturation_mps2 = kRange;
     opt.foot_ins.clip_peak_max_mps2 = peak_max;
-    const auto feet = pipeline::estimate_feet(s.recording, nullptr, opt);
-    double sum = 0.0;
-    std::size_t n = 0;
-    for (const TrueStride& t : truth) {
-      for (const gait::Stride& st : feet.strides) {
-        if (st.foot != t.foot || std::abs(st.ic_s - t.ic_s) > 0.25) continue;
-        sum += std::abs(st.length_m - t.length_m);
-        ++n;
-        break;
-      }
-    }
-    EXPECT_EQ(n, truth.size());
-    return sum / static_cast<double>(std::max<std::size_t>(n, 1));
+    const StrideComparison c = compare(pipeline::estimate_feet(s.recording, nullptr, opt).strides, truth);
+    EXPECT_EQ(c.matched, truth.size());
+    return c.mean_abs_error_m;
   };
   const double linear = mean_error(kRange), stepped = mean_error(300.0);
   std::printf("clipped at 4.1 g: %zu samples; stride length mean abs error linear %.4f m, with the step %.4f m\n",
