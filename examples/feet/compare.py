@@ -83,22 +83,29 @@ def read_two_header_csv(path):
         return [dict(zip(names, row)) for row in r]
 
 
-def cmd_gaitmap(strides_path, folder):
-    rate_imu, rate_mocap = 204.8, 100.0
-    ours = read_strides(strides_path)
+def gaitmap_truth(folder, rate_imu=204.8, rate_mocap=100.0):
+    """gaitmap's mocap strides (stride_events_sample.csv rows) and heel(foot, sample): the heel marker (FCC) at an
+    IMU sample, m, horizontal."""
     mocap = read_two_header_csv(f"{folder}/mocap_sample.csv")
     with open(f"{folder}/stride_events_sample.csv", newline="") as f:
         events = list(csv.DictReader(f))
+
+    def heel(foot, sample):
+        i = min(len(mocap) - 1, round(sample / rate_imu * rate_mocap))
+        tag = "L" if foot == "left" else "R"
+        return (float(mocap[i][f"{tag}_FCC/x"]) / 1000, float(mocap[i][f"{tag}_FCC/y"]) / 1000)
+    return events, heel
+
+
+def cmd_gaitmap(strides_path, folder):
+    rate_imu = 204.8
+    ours = read_strides(strides_path)
+    events, heel = gaitmap_truth(folder, rate_imu)
     with open(f"{folder}/stride_borders_sample.csv", newline="") as f:
         borders = [(r["foot"], int(r["start"]), int(r["end"]), r["gsd_id"]) for r in csv.DictReader(f)]
 
     def bout_of(foot, sample):  # gaitmap's walking bout (gsd_id) that holds the sample
         return next((g for ft, a, b, g in borders if ft == foot and a <= sample <= b), "?")
-
-    def heel(foot, sample):  # heel marker (FCC) at an IMU sample, m, horizontal
-        i = min(len(mocap) - 1, round(sample / rate_imu * rate_mocap))
-        tag = "L" if foot == "left" else "R"
-        return (float(mocap[i][f"{tag}_FCC/x"]) / 1000, float(mocap[i][f"{tag}_FCC/y"]) / 1000)
 
     len_err, ic_err, tc_err, matched = [], [], [], 0
     bouts = {}  # (foot, bout) -> [ours, truth] path length
