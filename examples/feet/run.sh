@@ -13,6 +13,17 @@ data="$root/../shared/data/feet"
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 
+# gaitmap's stride lengths and x-io's loops with one --param NAME=VALUE (TAG names the outputs)
+param_rows() {
+  local param=$1 tag=$2 f line
+  "$mmocap" gait "$data/gaitmap/imu_sample.csv" --param "$param" -o "$out/gaitmap-$tag.csv" > /dev/null
+  python3 "$here/compare.py" gaitmap "$out/gaitmap-$tag.csv" "$data/gaitmap" | sed -n 2p
+  for f in short long; do
+    line=$("$mmocap" gait "$data/xio-gait-tracking/${f}_walk.csv" --param "$param" -o "$out/$f-$tag.csv" | grep "ends")
+    echo "${f}_walk.csv ${param#foot_ins.}: mmocap ${line#*: }"
+  done
+}
+
 echo "== x-io Gait-Tracking loops (one foot; the walk ends where it started)"
 for f in short long; do
   base=$([ $f = short ] && echo 0.082 || echo 0.421)
@@ -42,12 +53,11 @@ python3 "$here/compare.py" gaitmap "$out/gaitmap.csv" "$data/gaitmap"
 
 echo "== opt-in: the swing's velocity error grown with the foot's rotation (--param foot_ins.error_growth_per_rad=3;"
 echo "   set looking at gaitmap, x-io held out): gaitmap's stride lengths and x-io's loops"
-"$mmocap" gait "$data/gaitmap/imu_sample.csv" --param foot_ins.error_growth_per_rad=3 -o "$out/gaitmap-rot.csv" > /dev/null
-python3 "$here/compare.py" gaitmap "$out/gaitmap-rot.csv" "$data/gaitmap" | sed -n 2p
-for f in short long; do
-  line=$("$mmocap" gait "$data/xio-gait-tracking/${f}_walk.csv" --param foot_ins.error_growth_per_rad=3 -o "$out/$f-rot.csv" | grep "ends")
-  echo "${f}_walk.csv error_growth_per_rad=3: mmocap ${line#*: }"
-done
+param_rows foot_ins.error_growth_per_rad=3 rot
+
+echo "== opt-in: the trapezoid's miss at the impact as variance (--param foot_ins.velocity_walk_m2ps3=0.027; q from the"
+echo "   recordings' own swings, docs/GAIT.md): gaitmap's stride lengths and x-io's loops"
+param_rows foot_ins.velocity_walk_m2ps3=0.027 tm
 
 echo "== opt-in: the per-stride error-state smoother (--swing-smoother; set looking at gaitmap, x-io and the"
 echo "   simulations held out): gaitmap's stride lengths and x-io's loops"
@@ -72,13 +82,7 @@ done
 
 echo "== opt-in: a stance ends where the foot's own velocity leaves rest (--param foot_ins.stance_end_band_mps=0.01;"
 echo "   set looking at CMU 131_01 seed 1, the rest held out): gaitmap's stride lengths and x-io's loops"
-"$mmocap" gait "$data/gaitmap/imu_sample.csv" --param foot_ins.stance_end_band_mps=0.01 -o "$out/gaitmap-se.csv" > /dev/null
-python3 "$here/compare.py" gaitmap "$out/gaitmap-se.csv" "$data/gaitmap" | sed -n 2p
-for f in short long; do
-  line=$("$mmocap" gait "$data/xio-gait-tracking/${f}_walk.csv" --param foot_ins.stance_end_band_mps=0.01 \
-    -o "$out/$f-se.csv" | grep "ends")
-  echo "${f}_walk.csv stance_end_band_mps=0.01: mmocap ${line#*: }"
-done
+param_rows foot_ins.stance_end_band_mps=0.01 se
 
 echo "== simulated (mems noise, 200 Hz; the feet only), stride length against the simulator's foot truth"
 for scenario in walk-line walk-circle run; do

@@ -94,6 +94,36 @@ TEST(FootIns, LandsWhereTheStepEndsDespiteABias) {
   EXPECT_EQ(r.ins.epoch(), 0u);
 }
 
+// foot_ins.velocity_walk_m2ps3: a swing's error grows with time, and where the samples do not resolve f by the
+// trapezoid's miss, (dt |f_k - 2 f_k-1 + f_k-2| / 12)^2 / (3 q): a constant f adds nothing beyond the time, a
+// one-sample spike of 100 m/s^2 adds its share at the spike and the two samples after it (1, -2, 1 times it).
+TEST(FootIns, TheTrapezoidsMissAtASpikeGrowsTheSwingsError) {
+  displacement::FootInsParams p;
+  p.velocity_walk_m2ps3 = 0.027;
+  displacement::FootIns ins(p);
+  const Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  const Eigen::Vector3d f(0.0, 0.0, kGravity_mps2), turning(0.0, 2.0, 0.0);
+  constexpr double dt = 0.01;
+  int k = 0;
+  for (; k < 20; ++k) ins.update(k * dt, q, f, Eigen::Vector3d::Zero());
+  ASSERT_TRUE(ins.standing());
+  for (int j = 0; j < 10; ++j, ++k) ins.update(k * dt, q, f, turning);  // smooth: W is the time
+  ASSERT_FALSE(ins.standing());
+  EXPECT_NEAR(ins.swing_weight(), 10 * dt, 1e-12);
+  const auto miss = [&](double second_difference) {
+    const double m = second_difference * dt / 12.0;
+    return m * m / (3.0 * p.velocity_walk_m2ps3);
+  };
+  double expected = 10 * dt;
+  const double spike[] = {100.0, 0.0, 0.0, 0.0};
+  const double second_difference[] = {100.0, -200.0, 100.0, 0.0};
+  for (int j = 0; j < 4; ++j, ++k) {
+    ins.update(k * dt, q, f + Eigen::Vector3d(0.0, 0.0, spike[j]), turning);
+    expected += dt + miss(second_difference[j]);
+    EXPECT_NEAR(ins.swing_weight(), expected, 1e-12) << "sample " << j << " from the spike";
+  }
+}
+
 TEST(FootIns, AKnownRestSampleEndsTheSwingWhereTheStillTestWouldNot) {
   // A rolling foot: at the end of the step it still turns at 1 rad/s, which the still test never passes, but an
   // offline detector (rolling_rest.hpp) knows its velocity is zero there: the landing correction applies at once.

@@ -45,6 +45,7 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
     still_since_ = -1.0;
     v_.setZero();
     a_prev_.setZero();
+    f_prev_S_ = f_prev2_S_ = f_S;
     chain_valid_ = with_chain;
     p_chain_prev_ = p_W_start;
     dv_chain_.setZero();
@@ -123,6 +124,12 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
     // The error's growth over this step (error_growth_per_rad): dt, and more as the foot has turned.
     swing_turn_ += omega_S.norm() * dt;
     swing_weight_ += (1.0 + params_.error_growth_per_rad * swing_turn_) * dt;
+    if (params_.velocity_walk_m2ps3 > 0) {
+      // The trapezoid's error over the last interval, dt^3 |f''| / 12 with f'' ~ (f_k - 2 f_k-1 + f_k-2) / dt^2,
+      // of unknown sign where the samples do not resolve f (an impact); a third of its square per axis.
+      const double miss = (f_S - 2.0 * f_prev_S_ + f_prev2_S_).norm() * dt / 12.0;  // m/s
+      swing_weight_ += miss * miss / (3.0 * params_.velocity_walk_m2ps3);
+    }
     swing_moment_ += swing_weight_ * dt;
   }
   if (with_chain && chain_valid_) {
@@ -149,6 +156,8 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
     chain_valid_ = true;
   }
   a_prev_ = a_W;
+  f_prev2_S_ = f_prev_S_;
+  f_prev_S_ = f_S;
 }
 
 void FootIns::stance_end_motion(Eigen::Vector3d& v_W, Eigen::Vector3d& d_W) const {

@@ -31,7 +31,8 @@
 // it: the swing's height error at landing comes off like its velocity's; a landing more than
 // level_ground_max_step_m above or below is a stair's step (or a kerb) and keeps its height (level_stance()).
 // With error_growth_per_rad > 0 the end error is taken as growing with the foot's rotation as well as with time
-// (W(t) below instead of t - t0). With stance_end_band_mps > 0 a swing starts where the foot's own velocity
+// (W(t) below instead of t - t0), with velocity_walk_m2ps3 > 0 also where the samples do not resolve f. With
+// stance_end_band_mps > 0 a swing starts where the foot's own velocity
 // left rest inside what the still test calls its stance, with the velocity and distance gained since.
 // A clipped run (an axis at saturation_mps2) loses part of an impulse; where the caller gives the chain's position
 // of the sensor (update_with_chain), the lost part is restored when the run ends: the chain's velocity change
@@ -80,6 +81,16 @@ struct FootInsParams {
   // loses as the foot turns (its scale and bias), so the quiet start of a swing takes less of the end error than
   // its fast rotation. The end error v_end is spread as v_end W(t) / W(T), W the integral of that rate, 1/rad.
   double error_growth_per_rad = 0.0;
+  // The intensity of the swing's velocity error as a random walk, per axis (a tilt or bias times g, the
+  // accelerometer's noise), m^2/s^3. With it the error also grows where the samples do not resolve f: the
+  // trapezoid v += (a_k-1 + a_k) dt / 2 errs by dt^3 f'' / 12 an interval, f'' ~ (f_k - 2 f_k-1 + f_k-2) / dt^2,
+  // which a smooth swing keeps small and a heel strike's impact (a few samples up to 16 g) does not; its sign
+  // unknown there, it is taken as variance, a third per axis. A swing's end error is then spread by the share of
+  // the variance so far (the smoothed estimate of the error between its two zero-velocity updates):
+  // W(t) = sum (dt + (dt |f_k - 2 f_k-1 + f_k-2| / 12)^2 / (3 q)), with error_growth_per_rad's term besides.
+  // 0 (the default): off, W the time (linear); 0.027 is what gaitmap's and x-io's own swings' end errors give
+  // (docs/GAIT.md, "The trapezoid's miss at the impact").
+  double velocity_walk_m2ps3 = 0.0;
   // The sensor's height above the sole, m: at a rolling foot's least-motion instant (rolling_rest.hpp) the foot
   // turns about its contact, taken under the sensor, so the sensor moves at omega x (this e_z) there
   // (rolling_velocity(); the feet's pipeline gives it to update_at_rest). A body file's foot geometry replaces it
@@ -186,6 +197,8 @@ class FootIns {
   double swing_weight_ = 0.0;  // W(t): the swing's error growth so far, sum (1 + error_growth_per_rad theta) dt, s
   double swing_moment_ = 0.0;  // sum W(t) dt over the swing, s^2
   double swing_turn_ = 0.0;    // theta(t): the foot's rotation since the swing began, rad
+  Eigen::Vector3d f_prev_S_ = Eigen::Vector3d::Zero();  // the last sample's f_S, for velocity_walk_m2ps3
+  Eigen::Vector3d f_prev2_S_ = Eigen::Vector3d::Zero();  // and the one before it
   double still_since_ = -1.0;  // time of the first sample of the current run of still samples; < 0: none
   std::uint32_t epoch_ = 0;
   bool clipped_ = false;        // a clipped sample in this swing

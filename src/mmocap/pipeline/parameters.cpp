@@ -166,6 +166,11 @@ constexpr std::array kFields = {
     Field{"foot_ins.error_growth_per_rad", [](PipelineParams& p) -> double& { return p.foot_ins.error_growth_per_rad; },
           "a swing's velocity error grows at 1 + this x the foot's rotation so far (0: linearly in time), 1/rad",
           kNonNegative},
+    Field{"foot_ins.velocity_walk_m2ps3",
+          [](PipelineParams& p) -> double& { return p.foot_ins.velocity_walk_m2ps3; },
+          "a swing's velocity error as a random walk of this intensity per axis, plus the trapezoid's miss where the "
+          "samples do not resolve f (0: linearly in time), m^2/s^3",
+          kNonNegative},
     Field{"foot_ins.level_ground_max_step_m",
           [](PipelineParams& p) -> double& { return p.foot_ins.level_ground_max_step_m; },
           "with --level-ground, a landing more than this above or below the stance before is a step (stairs, a "
