@@ -107,5 +107,31 @@ TEST(JointHeadingCheck, ASensorMissingAtTheFirstFrameStartsAtItsOwnFirstSample) 
   EXPECT_EQ(missing.delta_rad[knee], late.delta_rad[knee]);
 }
 
+// With the body file's frames facing forward (the simulator's) there is nothing to correct, and every joint must
+// say so. Before the angular acceleration was the central difference of the rates (and samples it does not
+// resolve were left out) the right ankle read 180 degrees at coherence 1.0 in `skip` on every seed (the first lift
+// of the right foot kicks the shank back: alpha x r from a backward difference half a sample late outweighed the
+// ankle's own acceleration) and, with only the central difference, in `run` seed 1 (its push-off changes the
+// shank's angular acceleration by 100 rad/s^2 within a sample). True orientations: the joints' physics alone.
+TEST(JointHeadingCheck, CorrectlyMountedLegsKeepTheirHeadingsThroughSkipAndRun) {
+  for (auto [scenario, seed] : {std::pair{sim::Scenario::skip, 1}, {sim::Scenario::skip, 2}, {sim::Scenario::skip, 3},
+                                {sim::Scenario::skip, 4}, {sim::Scenario::skip, 5}, {sim::Scenario::run, 1}}) {
+    sim::SimulationConfig cfg;
+    cfg.scenario = scenario;
+    cfg.seed = static_cast<std::uint64_t>(seed);
+    cfg.noise = sim::NoisePreset::mems;
+    const sim::Simulation s = sim::simulate(cfg);
+    std::array<Eigen::Quaterniond, kSegmentCount> q_BS;
+    for (Segment seg : kSegments) q_BS[index(seg)] = *s.measured_body.sensor(seg).q_BS;
+    const Decisions d = run_over(0x00, s, q_BS);
+    for (std::size_t j = 0; j < JointHeadingCheck::kJoints; ++j) {
+      EXPECT_TRUE(d.decided[j]) << name(scenario) << " seed " << seed << " joint " << j;
+    }
+    for (std::size_t k = 0; k < kSegmentCount; ++k) {
+      EXPECT_EQ(d.correction_rad[k], 0.0) << name(scenario) << " seed " << seed << " " << name(kSegments[k]);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mmocap::kinematics

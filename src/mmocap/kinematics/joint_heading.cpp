@@ -15,7 +15,10 @@ JointHeadingCheck::JointHeadingCheck(const Body& body, const std::array<Eigen::Q
   for (auto& joint : lp_) {
     for (Eigen::Vector2d& v : joint) v.setZero();
   }
-  for (Eigen::Vector3d& v : omega_prev_S_) v.setZero();
+  for (auto* a : {&gyr_prev_S_, &gyr_prev2_S_, &acc_prev_S_}) {
+    for (Eigen::Vector3d& v : *a) v.setZero();
+  }
+  for (Eigen::Quaterniond& q : q_WS_prev_) q.setIdentity();
   for (Segment seg : kSegments) {
     z_S_[index(seg)] = q_BS[index(seg)].conjugate() * Eigen::Vector3d::UnitZ();
   }
@@ -65,57 +68,101 @@ bool JointHeadingCheck::update(double dt, const std::array<Eigen::Quaterniond, k
   if (p_.max_agree_rad >= std::numbers::pi) return false;  // off
   // Once every joint has decided nothing here changes again (the low-passes serve undecided joints only).
   if (std::all_of(decided_.begin(), decided_.end(), [](bool d) { return d; })) return false;
-  const bool first = !started_ || !(dt > 0);
+  // This frame follows the previous one (a time step to difference over).
+  const bool linked = started_ && dt > 0;
   std::array<bool, kSegmentCount> ok{};
   for (std::size_t i = 0; i < kSegmentCount; ++i) ok[i] = imu[i]->has_inertial() && q_WS[i].coeffs().allFinite();
-  // The horizontal specific force of a point r (in S) fixed to sensor i's segment, in W.
-  auto horizontal = [&](Segment seg, const Eigen::Vector3d& r_S) -> Eigen::Vector2d {
-    const std::size_t i = index(seg);
-    const Eigen::Vector3d& w = imu[i]->gyr_S;
-    // Differenced only against a rate this sensor had at the previous frame (one missing at the first frame, or
-    // dropped, has none: its first rate over dt would read as a spike of angular acceleration).
-    const bool have_prev = !first && had_rate_[i];
-    const Eigen::Vector3d alpha = have_prev ? Eigen::Vector3d((w - omega_prev_S_[i]) / dt) : Eigen::Vector3d::Zero();
-    const Eigen::Vector3d f = imu[i]->acc_S + alpha.cross(r_S) + w.cross(w.cross(r_S));
-    return (q_WS[i] * f).head<2>();
-  };
-  const double k_run = first ? 1.0 : 1.0 - std::exp(-dt / p_.highpass_s);
   bool decided_now = false;
+  // The hips' knee-bend test reads this frame's orientations.
   for (std::size_t j = 0; j < kJoints; ++j) {
     const Joint& jt = joints_[j];
-    if (decided_[j] || !ok[index(jt.parent)] || !ok[index(jt.child)]) continue;
-    if (jt.parent == Segment::pelvis) decided_now = update_hip(j, dt, q_WS, ok) || decided_now;
-    const std::array<Eigen::Vector2d, 2> h = {horizontal(jt.parent, jt.r_S_parent),
-                                              horizontal(jt.child, jt.r_S_child)};
-    // A joint's low-passes start at their first input, the first frame both its segments have (k = 1).
-    const bool joint_first = first || !lp_started_[j];
-    const double k = joint_first ? 1.0 : k_run;
-    lp_started_[j] = true;
-    std::array<std::complex<double>, 2> z;
-    for (std::size_t m = 0; m < 2; ++m) {
-      lp_[j][m] += k * (h[m] - lp_[j][m]);
-      const Eigen::Vector2d hp = h[m] - lp_[j][m];
-      z[m] = {hp.x(), hp.y()};
-    }
-    // Only motion counts: standing's sway and the filters' noise are a few tenths of a m/s^2 and can look
-    // coherent for seconds.
-    const double w = std::abs(z[0]) * std::abs(z[1]);
-    if (joint_first || decided_[j] || w < p_.min_product_m2ps4) continue;
-    sum_[j] += z[0] * std::conj(z[1]) * dt;
-    norm_[j] += w * dt;
-    if (norm_[j] >= p_.min_evidence && joint_coherence(j) >= p_.min_coherence) {
-      decided_[j] = true;
-      decided_now = true;
-      const double delta = joint_delta_rad(j);
-      // The calibration pose says which way the segment's frame lies up to its front and back; the joint says
-      // which of the two.
-      applied_[j] = std::abs(delta) > p_.max_agree_rad ? std::numbers::pi : 0.0;
+    if (jt.parent != Segment::pelvis || decided_[j] || !ok[index(jt.parent)] || !ok[index(jt.child)]) continue;
+    decided_now = update_hip(j, dt, q_WS, ok) || decided_now;
+  }
+  // The accelerations are those of the PREVIOUS frame: its angular acceleration is the central difference of the
+  // rates either side of it (this frame's and the one before it). A backward difference lags by half a sample,
+  // and where a segment's angular acceleration builds up fast (a shank kicked back as the foot lifts: 80 rad/s^2
+  // within 20 ms) alpha x r is then off by several m/s^2 and outweighs the joint's own acceleration: the first
+  // lift of the right foot in `skip` read the ankle as turned by 180 degrees at coherence 1.0 on every seed, with
+  // exact orientations and noise-free samples. Deciding one frame later costs nothing.
+  if (linked) {
+    // The horizontal specific force of a point r (in S) fixed to sensor i's segment, in W, at the previous frame.
+    struct Point {
+      Eigen::Vector2d h_W;  // horizontal specific force, m/s^2
+      double unsure = 0.0;  // how far alpha x r may be off, m/s^2: |r| half the two one-sided alphas' difference
+    };
+    auto horizontal = [&](Segment seg, const Eigen::Vector3d& r_S) -> Point {
+      const std::size_t i = index(seg);
+      const Eigen::Vector3d& w = gyr_prev_S_[i];
+      // Differenced only across rates this sensor had (one missing, dropped or before the first frame, has none:
+      // a rate differenced against nothing would read as a spike of angular acceleration).
+      const bool next = ok[i];
+      const bool before = prev_linked_ && ok_prev2_[i];
+      Eigen::Vector3d alpha = Eigen::Vector3d::Zero();
+      double unsure = 0.0;
+      if (next && before) {
+        alpha = (imu[i]->gyr_S - gyr_prev2_S_[i]) / (dt + dt_prev_);
+        const Eigen::Vector3d after_S = (imu[i]->gyr_S - w) / dt, before_S = (w - gyr_prev2_S_[i]) / dt_prev_;
+        unsure = 0.5 * (after_S - before_S).norm() * r_S.norm();
+      } else if (next) {
+        alpha = (imu[i]->gyr_S - w) / dt;
+      } else if (before) {
+        alpha = (w - gyr_prev2_S_[i]) / dt_prev_;
+      }
+      const Eigen::Vector3d f = acc_prev_S_[i] + alpha.cross(r_S) + w.cross(w.cross(r_S));
+      return {(q_WS_prev_[i] * f).head<2>(), unsure};
+    };
+    // The previous frame's own step (from the one before it) weighs it and sets its low-pass gain.
+    const bool first = !prev_linked_;
+    const double step = first ? 0.0 : dt_prev_;
+    const double k_run = first ? 1.0 : 1.0 - std::exp(-step / p_.highpass_s);
+    for (std::size_t j = 0; j < kJoints; ++j) {
+      const Joint& jt = joints_[j];
+      if (decided_[j] || !ok_prev_[index(jt.parent)] || !ok_prev_[index(jt.child)]) continue;
+      const std::array<Point, 2> pt = {horizontal(jt.parent, jt.r_S_parent), horizontal(jt.child, jt.r_S_child)};
+      // A joint's low-passes start at their first input, the first frame both its segments have (k = 1).
+      const bool joint_first = first || !lp_started_[j];
+      const double k = joint_first ? 1.0 : k_run;
+      lp_started_[j] = true;
+      std::array<std::complex<double>, 2> z;
+      for (std::size_t m = 0; m < 2; ++m) {
+        lp_[j][m] += k * (pt[m].h_W - lp_[j][m]);
+        const Eigen::Vector2d hp = pt[m].h_W - lp_[j][m];
+        z[m] = {hp.x(), hp.y()};
+      }
+      // Only motion counts: standing's sway and the filters' noise are a few tenths of a m/s^2 and can look
+      // coherent for seconds.
+      const double w = std::abs(z[0]) * std::abs(z[1]);
+      if (joint_first || w < p_.min_product_m2ps4) continue;
+      // Nor a sample whose angular acceleration the rates do not resolve (it changes within a sample: a push-off,
+      // an impact), where alpha x r may be off by more than a fraction of the joint's own acceleration.
+      bool unsure = false;
+      for (std::size_t m = 0; m < 2; ++m) unsure = unsure || pt[m].unsure > p_.max_unsure * std::abs(z[m]);
+      if (unsure) continue;
+      sum_[j] += z[0] * std::conj(z[1]) * step;
+      norm_[j] += w * step;
+      if (norm_[j] >= p_.min_evidence && joint_coherence(j) >= p_.min_coherence) {
+        decided_[j] = true;
+        decided_now = true;
+        const double delta = joint_delta_rad(j);
+        // The calibration pose says which way the segment's frame lies up to its front and back; the joint says
+        // which of the two.
+        applied_[j] = std::abs(delta) > p_.max_agree_rad ? std::numbers::pi : 0.0;
+      }
     }
   }
   for (std::size_t i = 0; i < kSegmentCount; ++i) {
-    had_rate_[i] = ok[i];
-    if (ok[i]) omega_prev_S_[i] = imu[i]->gyr_S;
+    ok_prev2_[i] = ok_prev_[i];
+    gyr_prev2_S_[i] = gyr_prev_S_[i];
+    ok_prev_[i] = ok[i];
+    if (ok[i]) {
+      gyr_prev_S_[i] = imu[i]->gyr_S;
+      acc_prev_S_[i] = imu[i]->acc_S;
+      q_WS_prev_[i] = q_WS[i];
+    }
   }
+  prev_linked_ = linked;
+  dt_prev_ = dt;
   started_ = true;
   if (!decided_now) return false;
   // Down each leg: a segment whose joint has decided follows its parent's correction and the joint's turn; one

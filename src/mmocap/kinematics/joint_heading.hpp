@@ -9,6 +9,9 @@
 // way round the vertical, and a backward walk comes out forward. The assumption cannot be checked at the pose
 // itself, but the first steps check it: a joint centre is one point of two segments, so its acceleration from
 // either sensor (f_S + alpha x r + omega x (omega x r), r the sensor -> joint vector, in S) must be the same in W.
+// alpha is the central difference of the rates either side of a frame, so each frame's accelerations are formed
+// one frame later (a backward difference lags by half a sample, enough to flip alpha x r's sum where a segment's
+// angular acceleration builds up within a few samples).
 // Only the headings of the two earth frames are free, and the horizontal parts of the two accelerations fix their
 // difference: with z_P, z_C the horizontal accelerations of the joint from parent and child as complex numbers,
 //     delta = arg sum z_P conj(z_C) dt
@@ -40,6 +43,9 @@ struct JointHeadingParams {
   double min_knee_rad = 0.35;       // the hip's check reads knees bent by more than this, rad (20 deg)
   double min_bend_evidence_s = 0.05;  // sum |sin(knee angle)| dt the hip's check needs before it decides, s
   double min_product_m2ps4 = 0.25;  // a sample counts only where |z_P||z_C| reaches this, m^2/s^4
+  // ... and only where each sensor's alpha x r is resolved: |r| half the difference of the two one-sided
+  // differences of its rates at most this fraction of the joint's (high-passed) horizontal acceleration from it
+  double max_unsure = 0.25;
   double min_evidence = 0.05;      // sum |z_P||z_C| dt a joint needs before it decides, m^2/s^3
   double min_coherence = 0.6;      // ... and this coherence (0..1)
   // A child within this of its parent's frame keeps its heading, rad (90 deg); pi or more: the check is off.
@@ -54,7 +60,7 @@ class JointHeadingCheck {
 
   // One frame: each sensor's orientation in W by the calibration-pose headings (uncorrected), its sample, and
   // the time since the previous frame (s; ignored at the first). Returns true when a correction was decided at
-  // this frame.
+  // this frame (from the accelerations of the previous one; the hips' knee-bend test reads this one).
   bool update(double dt, const std::array<Eigen::Quaterniond, kSegmentCount>& q_WS,
               const std::array<const ImuSample*, kSegmentCount>& imu);
 
@@ -82,8 +88,12 @@ class JointHeadingCheck {
   std::array<Eigen::Vector3d, kSegmentCount> z_S_{};  // each segment's z in its sensor's frame
   Eigen::Vector3d y_S_pelvis_ = Eigen::Vector3d::UnitY();  // the pelvis' y (left) in its sensor's frame
   bool started_ = false;
-  std::array<Eigen::Vector3d, kSegmentCount> omega_prev_S_{};
-  std::array<bool, kSegmentCount> had_rate_{};     // omega_prev_S_ is the previous frame's rate
+  // The previous frame (whose accelerations this frame's rates complete) and the rates of the one before it.
+  std::array<Eigen::Quaterniond, kSegmentCount> q_WS_prev_{};
+  std::array<Eigen::Vector3d, kSegmentCount> acc_prev_S_{}, gyr_prev_S_{}, gyr_prev2_S_{};  // m/s^2, rad/s
+  std::array<bool, kSegmentCount> ok_prev_{}, ok_prev2_{};  // the sensor had a sample there
+  bool prev_linked_ = false;  // the previous frame followed the one before it (dt_prev_ > 0)
+  double dt_prev_ = 0.0;      // time from the frame before the previous one to the previous one, s
   std::array<bool, kJoints> lp_started_{};          // the joint's low-passes have had their first input
   std::array<std::array<Eigen::Vector2d, 2>, kJoints> lp_{};  // low-passes of parent and child (high-pass state)
   std::array<double, 2> bend_sum_{}, bend_norm_{};  // the hips' knee-bend test, per side: sum b dt, sum |b| dt
