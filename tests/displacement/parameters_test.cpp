@@ -28,7 +28,7 @@ TEST(PipelineParameters, SetByName) {
   EXPECT_EQ(p.foot_ins.max_gyro_rad_s, 0.7);
   EXPECT_EQ(p.displacement.floor_time_constant_s, 0.0);
   EXPECT_EQ(p.foot_anchoring.drift_m_per_sqrt_s, PipelineParams{}.foot_anchoring.drift_m_per_sqrt_s);
-  EXPECT_EQ(parameter_names().size(), 97u);
+  EXPECT_EQ(parameter_names().size(), 98u);
   EXPECT_EQ(parameters(p).size(), parameter_names().size());
   // Every name reads back what was set (a value inside its range), in parameters()' listing.
   const auto inside = [](const ParameterRange& r) { return r.contains(0.25) ? 0.25 : -0.25; };

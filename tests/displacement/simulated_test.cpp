@@ -186,19 +186,15 @@ TEST(Simulated, FootStrapdownFollowsTheTrueFootAroundTheCircle) {
 // about its own z: the chain, which uses their z, is the same body). The per-sensor heading alone swings those
 // legs the wrong way round, and a backward walk comes out forward (seed 1: 4.5 m horizontal RMSE); the joints'
 // check turns them back within the first steps. With the frames as they should be it changes nothing.
-// Pinned to point samples: with the interval means (the simulator's default since session 11) this seed's turned
-// legs end at 0.33 m (0.109 with point samples) and seed 14's at 0.107 (0.072), while seeds 1, 3-5 and 11-13, 15
-// and the side-step, figure-eight and start-stop scenarios stay within 7 mm of point samples. Measured (lead,
-// session 11): in both samplings the turned legs put the root 0.39 m off in the first second of walking, before
-// the joints decide (t 4.0-4.8 s); with point samples the feet's anchoring takes it back within 0.5 s, with
-// interval means its gate keeps refusing it. The weakness is the check's delay and the anchoring's gate, not
-// anything point samples need (docs/METHOD.md "The joints check").
+// Interval means (the simulator's default; pinned to point samples until session 12, when this seed ended at
+// 0.33 m with them, 0.109 with point samples): the joints' central-difference alpha takes it to 0.108 m, the chain
+// counted as degraded for 2 s after a turn (the feet's anchoring refused the feet after it) to 0.050 m, point
+// samples the same (docs/METHOD.md "The joints check").
 TEST(Simulated, LegFramesFacingBackwardAtTheStartAreTurnedRoundByTheJoints) {
   sim::SimulationConfig cfg;
   cfg.scenario = sim::Scenario::walk_backward;
   cfg.seed = 2;
   cfg.noise = sim::NoisePreset::mems;
-  cfg.sampling = sim::Sampling::point;
   const sim::Simulation s = sim::simulate(cfg);
   Body turned = s.measured_body;
   const Eigen::Quaterniond q_turned_B(Eigen::AngleAxisd(-std::numbers::pi, Eigen::Vector3d::UnitZ()));

@@ -135,7 +135,9 @@ bool JointHeadingCheck::update(double dt, const std::array<Eigen::Quaterniond, k
       const double w = std::abs(z[0]) * std::abs(z[1]);
       if (joint_first || w < p_.min_product_m2ps4) continue;
       // Nor a sample whose angular acceleration the rates do not resolve (it changes within a sample: a push-off,
-      // an impact), where alpha x r may be off by more than a fraction of the joint's own acceleration.
+      // an impact), where alpha x r may be off by more than the joint's own acceleration (run's push-off: the
+      // shank's alpha changes by 100 rad/s^2 within a sample, and the right ankle read 180 degrees on 14 of 20
+      // seeds with the central difference alone).
       bool unsure = false;
       for (std::size_t m = 0; m < 2; ++m) unsure = unsure || pt[m].unsure > p_.max_unsure * std::abs(z[m]);
       if (unsure) continue;

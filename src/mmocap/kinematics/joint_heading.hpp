@@ -45,7 +45,9 @@ struct JointHeadingParams {
   double min_product_m2ps4 = 0.25;  // a sample counts only where |z_P||z_C| reaches this, m^2/s^4
   // ... and only where each sensor's alpha x r is resolved: |r| half the difference of the two one-sided
   // differences of its rates at most this fraction of the joint's (high-passed) horizontal acceleration from it
-  double max_unsure = 0.25;
+  // (beyond 1 the sample may point anywhere; 0.25 left out so much of the hips' weak evidence that a right hip
+  // decided 0.6 s late and turned legs walked 0.4 m off)
+  double max_unsure = 1.0;
   double min_evidence = 0.05;      // sum |z_P||z_C| dt a joint needs before it decides, m^2/s^3
   double min_coherence = 0.6;      // ... and this coherence (0..1)
   // A child within this of its parent's frame keeps its heading, rad (90 deg); pi or more: the check is off.

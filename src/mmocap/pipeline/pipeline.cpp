@@ -8,7 +8,8 @@
 namespace mmocap::pipeline {
 
 namespace {
-// The chain counts as degraded this long after a thigh, shank or pelvis gap (the realignment takes 1 s), s.
+// The chain counts as degraded this long after a thigh, shank or pelvis gap (the realignment takes 1 s) or a turn
+// of the joints' check, s.
 constexpr double kDegradedAfter_s = 2.0;
 
 const PipelineParams& validated(const PipelineParams& params) {
@@ -175,6 +176,12 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
       chain_degraded_until_ = time_s + kDegradedAfter_s;
       chain_degraded_ = true;
     }
+  }
+  // So is a chain whose headings the joints' check has just turned: the legs were swung the wrong way round until
+  // now, and the feet's strapdowns (whose anchoring the chain's gate would otherwise refuse) carry the root.
+  if (headings_turned) {
+    chain_degraded_until_ = time_s + kDegradedAfter_s;
+    chain_degraded_ = true;
   }
   if (chain_degraded_ && time_s > chain_degraded_until_) chain_degraded_ = false;
   out_.p_W_root_zupt = anchoring_.update(time_s, out_.p_W_root, std::atan2(x_W_pelvis.y(), x_W_pelvis.x()), feet,
