@@ -212,7 +212,7 @@ TEST(Simulated, LegFramesFacingBackwardAtTheStartAreTurnedRoundByTheJoints) {
   const double plain_unchecked =
       evaluation::evaluate(estimate_both(s.recording, s.measured_body, unchecked).zupt, s.truth).rmse_horizontal_m;
   EXPECT_GT(before, 1.0);
-  EXPECT_LT(after, 0.15);
+  EXPECT_LT(after, 0.08);  // between the 0.108 without the degrade after the turn and the 0.050 with it (review12)
   EXPECT_DOUBLE_EQ(plain, plain_unchecked);
   EXPECT_LT(plain, 0.05);
 }

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <new>
 #include <numbers>
+#include <random>
 
 #include "mmocap/kinematics/joint_heading.hpp"
 #include "mmocap/simulation/simulate.hpp"
@@ -129,6 +130,34 @@ TEST(JointHeadingCheck, CorrectlyMountedLegsKeepTheirHeadingsThroughSkipAndRun) 
     }
     for (std::size_t k = 0; k < kSegmentCount; ++k) {
       EXPECT_EQ(d.correction_rad[k], 0.0) << name(scenario) << " seed " << seed << " " << name(kSegments[k]);
+    }
+  }
+}
+
+// The same with one sample in ten lost per sensor (NaN, the recording's rows kept): a rate with a neighbour
+// missing gives only a one-sided angular acceleration, the lagging kind that turned the right ankle, and such a
+// sample must not count. Before it was left out, skip and run turned a correctly mounted foot on some seeds
+// (review12: 4 and 3 of seeds 1-20).
+TEST(JointHeadingCheck, LostSamplesDoNotTurnCorrectlyMountedLegs) {
+  for (sim::Scenario scenario : {sim::Scenario::skip, sim::Scenario::run}) {
+    for (int seed = 1; seed <= 20; ++seed) {
+      sim::SimulationConfig cfg;
+      cfg.scenario = scenario;
+      cfg.seed = static_cast<std::uint64_t>(seed);
+      cfg.noise = sim::NoisePreset::mems;
+      sim::Simulation s = sim::simulate(cfg);
+      std::mt19937 lose(static_cast<std::uint32_t>(seed));
+      for (auto& sensor : s.recording.sensors) {
+        for (ImuSample& sample : sensor.samples) {
+          if (lose() % 10 == 0) sample = ImuSample{};
+        }
+      }
+      std::array<Eigen::Quaterniond, kSegmentCount> q_BS;
+      for (Segment seg : kSegments) q_BS[index(seg)] = *s.measured_body.sensor(seg).q_BS;
+      const Decisions d = run_over(0x00, s, q_BS);
+      for (std::size_t k = 0; k < kSegmentCount; ++k) {
+        EXPECT_EQ(d.correction_rad[k], 0.0) << name(scenario) << " seed " << seed << " " << name(kSegments[k]);
+      }
     }
   }
 }

@@ -48,7 +48,7 @@ namespace mmocap::displacement {
 struct FootAnchoringParams {
   double drift_m_per_sqrt_s = 0.02;  // random walk of the chain's horizontal error beyond s, m / sqrt(s)
   // The same while the chain is degraded (update's chain_degraded: a thigh, shank or the pelvis bridged over a
-  // gap, pipeline/gap_bridge.hpp), added in quadrature: the root then follows the feet's strapdowns rather than a
+  // gap, pipeline/gap_bridge.hpp, or the 2 s after the joints' check turned a segment), added in quadrature: the root then follows the feet's strapdowns rather than a
   // chain whose middle is guessed, and the gate does not refuse the feet for the chain's error (docs/RELIABILITY.md:
   // chosen on the gap sweep's seeds 3, 8, 9, 0.2 / 0.5 / 1 / 2 / 5 tried, the error flat from 1 on), m / sqrt(s).
   double degraded_drift_m_per_sqrt_s = 2.0;

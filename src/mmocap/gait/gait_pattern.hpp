@@ -55,8 +55,9 @@ struct GaitPatternParams {
   // The same for a flight (confirmed by the feet and min_flight_s long), m/s^2: it lands when the legs take the
   // weight (the force back near g), not when the pelvis reads 5 m/s^2 in the air (the CMU clips' markers are not
   // ballistic, 5-10 m/s^2 through their flights: touch-downs seen early, the chain standing on a foot still in the
-  // air). A shorter or unconfirmed stretch keeps land_acc_mps2. <= 0 (the default): land_acc_mps2 for all; 9 is
-  // better on every jump and run but CMU 131_01's held-out seeds lose 12 mm (docs/METHOD.md, "Landing").
+  // air). A shorter or unconfirmed stretch keeps land_acc_mps2. <= 0 (the default): land_acc_mps2 for all; 9
+  // helps CMU 16_06 and 16_35 but costs 131_01's held-out seeds 12 mm, the run scenario's Est and point-sampled
+  // 09_03 (docs/METHOD.md, "Landing"); a value under land_acc_mps2 would land confirmed flights earlier still.
   double land_confirmed_acc_mps2 = 0.0;
   double foot_band_mps2 = 2.5;      // e of the paper: a foot with | |f| - g | < e may be on the ground
   double push_max_s = 0.6;          // a push-off that does not take off within this is no jump, s

@@ -2,9 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace mmocap::kinematics {
+
+namespace {
+// Rates further apart than this do not resolve a segment's angular acceleration (a row gap), s.
+constexpr double kMaxDifferenced_s = 0.1;
+}  // namespace
 
 JointHeadingCheck::JointHeadingCheck(const Body& body, const std::array<Eigen::Quaterniond, kSegmentCount>& q_BS,
                                      const JointHeadingParams& params)
@@ -99,11 +105,16 @@ bool JointHeadingCheck::update(double dt, const std::array<Eigen::Quaterniond, k
       const bool next = ok[i];
       const bool before = prev_linked_ && ok_prev2_[i];
       Eigen::Vector3d alpha = Eigen::Vector3d::Zero();
-      double unsure = 0.0;
+      // A one-sided difference (a neighbour's rate missing) or rates further apart than a sample or two cannot
+      // show how far alpha x r is off, and a one-sided alpha is what turned the right ankle: such a sample feeds
+      // the low-passes but not the sums.
+      double unsure = std::numeric_limits<double>::infinity();
       if (next && before) {
         alpha = (imu[i]->gyr_S - gyr_prev2_S_[i]) / (dt + dt_prev_);
         const Eigen::Vector3d after_S = (imu[i]->gyr_S - w) / dt, before_S = (w - gyr_prev2_S_[i]) / dt_prev_;
-        unsure = 0.5 * (after_S - before_S).norm() * r_S.norm();
+        if (dt <= kMaxDifferenced_s && dt_prev_ <= kMaxDifferenced_s) {
+          unsure = 0.5 * (after_S - before_S).norm() * r_S.norm();
+        }
       } else if (next) {
         alpha = (imu[i]->gyr_S - w) / dt;
       } else if (before) {

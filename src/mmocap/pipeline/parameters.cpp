@@ -48,7 +48,8 @@ constexpr std::array kFields = {
     Field{"joint_heading.min_product_m2ps4", [](PipelineParams& p) -> double& { return p.joint_heading.min_product_m2ps4; },
           "a sample counts only where |z_P||z_C| reaches this, m^2/s^4", kNonNegative},
     Field{"joint_heading.max_unsure", [](PipelineParams& p) -> double& { return p.joint_heading.max_unsure; },
-          "a sample counts only where each sensor's alpha x r is resolved to this fraction of its acceleration",
+          "a sample counts only where each sensor's alpha x r is resolved to this fraction of its acceleration "
+          "(dimensionless; above 1 lets in samples whose alpha x r may outweigh the joint's acceleration)",
           kNonNegative},
     Field{"joint_heading.min_evidence", [](PipelineParams& p) -> double& { return p.joint_heading.min_evidence; },
           "sum |z_P||z_C| dt a joint needs before it decides, m^2/s^3", kNonNegative},

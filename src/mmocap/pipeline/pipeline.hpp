@@ -50,7 +50,7 @@ struct PipelineParams {
   // carried by its neighbours (gap_bridge.hpp, streaming estimator), a foot in a gap neither read as standing
   // by the anchoring nor judged by its last sample held for the support leg (its shank's sensor stands in), and
   // during a thigh, shank or pelvis gap the anchoring's chain error free to follow the feet
-  // (FootAnchoringParams::degraded_drift_m_per_sqrt_s).
+  // (FootAnchoringParams::degraded_drift_m_per_sqrt_s; so it is for 2 s after the joints' check turns a segment).
   // false: the filters' held attitudes and the last samples, as before issue 14's item 3 (for comparison).
   bool bridge_gaps = true;
 };
@@ -115,7 +115,7 @@ class Pipeline {
   Eigen::Vector3d omega_prev_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d acc_prev_S_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d gyr_prev_S_ = Eigen::Vector3d::Zero();
-  bool chain_degraded_ = false;        // a thigh, shank or pelvis gap ...
+  bool chain_degraded_ = false;        // a thigh, shank or pelvis gap, or a turn of the joints' check ...
   double chain_degraded_until_ = 0.0;  // ... until then, s
   Phase prev_phase_ = Phase::stand;
   kinematics::BodyPose prev_pose_;
