@@ -55,9 +55,9 @@ echo "== opt-in: the swing's velocity error grown with the foot's rotation (--pa
 echo "   set looking at gaitmap, x-io held out): gaitmap's stride lengths and x-io's loops"
 param_rows foot_ins.error_growth_per_rad=3 rot
 
-echo "== opt-in: the trapezoid's miss at the impact as variance (--param foot_ins.velocity_walk_m2ps3=0.027; q from the"
-echo "   recordings' own swings, docs/GAIT.md): gaitmap's stride lengths and x-io's loops"
-param_rows foot_ins.velocity_walk_m2ps3=0.027 tm
+echo "== before session 12's feet default: each swing's end error linear in time (--param feet.velocity_walk_m2ps3=0;"
+echo "   the default 0.027: the trapezoid's miss at the impact as variance, docs/GAIT.md): gaitmap, x-io's loops"
+param_rows feet.velocity_walk_m2ps3=0 lin
 
 echo "== opt-in: the per-stride error-state smoother (--swing-smoother; set looking at gaitmap, x-io and the"
 echo "   simulations held out): gaitmap's stride lengths and x-io's loops"
@@ -91,6 +91,10 @@ for scenario in walk-line walk-circle run; do
     "$mmocap" gait "$out/$scenario-$seed.csv" -o "$out/$scenario-$seed.strides.csv" > /dev/null
     echo -n "$scenario seed $seed: "
     python3 "$here/compare.py" truth "$out/$scenario-$seed.strides.csv" "$out/$scenario-$seed.truth.csv" | cut -d: -f2-
+    "$mmocap" gait "$out/$scenario-$seed.csv" --param feet.velocity_walk_m2ps3=0 -o "$out/$scenario-$seed.lin.csv" \
+      > /dev/null
+    echo -n "$scenario seed $seed feet.velocity_walk_m2ps3=0: "
+    python3 "$here/compare.py" truth "$out/$scenario-$seed.lin.csv" "$out/$scenario-$seed.truth.csv" | cut -d: -f2-
   done
   "$mmocap" gait --swing-smoother "$out/$scenario-1.csv" -o "$out/$scenario-1.sm.csv" > /dev/null
   echo -n "$scenario seed 1 --swing-smoother: "
@@ -114,6 +118,9 @@ for clip in cmu_16_15_walk cmu_131_01_start_walk_stop_meters cmu_09_03_run cmu_1
     "$mmocap" gait --zupt-filter smoothed "$out/$clip.csv" -o "$out/$clip.zf.csv" > /dev/null
     echo -n "$clip --zupt-filter smoothed: "
     python3 "$here/compare.py" truth "$out/$clip.zf.csv" "$out/$clip.truth.csv" | cut -d: -f2-
+    "$mmocap" gait "$out/$clip.csv" --param feet.velocity_walk_m2ps3=0 -o "$out/$clip.lin.csv" > /dev/null
+    echo -n "$clip feet.velocity_walk_m2ps3=0: "
+    python3 "$here/compare.py" truth "$out/$clip.lin.csv" "$out/$clip.truth.csv" | cut -d: -f2-
     "$mmocap" gait "$out/$clip.csv" --param foot_ins.stance_end_band_mps=0.01 -o "$out/$clip.se.csv" > /dev/null
     echo -n "$clip stance_end_band_mps=0.01: "
     python3 "$here/compare.py" truth "$out/$clip.se.csv" "$out/$clip.truth.csv" | cut -d: -f2-

@@ -13,6 +13,7 @@
 #include "mmocap/gait/stride_summary.hpp"
 #include "mmocap/gait/strides.hpp"
 #include "mmocap/pipeline/feet_estimate.hpp"
+#include "mmocap/pipeline/parameters.hpp"
 #include "mmocap/report/stride_tables.hpp"
 #include "mmocap/simulation/simulate.hpp"
 
@@ -108,6 +109,25 @@ TEST(SensorConfiguration, NamesWhatItFound) {
   const SensorSet odd = find_sensor_set(rec);
   EXPECT_EQ(odd.configuration, SensorConfiguration::unsupported);
   EXPECT_NE(what_can_be_estimated(odd).find("missing shank_l, thigh_r, shank_r"), std::string::npos);
+}
+
+// The swing's velocity error as a random walk plus the trapezoid's miss (foot_ins.velocity_walk_m2ps3) is the feet
+// alone's default and not the seven-sensor chain's: every feet-alone path (FeetOptions{}, feet_options() of the
+// command line's options) takes feet.velocity_walk_m2ps3, whatever foot_ins.velocity_walk_m2ps3 (the chain's) says.
+TEST(FeetAlone, TakeTheirOwnVelocityWalkAndTheChainKeepsFootIns) {
+  pipeline::EstimateOptions suit;
+  EXPECT_EQ(suit.params.foot_ins.velocity_walk_m2ps3, 0.0);
+  EXPECT_EQ(suit.params.feet.velocity_walk_m2ps3, 0.027);
+  EXPECT_EQ(pipeline::FeetOptions{}.foot_ins.velocity_walk_m2ps3, 0.027);
+  EXPECT_EQ(pipeline::feet_options(suit).foot_ins.velocity_walk_m2ps3, 0.027);
+  pipeline::set_parameter(suit, "foot_ins.velocity_walk_m2ps3", 0.5, "--param");
+  EXPECT_EQ(pipeline::feet_options(suit).foot_ins.velocity_walk_m2ps3, 0.027);
+  pipeline::set_parameter(suit, "feet.velocity_walk_m2ps3", 0.0, "--param");
+  EXPECT_EQ(pipeline::feet_options(suit).foot_ins.velocity_walk_m2ps3, 0.0);
+  EXPECT_EQ(suit.params.foot_ins.velocity_walk_m2ps3, 0.5);
+  // The rest of foot_ins.* is the chain's and the feet's alike.
+  pipeline::set_parameter(suit, "foot_ins.max_gyro_rad_s", 0.7, "--param");
+  EXPECT_EQ(pipeline::feet_options(suit).foot_ins.max_gyro_rad_s, 0.7);
 }
 
 TEST(FeetAlone, SimulatedWalkStridesWithinTwoPercent) {

@@ -104,6 +104,7 @@ TEST(FeetStream, IsTheWholeRecordingEstimateToTheBitOnSimulatedWalksAndRuns) {
     for (const int variant : {0, 1, 2}) {
       const bool smoother = variant == 1;
       FeetOptions options;
+      ASSERT_GT(options.foot_ins.velocity_walk_m2ps3, 0.0);  // the feet's default: the trapezoid's miss as variance
       options.swing_smoother.enabled = smoother;
       // A still test too strict for a running foot: swings over max_swing_s, closed by the rolling-rest updates.
       if (variant == 2) {
@@ -144,6 +145,7 @@ TEST(FeetStream, IsTheWholeRecordingEstimateOnRealFootSets) {
     in.format = guess_recording_format(in.paths);
     const Recording rec = read_recording_input(in);
     const FeetOptions options;
+    ASSERT_GT(options.foot_ins.velocity_walk_m2ps3, 0.0);
     const FeetEstimate whole = estimate_feet(rec, nullptr, options);
     const std::size_t small = rec.size() < 10000 ? 200 : 1500;  // labelled often, on a window of a few seconds
     for (const auto& [chunk, block] : std::vector<std::pair<std::size_t, std::size_t>>{{4096, 4096}, {333, small}}) {

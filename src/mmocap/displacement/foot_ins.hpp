@@ -88,8 +88,9 @@ struct FootInsParams {
   // unknown there, it is taken as variance, a third per axis. A swing's end error is then spread by the share of
   // the variance so far (the smoothed estimate of the error between its two zero-velocity updates):
   // W(t) = sum (dt + (dt |f_k - 2 f_k-1 + f_k-2| / 12)^2 / (3 q)), with error_growth_per_rad's term besides.
-  // 0 (the default): off, W the time (linear); 0.027 is what gaitmap's and x-io's own swings' end errors give
-  // (docs/GAIT.md, "The trapezoid's miss at the impact").
+  // 0 (the default, the seven-sensor chain's): off, W the time (linear); 0.027 is what gaitmap's and x-io's own
+  // swings' end errors give, the feet alone's default (pipeline::FeetAloneParams, --param feet.velocity_walk_m2ps3;
+  // docs/GAIT.md, "The trapezoid's miss at the impact").
   double velocity_walk_m2ps3 = 0.0;
   // The sensor's height above the sole, m: at a rolling foot's least-motion instant (rolling_rest.hpp) the foot
   // turns about its contact, taken under the sensor, so the sensor moves at omega x (this e_z) there

@@ -307,6 +307,7 @@ void check_foot_ran(const std::string& source, const std::string& foot, bool sta
 FeetOptions feet_options(const EstimateOptions& suit) {
   FeetOptions f;
   f.foot_ins = suit.params.foot_ins;
+  f.foot_ins.velocity_walk_m2ps3 = suit.params.feet.velocity_walk_m2ps3;  // the feet alone's, not the chain's
   f.swing_smoother = suit.params.swing_smoother;
   f.zupt_smoother = suit.params.zupt_smoother;
   f.orientation = suit.orientation;

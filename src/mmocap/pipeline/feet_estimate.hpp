@@ -43,7 +43,13 @@ struct FeetOptions {
     c.use_mag = false;
     return c;
   }();
-  displacement::FootInsParams foot_ins;
+  // The strapdown's parameters: the seven-sensor chain's (foot_ins.*) but for what the feet alone set apart
+  // (FeetAloneParams, pipeline.hpp: the swing's velocity error as a random walk plus the trapezoid's miss).
+  displacement::FootInsParams foot_ins = [] {
+    displacement::FootInsParams p;
+    p.velocity_walk_m2ps3 = FeetAloneParams{}.velocity_walk_m2ps3;
+    return p;
+  }();
   // Each swing corrected by an error-state smoother between its two stances (swing_smoother.hpp).
   displacement::SwingSmootherParams swing_smoother;
   // Instead: one zero-velocity filter through the whole series with every stance sample's zero velocity, smoothed
@@ -72,8 +78,9 @@ struct FeetEstimate {
   std::vector<gait::Stride> strides;
 };
 
-// The feet's options from the suit's (the command line's --param foot_ins.*, --smooth-orientation; the filter's
-// parameters): the same strapdown parameters, the magnetometer left out as above.
+// The feet's options from the suit's (the command line's --param foot_ins.*, feet.*, --smooth-orientation; the
+// filter's parameters): the same strapdown parameters but feet.* in place of theirs in foot_ins.*, the magnetometer
+// left out as above.
 FeetOptions feet_options(const EstimateOptions& suit);
 
 // The phase labels of the feet's trajectory (its time and contacts) and strides: stand / walk / run, a sample

@@ -174,7 +174,11 @@ constexpr std::array kFields = {
     Field{"foot_ins.velocity_walk_m2ps3",
           [](PipelineParams& p) -> double& { return p.foot_ins.velocity_walk_m2ps3; },
           "a swing's velocity error as a random walk of this intensity per axis, plus the trapezoid's miss where the "
-          "samples do not resolve f (0: linearly in time), m^2/s^3",
+          "samples do not resolve f (0: linearly in time), m^2/s^3; the seven-sensor chain's (feet alone: feet.*)",
+          kNonNegative},
+    Field{"feet.velocity_walk_m2ps3", [](PipelineParams& p) -> double& { return p.feet.velocity_walk_m2ps3; },
+          "foot_ins.velocity_walk_m2ps3 for the feet alone (gait, a feet-only estimate; the chain keeps foot_ins'), "
+          "m^2/s^3",
           kNonNegative},
     Field{"foot_ins.level_ground_max_step_m",
           [](PipelineParams& p) -> double& { return p.foot_ins.level_ground_max_step_m; },

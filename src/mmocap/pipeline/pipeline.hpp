@@ -27,6 +27,15 @@ namespace mmocap::pipeline {
 // the feet's zero-velocity strapdowns (displacement/foot_anchoring.hpp; not in the paper).
 enum class Method { paper, int_baseline, zupt };
 
+// The feet-alone estimate's own strapdown settings (pipeline/feet_estimate.hpp: feet_options() puts them into the
+// feet's FootInsParams in place of foot_ins.*'s), where the feet alone and the seven-sensor chain's anchoring want
+// different values; the chain keeps foot_ins.*. docs/GAIT.md, "The trapezoid's miss at the impact".
+struct FeetAloneParams {
+  // FootInsParams::velocity_walk_m2ps3 for the feet alone: q of the recordings' own swing end errors (no truth),
+  // m^2/s^3. The chain keeps foot_ins.velocity_walk_m2ps3 = 0 (it costs the simulated run's anchoring).
+  double velocity_walk_m2ps3 = 0.027;
+};
+
 struct PipelineParams {
   kinematics::HeadingReference heading = kinematics::HeadingReference::per_sensor;  // E -> W per sensor
   kinematics::JointHeadingParams joint_heading;  // the joints' check of those headings (streaming estimator)
@@ -37,6 +46,7 @@ struct PipelineParams {
   displacement::FootInsParams foot_ins;
   displacement::SwingSmootherParams swing_smoother;  // the feet-alone strapdowns' per-stride smoother
   displacement::ZuptSmootherParams zupt_smoother;    // ... or their stance-long zero-velocity filter
+  FeetAloneParams feet;                              // ... and their strapdowns' own settings
   displacement::FootAnchoringParams foot_anchoring;
   // Move the pelvis sensor's acceleration to the root (rigid-body lever arm from its gyroscope); the INT
   // baseline never does, as in the paper.
