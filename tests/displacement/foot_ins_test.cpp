@@ -124,6 +124,32 @@ TEST(FootIns, TheTrapezoidsMissAtASpikeGrowsTheSwingsError) {
   }
 }
 
+// The miss is the second difference over the steps the samples really have: a specific force that changes
+// linearly (f'' = 0) adds nothing beyond the time, also across a lost sample (review12: the even-step form read
+// the ramp's slope times the step there, twice).
+TEST(FootIns, ALostSampleIsNoMissOfTheTrapezoid) {
+  const auto swing_weight = [](int lost) {
+    displacement::FootInsParams p;
+    p.velocity_walk_m2ps3 = 0.027;
+    displacement::FootIns ins(p);
+    const Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+    constexpr double dt = 0.01;
+    int k = 0;
+    for (; k < 20; ++k) ins.update(k * dt, q, Eigen::Vector3d(0.0, 0.0, kGravity_mps2), Eigen::Vector3d::Zero());
+    EXPECT_TRUE(ins.standing());
+    const double t0 = k * dt;
+    for (; k < 32; ++k) {
+      if (k == lost) continue;
+      ins.update(k * dt, q, Eigen::Vector3d(0.0, 0.0, kGravity_mps2 + 5.0 * (k * dt - t0)), {0.0, 2.0, 0.0});
+    }
+    EXPECT_FALSE(ins.standing());
+    return ins.swing_weight();
+  };
+  const double all = swing_weight(-1);
+  EXPECT_GT(all, 0.12 + 1e-9);  // 12 steps, and the ramp's kink where it starts is a miss
+  EXPECT_NEAR(swing_weight(25), all, 1e-12);
+}
+
 TEST(FootIns, AKnownRestSampleEndsTheSwingWhereTheStillTestWouldNot) {
   // A rolling foot: at the end of the step it still turns at 1 rad/s, which the still test never passes, but an
   // offline detector (rolling_rest.hpp) knows its velocity is zero there: the landing correction applies at once.

@@ -46,6 +46,7 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
     v_.setZero();
     a_prev_.setZero();
     f_prev_S_ = f_prev2_S_ = f_S;
+    dt_f_prev_ = 0.0;
     chain_valid_ = with_chain;
     p_chain_prev_ = p_W_start;
     dv_chain_.setZero();
@@ -125,9 +126,12 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
     swing_turn_ += omega_S.norm() * dt;
     swing_weight_ += (1.0 + params_.error_growth_per_rad * swing_turn_) * dt;
     if (params_.velocity_walk_m2ps3 > 0) {
-      // The trapezoid's error over the last interval, dt^3 |f''| / 12 with f'' ~ (f_k - 2 f_k-1 + f_k-2) / dt^2,
-      // of unknown sign where the samples do not resolve f (an impact); a third of its square per axis.
-      const double miss = (f_S - 2.0 * f_prev_S_ + f_prev2_S_).norm() * dt / 12.0;  // m/s
+      // The trapezoid's error over the last interval, dt^3 |f''| / 12 with f'' the second difference of the last
+      // three samples (f_k - 2 f_k-1 + f_k-2) / dt^2 where they are evenly spaced, its uneven-step form after a lost
+      // sample; of unknown sign where the samples do not resolve f (an impact); a third of its square per axis.
+      const double h0 = dt_f_prev_ > 0 ? dt_f_prev_ : dt;
+      const Eigen::Vector3d d2 = 2.0 * ((f_S - f_prev_S_) - (f_prev_S_ - f_prev2_S_) * (dt / h0)) * (dt / (dt + h0));
+      const double miss = d2.norm() * dt / 12.0;  // m/s
       swing_weight_ += miss * miss / (3.0 * params_.velocity_walk_m2ps3);
     }
     swing_moment_ += swing_weight_ * dt;
@@ -158,6 +162,7 @@ void FootIns::step(double time_s, const Eigen::Quaterniond& q_WS, const Eigen::V
   a_prev_ = a_W;
   f_prev2_S_ = f_prev_S_;
   f_prev_S_ = f_S;
+  dt_f_prev_ = dt;
 }
 
 void FootIns::stance_end_motion(Eigen::Vector3d& v_W, Eigen::Vector3d& d_W) const {

@@ -195,11 +195,14 @@ class FootIns {
   double t_prev_ = 0.0;
   double g_ = 0.0;
   double swing_t0_ = 0.0;
-  double swing_weight_ = 0.0;  // W(t): the swing's error growth so far, sum (1 + error_growth_per_rad theta) dt, s
+  // W(t): the swing's error growth so far, sum (1 + error_growth_per_rad theta) dt plus the trapezoid's squared
+  // miss over 3 velocity_walk_m2ps3 per step (foot_ins.cpp), s
+  double swing_weight_ = 0.0;
   double swing_moment_ = 0.0;  // sum W(t) dt over the swing, s^2
   double swing_turn_ = 0.0;    // theta(t): the foot's rotation since the swing began, rad
   Eigen::Vector3d f_prev_S_ = Eigen::Vector3d::Zero();  // the last sample's f_S, for velocity_walk_m2ps3
   Eigen::Vector3d f_prev2_S_ = Eigen::Vector3d::Zero();  // and the one before it
+  double dt_f_prev_ = 0.0;  // the step between those two, s (0: none yet)
   double still_since_ = -1.0;  // time of the first sample of the current run of still samples; < 0: none
   std::uint32_t epoch_ = 0;
   bool clipped_ = false;        // a clipped sample in this swing
