@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -133,6 +134,30 @@ TEST(GaitPattern, AFlightMayBeHeldToLandWhenTheLegsTakeTheWeight) {
   GaitPatternParams weight;
   weight.land_confirmed_acc_mps2 = 9.0;
   EXPECT_NEAR(landing_time(weight), 1.7, 0.03);
+}
+
+// ... but only a flight the feet confirmed: the same heavy dip with the feet on the ground throughout (a fast
+// squat's, a foot spinning in a turn) ends at land_acc_mps2 whatever land_confirmed_acc_mps2 says (review12).
+TEST(GaitPattern, AnUnconfirmedDipEndsAtTheUsualLanding) {
+  // The samples the detector reads as airborne (its force below flight_acc_mps2 until it is back past the landing
+  // threshold), confirmed by the feet or not.
+  const auto airborne = [](const GaitPatternParams& params) {
+    GaitPatternDetector det(params);
+    std::vector<bool> out;
+    run(100, 3.0, [&](double t) {
+      Signals s = jump_with_a_heavy_flight(t);
+      s.foot_acc = g;  // the feet on the ground throughout: no flight to confirm
+      s.foot_gyr = 0.0;
+      out.push_back(det.airborne());
+      return s;
+    }, det);
+    return out;
+  };
+  GaitPatternParams weight;
+  weight.land_confirmed_acc_mps2 = 9.0;
+  const std::vector<bool> usual = airborne({}), held = airborne(weight);
+  EXPECT_NE(std::find(usual.begin(), usual.end(), true), usual.end()) << "the dip reads as airborne for a while";
+  EXPECT_EQ(usual, held);
 }
 
 TEST(GaitPattern, FastSquatWithFeetOnTheGroundIsNoJump) {
