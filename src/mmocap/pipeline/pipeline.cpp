@@ -170,16 +170,12 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
   }
   const Eigen::Vector3d x_W_pelvis = q_WB[index(Segment::pelvis)] * Eigen::Vector3d::UnitX();
   // A thigh, shank or the pelvis in a gap, and for a while after it (the realignment, gap_bridge.hpp): the chain's
-  // middle is guessed, the feet's strapdowns are not.
-  for (Segment seg : kSegments) {
-    if (!is_foot(seg) && in_gap[index(seg)]) {
-      chain_degraded_until_ = time_s + kDegradedAfter_s;
-      chain_degraded_ = true;
-    }
-  }
-  // So is a chain whose headings the joints' check has just turned: the legs were swung the wrong way round until
-  // now, and the feet's strapdowns (whose anchoring the chain's gate would otherwise refuse) carry the root.
-  if (headings_turned) {
+  // middle is guessed, the feet's strapdowns are not. So is a chain whose headings the joints' check has just
+  // turned: the legs were swung the wrong way round until now, and the feet's strapdowns (whose anchoring the
+  // chain's gate would otherwise refuse) carry the root.
+  bool degrade = headings_turned;
+  for (Segment seg : kSegments) degrade = degrade || (!is_foot(seg) && in_gap[index(seg)]);
+  if (degrade) {
     chain_degraded_until_ = time_s + kDegradedAfter_s;
     chain_degraded_ = true;
   }
