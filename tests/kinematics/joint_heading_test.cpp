@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <new>
 #include <numbers>
@@ -160,6 +162,49 @@ TEST(JointHeadingCheck, LostSamplesDoNotTurnCorrectlyMountedLegs) {
       }
     }
   }
+}
+
+// A frame after a gap of every row is one look at the knee, not evidence for the whole gap: the hips' knee-bend
+// test weighed each frame by its time step, so the first frame after a 1.8 s gap decided a hip on its own
+// (review12). The walk's frames fed until the left knee has decided, then the rows dropped up to a frame a second
+// or more later where the left knee bends by more than 40 degrees: that frame alone must not decide the left hip,
+// and the frames after it must, with no turn (the legs mounted as the body says). Once the gap frame no longer
+// decided, the hip's accelerations did, wrongly (delta 145 degrees at coherence 1.0): the angular acceleration
+// differenced across the gap had restarted the low-passes from a wrong alpha x r.
+TEST(JointHeadingCheck, AFrameAfterAGapIsOneLookAtTheKnee) {
+  const sim::Simulation s = walk_backward();
+  std::array<Eigen::Quaterniond, kSegmentCount> q_BS;
+  for (Segment seg : kSegments) q_BS[index(seg)] = *s.measured_body.sensor(seg).q_BS;
+  JointHeadingCheck check(s.measured_body, q_BS);
+  const std::size_t hip = 0, knee = 1;  // the left leg's
+  auto feed = [&](std::size_t i, std::size_t previous) {
+    std::array<Eigen::Quaterniond, kSegmentCount> q_WS;
+    std::array<const ImuSample*, kSegmentCount> imu{};
+    for (std::size_t k = 0; k < kSegmentCount; ++k) {
+      q_WS[k] = s.truth.q_WB[k][i] * q_BS[k];
+      imu[k] = &s.recording.sensors[k].samples[i];
+    }
+    check.update(i == previous ? 0.0 : s.recording.time_s[i] - s.recording.time_s[previous], q_WS, imu);
+  };
+  std::size_t i = 0;
+  feed(0, 0);
+  while (!check.decided(knee) && i + 1 < s.recording.size()) feed(i + 1, i), ++i;
+  ASSERT_TRUE(check.decided(knee)) << "the walk decides the left knee";
+  ASSERT_FALSE(check.decided(hip)) << "the hip reads the knee's bend after the knee has decided";
+  auto knee_angle = [&](std::size_t f) {
+    const Eigen::Vector3d z_thigh = s.truth.q_WB[index(Segment::thigh_l)][f] * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d z_shank = s.truth.q_WB[index(Segment::shank_l)][f] * Eigen::Vector3d::UnitZ();
+    return std::acos(std::clamp(z_thigh.dot(z_shank), -1.0, 1.0));
+  };
+  std::size_t after = i + 100;  // a second of rows later at 100 Hz
+  while (after < s.recording.size() && knee_angle(after) < 40.0 * std::numbers::pi / 180.0) ++after;
+  ASSERT_LT(after + 50, s.recording.size()) << "the walk bends the knee after the gap";
+  feed(after, i);
+  EXPECT_FALSE(check.decided(hip)) << "one frame after a gap of " << s.recording.time_s[after] - s.recording.time_s[i]
+                                   << " s decided the hip";
+  for (std::size_t f = after + 1; f < after + 50 && !check.decided(hip); ++f) feed(f, f - 1);
+  EXPECT_TRUE(check.decided(hip)) << "the frames after the gap decide the hip";
+  EXPECT_EQ(check.correction_rad()[index(Segment::thigh_l)], 0.0);
 }
 
 }  // namespace

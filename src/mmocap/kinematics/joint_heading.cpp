@@ -49,8 +49,10 @@ bool JointHeadingCheck::update_hip(std::size_t j, double dt, const std::array<Ei
                                    const std::array<bool, kSegmentCount>& ok) {
   const Segment t = joints_[j].child;
   const Segment sh = joints_[j + 1].child;
-  // The knee must have told the shank's frame from the thigh's first (its turn, applied_[j + 1]).
-  if (decided_[j] || !decided_[j + 1] || !ok[index(sh)] || !(dt > 0)) return false;
+  // The knee must have told the shank's frame from the thigh's first (its turn, applied_[j + 1]). A frame after a
+  // row gap is one look at the knee, not the gap's worth of evidence (weighed by its dt, one frame after a 1 s gap
+  // decided a hip on its own): it does not count, as its accelerations do not.
+  if (decided_[j] || !decided_[j + 1] || !ok[index(sh)] || !(dt > 0) || dt > kMaxDifferenced_s) return false;
   const Eigen::Vector3d z_W_thigh = q_WS[index(t)] * z_S_[index(t)];
   const Eigen::Vector3d z_W_shank =
       Eigen::AngleAxisd(applied_[j + 1], Eigen::Vector3d::UnitZ()) * (q_WS[index(sh)] * z_S_[index(sh)]);
@@ -101,9 +103,12 @@ bool JointHeadingCheck::update(double dt, const std::array<Eigen::Quaterniond, k
       const std::size_t i = index(seg);
       const Eigen::Vector3d& w = gyr_prev_S_[i];
       // Differenced only across rates this sensor had (one missing, dropped or before the first frame, has none:
-      // a rate differenced against nothing would read as a spike of angular acceleration).
-      const bool next = ok[i];
-      const bool before = prev_linked_ && ok_prev2_[i];
+      // a rate differenced against nothing would read as a spike of angular acceleration) and within a sample or
+      // two (across a row gap the difference is no angular acceleration, and the frame after a gap restarts the
+      // low-passes from it: a wrong alpha x r there left both of a hip's high-passed accelerations ~1 m/s^2 off,
+      // coherent at 145 degrees, and turned a correctly mounted thigh).
+      const bool next = ok[i] && dt <= kMaxDifferenced_s;
+      const bool before = prev_linked_ && ok_prev2_[i] && dt_prev_ <= kMaxDifferenced_s;
       Eigen::Vector3d alpha = Eigen::Vector3d::Zero();
       // A one-sided difference (a neighbour's rate missing) or rates further apart than a sample or two cannot
       // show how far alpha x r is off, and a one-sided alpha is what turned the right ankle: such a sample feeds
@@ -112,9 +117,7 @@ bool JointHeadingCheck::update(double dt, const std::array<Eigen::Quaterniond, k
       if (next && before) {
         alpha = (imu[i]->gyr_S - gyr_prev2_S_[i]) / (dt + dt_prev_);
         const Eigen::Vector3d after_S = (imu[i]->gyr_S - w) / dt, before_S = (w - gyr_prev2_S_[i]) / dt_prev_;
-        if (dt <= kMaxDifferenced_s && dt_prev_ <= kMaxDifferenced_s) {
-          unsure = 0.5 * (after_S - before_S).norm() * r_S.norm();
-        }
+        unsure = 0.5 * (after_S - before_S).norm() * r_S.norm();
       } else if (next) {
         alpha = (imu[i]->gyr_S - w) / dt;
       } else if (before) {
