@@ -125,6 +125,15 @@ TEST(FeetAlone, TakeTheirOwnVelocityWalkAndTheChainKeepsFootIns) {
   pipeline::set_parameter(suit, "feet.velocity_walk_m2ps3", 0.0, "--param");
   EXPECT_EQ(pipeline::feet_options(suit).foot_ins.velocity_walk_m2ps3, 0.0);
   EXPECT_EQ(suit.params.foot_ins.velocity_walk_m2ps3, 0.5);
+  // The feet's orientation filter takes feet.ckf_bias_noise (2e-6), whatever ckf.bias_noise (the chain's) says.
+  EXPECT_EQ(suit.orientation.ckf.bias_noise, 2e-5);
+  EXPECT_EQ(pipeline::FeetOptions{}.orientation.ckf.bias_noise, 2e-6);
+  EXPECT_EQ(pipeline::feet_options(suit).orientation.ckf.bias_noise, 2e-6);
+  pipeline::set_parameter(suit, "ckf.bias_noise", 1e-4, "--param");
+  EXPECT_EQ(pipeline::feet_options(suit).orientation.ckf.bias_noise, 2e-6);
+  pipeline::set_parameter(suit, "feet.ckf_bias_noise", 0.0, "--param");
+  EXPECT_EQ(pipeline::feet_options(suit).orientation.ckf.bias_noise, 0.0);
+  EXPECT_EQ(suit.orientation.ckf.bias_noise, 1e-4);
   // The rest of foot_ins.* is the chain's and the feet's alike.
   pipeline::set_parameter(suit, "foot_ins.max_gyro_rad_s", 0.7, "--param");
   EXPECT_EQ(pipeline::feet_options(suit).foot_ins.max_gyro_rad_s, 0.7);

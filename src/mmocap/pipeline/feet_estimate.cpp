@@ -312,6 +312,7 @@ FeetOptions feet_options(const EstimateOptions& suit) {
   f.zupt_smoother = suit.params.zupt_smoother;
   f.orientation = suit.orientation;
   f.orientation.use_mag = false;
+  f.orientation.ckf.bias_noise = suit.params.feet.ckf_bias_noise;  // the feet alone's, not ckf.bias_noise
   f.orientation.offline = suit.smooth_orientation;
   return f;
 }

@@ -41,6 +41,7 @@ struct FeetOptions {
   OrientationConfig orientation = [] {
     OrientationConfig c = body_worn_orientation_config();
     c.use_mag = false;
+    c.ckf.bias_noise = FeetAloneParams{}.ckf_bias_noise;  // the feet alone's, not the chain's (pipeline.hpp)
     return c;
   }();
   // The strapdown's parameters: the seven-sensor chain's (foot_ins.*) but for what the feet alone set apart

@@ -181,6 +181,10 @@ constexpr std::array kFields = {
           "foot_ins.velocity_walk_m2ps3 for the feet alone (gait, a feet-only estimate; the chain keeps foot_ins'), "
           "m^2/s^3",
           kNonNegative},
+    Field{"feet.ckf_bias_noise", [](PipelineParams& p) -> double& { return p.feet.ckf_bias_noise; },
+          "ckf.bias_noise for the feet alone's orientation filter (gait, a feet-only estimate; the chain keeps ckf's), "
+          "rad/s/sqrt(s)",
+          kNonNegative},
     Field{"foot_ins.level_ground_max_step_m",
           [](PipelineParams& p) -> double& { return p.foot_ins.level_ground_max_step_m; },
           "with --level-ground, a landing more than this above or below the stance before is a step (stairs, a "

@@ -34,6 +34,14 @@ struct FeetAloneParams {
   // FootInsParams::velocity_walk_m2ps3 for the feet alone: q of the recordings' own swing end errors (no truth),
   // m^2/s^3. The chain keeps foot_ins.velocity_walk_m2ps3 = 0 (it costs the simulated run's anchoring).
   double velocity_walk_m2ps3 = 0.027;
+  // CkfParams::bias_noise for the feet alone's orientation filter (the chain keeps ckf.bias_noise, 2e-5): how fast
+  // its gyroscope bias may drift, rad/s/sqrt(s). A walking foot's tilt reference, its specific force low-passed in
+  // N, is off by the foot's own velocity change every stride; with a bias free to drift the tilt updates move it,
+  // its vertical part too, and that turns the heading: x-io's long loop ends 0.423 m off horizontally with 2e-5,
+  // 0.238 m with 2e-6 (0.232 m with 0), gaitmap's strides, the simulations and CMU the same to the digit printed
+  // (docs/GAIT.md, "Why x-io's long loop ends 0.42 m off"). Not 0: the bias must still follow a long recording's
+  // drift at its rests (2e-6 lets it move 0.02 deg/s in 8 hours).
+  double ckf_bias_noise = 2e-6;
 };
 
 struct PipelineParams {
