@@ -84,6 +84,10 @@ echo "== opt-in: a stance ends where the foot's own velocity leaves rest (--para
 echo "   set looking at CMU 131_01 seed 1, the rest held out): gaitmap's stride lengths and x-io's loops"
 param_rows foot_ins.stance_end_band_mps=0.01 se
 
+echo "== opt-in: the foot's own acceleration taken off before its orientation filter (--param feet.acc_compensation=1;"
+echo "   set looking at x-io's loops, gaitmap held out; not streamed): gaitmap's stride lengths and x-io's loops"
+param_rows feet.acc_compensation=1 ac
+
 echo "== simulated (mems noise, 200 Hz; the feet only), stride length against the simulator's foot truth"
 for scenario in walk-line walk-circle run; do
   for seed in 1 2 3; do
@@ -95,6 +99,10 @@ for scenario in walk-line walk-circle run; do
       > /dev/null
     echo -n "$scenario seed $seed feet.velocity_walk_m2ps3=0: "
     python3 "$here/compare.py" truth "$out/$scenario-$seed.lin.csv" "$out/$scenario-$seed.truth.csv" | cut -d: -f2-
+    "$mmocap" gait "$out/$scenario-$seed.csv" --param feet.acc_compensation=1 -o "$out/$scenario-$seed.ac.csv" \
+      > /dev/null
+    echo -n "$scenario seed $seed feet.acc_compensation=1: "
+    python3 "$here/compare.py" truth "$out/$scenario-$seed.ac.csv" "$out/$scenario-$seed.truth.csv" | cut -d: -f2-
   done
   "$mmocap" gait --swing-smoother "$out/$scenario-1.csv" -o "$out/$scenario-1.sm.csv" > /dev/null
   echo -n "$scenario seed 1 --swing-smoother: "
@@ -124,6 +132,9 @@ for clip in cmu_16_15_walk cmu_131_01_start_walk_stop_meters cmu_09_03_run cmu_1
     "$mmocap" gait "$out/$clip.csv" --param foot_ins.stance_end_band_mps=0.01 -o "$out/$clip.se.csv" > /dev/null
     echo -n "$clip stance_end_band_mps=0.01: "
     python3 "$here/compare.py" truth "$out/$clip.se.csv" "$out/$clip.truth.csv" | cut -d: -f2-
+    "$mmocap" gait "$out/$clip.csv" --param feet.acc_compensation=1 -o "$out/$clip.ac.csv" > /dev/null
+    echo -n "$clip feet.acc_compensation=1: "
+    python3 "$here/compare.py" truth "$out/$clip.ac.csv" "$out/$clip.truth.csv" | cut -d: -f2-
   else
     echo "refused: ${msg#*: error: }" | cut -c1-200
   fi

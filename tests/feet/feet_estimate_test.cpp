@@ -134,6 +134,10 @@ TEST(FeetAlone, TakeTheirOwnVelocityWalkAndTheChainKeepsFootIns) {
   pipeline::set_parameter(suit, "feet.ckf_bias_noise", 0.0, "--param");
   EXPECT_EQ(pipeline::feet_options(suit).orientation.ckf.bias_noise, 0.0);
   EXPECT_EQ(suit.orientation.ckf.bias_noise, 1e-4);
+  // The foot's own acceleration taken off before its filter: off by default, and then the feet are not streamed.
+  EXPECT_EQ(pipeline::FeetOptions{}.acc_compensation, 0.0);
+  pipeline::set_parameter(suit, "feet.acc_compensation", 1.0, "--param");
+  EXPECT_EQ(pipeline::feet_options(suit).acc_compensation, 1.0);
   // The rest of foot_ins.* is the chain's and the feet's alike.
   pipeline::set_parameter(suit, "foot_ins.max_gyro_rad_s", 0.7, "--param");
   EXPECT_EQ(pipeline::feet_options(suit).foot_ins.max_gyro_rad_s, 0.7);

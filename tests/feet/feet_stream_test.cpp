@@ -264,6 +264,15 @@ TEST(FeetStream, FindsTheWholeTrajectorysStridesToTheBit) {
   EXPECT_GT(kept, 0u);
 }
 
+// The foot's own acceleration taken off before its filter needs each swing's landing first: the whole recording.
+TEST(FeetStream, IsNotUsedWhereTheFilterTakesTheFootsOwnAccelerationOff) {
+  const Recording rec = feet_of(simulated(sim::Scenario::walk_line, 0.0, 5).recording, false);
+  FeetOptions options;
+  EXPECT_TRUE(can_stream_foot_sensors(rec, options));
+  options.acc_compensation = 1.0;
+  EXPECT_FALSE(can_stream_foot_sensors(rec, options));
+}
+
 TEST(FeetStream, ThrowsNeedsWholeRecordingWhenTheFirstStrideComesTooLate) {
   const sim::Simulation s = simulated(sim::Scenario::walk_line, 0.0, 5);
   const Recording rec = feet_of(s.recording, false);

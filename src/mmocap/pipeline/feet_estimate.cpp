@@ -184,8 +184,23 @@ FootRun run_foot(const Recording& rec, const SensorSeries& series, double sensor
   const std::size_t n = rec.size();
   OrientationConfig cfg = options.orientation;
   cfg.use_mag = cfg.use_mag && series.has_mag_channels;
-  const std::vector<Eigen::Quaterniond> q_ES = estimate_orientation(rec.time_s, series.samples, cfg);
+  std::vector<Eigen::Quaterniond> q_ES = estimate_orientation(rec.time_s, series.samples, cfg);
   FootPass pass = integrate(rec, series, q_ES, nullptr, sensor_height_m, options);
+  if (options.acc_compensation > 0.0) {
+    // The filter's tilt reference less the foot's own acceleration (FeetAloneParams::acc_compensation): a_E the
+    // central difference of the landing-corrected velocity in the swings (zero where the foot stands), turned to S.
+    std::vector<ImuSample> compensated = series.samples;
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      if (pass.run.standing[i]) continue;
+      const Eigen::Vector3d a_E = (pass.v[i + 1] - pass.v[i - 1]) / (rec.time_s[i + 1] - rec.time_s[i - 1]);
+      if (a_E.allFinite() && q_ES[i].coeffs().allFinite()) {
+        compensated[i].acc_S -= options.acc_compensation * (q_ES[i].conjugate() * a_E);
+      }
+    }
+    q_ES = estimate_orientation(rec.time_s, compensated, cfg);
+    pass = FootPass{};
+    pass = integrate(rec, series, q_ES, nullptr, sensor_height_m, options);
+  }
   const RestPlan plan = plan_rest(rec, series, pass.run.standing, pass.g_mps2, options);
   if (std::find(plan.zupt.begin(), plan.zupt.end(), 1) != plan.zupt.end()) {
     pass = FootPass{};  // not held beside the second pass (~120 bytes a sample)
@@ -314,6 +329,7 @@ FeetOptions feet_options(const EstimateOptions& suit) {
   f.orientation.use_mag = false;
   f.orientation.ckf.bias_noise = suit.params.feet.ckf_bias_noise;  // the feet alone's, not ckf.bias_noise
   f.orientation.offline = suit.smooth_orientation;
+  f.acc_compensation = suit.params.feet.acc_compensation;
   return f;
 }
 

@@ -67,6 +67,9 @@ struct FeetOptions {
   // (foot flat) covers 2-28 % of a stride in walking and 1-14 % in running alike.
   double run_min_speed_mps = 2.0;
   double min_heading_stride_m = 0.2;  // the first stride at least this long sets W's X, m
+  // FeetAloneParams::acc_compensation (pipeline.hpp): the foot's own acceleration taken off before the orientation
+  // filter, this share of it; 0: off. Not streamed (can_stream_foot_sensors).
+  double acc_compensation = FeetAloneParams{}.acc_compensation;
 };
 
 struct FeetEstimate {

@@ -568,7 +568,8 @@ bool can_stream_feet(const Recording& header, const FeetOptions& options) {
 
 bool can_stream_foot_sensors(const Recording& header, const FeetOptions& options) {
   return (header.find(name(Segment::foot_l)) != nullptr || header.find(name(Segment::foot_r)) != nullptr) &&
-         !options.zupt_smoother.enabled && options.orientation.filter == FilterKind::ckf &&
+         !options.zupt_smoother.enabled && options.acc_compensation == 0.0 &&
+         options.orientation.filter == FilterKind::ckf &&
          !options.orientation.offline &&
          // Instants of two swings are then at least 2 edge_s apart, so the whole series' search never merges
          // them, and the windowed search (one swing at a time) cannot.

@@ -185,6 +185,10 @@ constexpr std::array kFields = {
           "ckf.bias_noise for the feet alone's orientation filter (gait, a feet-only estimate; the chain keeps ckf's), "
           "rad/s/sqrt(s)",
           kNonNegative},
+    Field{"feet.acc_compensation", [](PipelineParams& p) -> double& { return p.feet.acc_compensation; },
+          "the share of the foot's own acceleration (its zero-velocity strapdown's) taken off its specific force "
+          "before the feet alone's orientation filter (0: off; not streamed), 1",
+          kUnitInterval},
     Field{"foot_ins.level_ground_max_step_m",
           [](PipelineParams& p) -> double& { return p.foot_ins.level_ground_max_step_m; },
           "with --level-ground, a landing more than this above or below the stance before is a step (stairs, a "

@@ -42,6 +42,14 @@ struct FeetAloneParams {
   // (docs/GAIT.md, "Why x-io's long loop ends 0.42 m off"). Not 0: the bias must still follow a long recording's
   // drift at its rests (2e-6 lets it move 0.02 deg/s in 8 hours).
   double ckf_bias_noise = 2e-6;
+  // The share of the foot's own acceleration taken off its specific force before the orientation filter sees it,
+  // 1 (0: off, the default): the filter's tilt reference is then gravity as the zero-velocity strapdown sees it, not
+  // the specific force low-passed through the swings, which holds the foot's velocity change (a first pass gives
+  // the strapdown's landing-corrected velocity v_E, its central difference a_E in the swings; the filter and the
+  // strapdown then run again on f_S - share R_ES' a_E). Opt-in: x-io's loops 0.418 / 0.533 -> 0.077 / 0.232 m, but
+  // gaitmap 2.67 -> 2.84 cm and the simulated run seeds 2 / 3 0.15 / 0.04 -> 0.23 / 0.12 % (docs/GAIT.md, "x-io's
+  // loops against x-io's own method"). Needs the whole series: not streamed.
+  double acc_compensation = 0.0;
 };
 
 struct PipelineParams {
