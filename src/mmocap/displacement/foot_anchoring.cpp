@@ -88,9 +88,18 @@ const Eigen::Vector3d& FootAnchoring::update(double time_s, const Eigen::Vector3
     if (young) K.row(6).setZero();
     x_ += K * innovation;
     // Joseph form, as K is not the optimal gain when young: (I - K H) P (I - K H)' + r K K', expanded for a
-    // symmetric P into rank-2 terms, P - K PHt' - PHt K' + K S K', instead of three 9x9 products.
-    P_ += K.lazyProduct(S * K.transpose() - PHt.transpose()) - PHt.lazyProduct(K.transpose());
-    P_ = 0.5 * (P_ + P_.transpose()).eval();
+    // symmetric P into rank-2 terms, P - K PHt' - PHt K' + K S K', instead of three 9x9 products. By columns:
+    // entry (i, j) gains (K_i0 T_0j + K_i1 T_1j) - (PHt_i0 K_j0 + PHt_i1 K_j1) with T = S K' - PHt', the sums
+    // the lazy 9x9 products formed (the same values), in SSE2 pairs down each column without the 9x9 expression's
+    // per-coefficient traversal (callgrind: ~990 instructions a call before).
+    const Eigen::Matrix<double, 2, kN> T = S * K.transpose() - PHt.transpose();
+    for (Eigen::Index j = 0; j < kN; ++j) {
+      P_.col(j) += (K.col(0) * T(0, j) + K.col(1) * T(1, j)) - (PHt.col(0) * K(j, 0) + PHt.col(1) * K(j, 1));
+    }
+    // Symmetrised in place, pair by pair: the values of 0.5 (P + P') without its 9x9 temporary and copy.
+    for (Eigen::Index j = 1; j < kN; ++j) {
+      for (Eigen::Index i = 0; i < j; ++i) P_(i, j) = P_(j, i) = 0.5 * (P_(i, j) + P_(j, i));
+    }
   }
   pos_ = p_W_root_chain;
   pos_.head<2>() += x_.head<2>();
