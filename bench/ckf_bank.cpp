@@ -250,29 +250,6 @@ void BM_PropagateEach(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * kFilters);  // per filter step
 }
 
-template <void (*Step)(Bank&, const BankInput&)>
-void run_bank(benchmark::State& state) {
-  const std::vector<BankInput> in = bank_inputs();
-  Bank b = bank_start();
-  std::size_t t = 0;
-  for (auto _ : state) {
-    Step(b, in[t]);
-    benchmark::DoNotOptimize(b);
-    t = (t + 1) % kSteps;
-  }
-  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * kFilters);
-  if (!bank_equals_each(b, state.iterations())) state.SkipWithError("the bank's q or P differs from the Eigen path's");
-}
-
-void BM_PropagateBankSse2(benchmark::State& state) { run_bank<propagate_bank_sse2>(state); }
-void BM_PropagateBankAvx(benchmark::State& state) {
-  if (!__builtin_cpu_supports("avx")) {
-    state.SkipWithError("no AVX on this CPU");
-    return;
-  }
-  run_bank<propagate_bank_avx>(state);
-}
-
 // --- The inclination (CkfFilter::update_inclination): a stage with branches per filter. ---
 // The filter's code with its state (the low-passed specific force, the lag's top rows) and this sample's
 // correction; P, R_NS and the specific force are inputs here (P held, as if no other stage changed it). The tilt's
@@ -542,10 +519,17 @@ void BM_InclinationEach(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * kFilters);
 }
 
-template <void (*Step)(InclBank&, const InclBankInput&)>
-void run_incl_bank(benchmark::State& state) {
-  const std::vector<InclBankInput> in = incl_bank_inputs();
-  InclBank b = incl_bank_start();
+// One benchmark of a bank's stage: Step over the cycled inputs, then the replay of the one-by-one code, which the
+// bank must equal to the bit. AVX only where the CPU has it.
+template <class B, class In, void (*Step)(B&, const In&), B (*Start)(), std::vector<In> (*Inputs)(),
+          bool (*Equals)(const B&, std::size_t)>
+void run_bank(benchmark::State& state, bool avx) {
+  if (avx && !__builtin_cpu_supports("avx")) {
+    state.SkipWithError("no AVX on this CPU");
+    return;
+  }
+  const std::vector<In> in = Inputs();
+  B b = Start();
   std::size_t t = 0;
   for (auto _ : state) {
     Step(b, in[t]);
@@ -553,16 +537,22 @@ void run_incl_bank(benchmark::State& state) {
     t = (t + 1) % kSteps;
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * kFilters);
-  if (!incl_bank_equals_each(b, state.iterations())) state.SkipWithError("the bank's inclination differs");
+  if (!Equals(b, state.iterations())) state.SkipWithError("the bank differs from the one-by-one code");
 }
 
-void BM_InclinationBankSse2(benchmark::State& state) { run_incl_bank<inclination_bank_sse2>(state); }
+void BM_PropagateBankSse2(benchmark::State& state) {
+  run_bank<Bank, BankInput, propagate_bank_sse2, bank_start, bank_inputs, bank_equals_each>(state, false);
+}
+void BM_PropagateBankAvx(benchmark::State& state) {
+  run_bank<Bank, BankInput, propagate_bank_avx, bank_start, bank_inputs, bank_equals_each>(state, true);
+}
+void BM_InclinationBankSse2(benchmark::State& state) {
+  run_bank<InclBank, InclBankInput, inclination_bank_sse2, incl_bank_start, incl_bank_inputs,
+           incl_bank_equals_each>(state, false);
+}
 void BM_InclinationBankAvx(benchmark::State& state) {
-  if (!__builtin_cpu_supports("avx")) {
-    state.SkipWithError("no AVX on this CPU");
-    return;
-  }
-  run_incl_bank<inclination_bank_avx>(state);
+  run_bank<InclBank, InclBankInput, inclination_bank_avx, incl_bank_start, incl_bank_inputs,
+           incl_bank_equals_each>(state, true);
 }
 
 BENCHMARK(BM_PropagateEach);
