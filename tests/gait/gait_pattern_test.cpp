@@ -136,6 +136,42 @@ TEST(GaitPattern, AFlightMayBeHeldToLandWhenTheLegsTakeTheWeight) {
   EXPECT_NEAR(landing_time(weight), 1.7, 0.03);
 }
 
+// ... and it lands at land_acc_mps2 all the same where a foot's sensor reads the touch-down's impact: the
+// simulated run's pelvis is ballistic and its force ramps up only after the foot is down (0 -> 3 -> 6 -> 8 -> 11
+// m/s^2 per 10 ms), while the landing foot's |f| steps from 17 to 45 m/s^2 within 10 ms (docs/METHOD.md,
+// "Landing"). Without the impact rule the held flight waits two more samples for 9 m/s^2 (landing seen late).
+Signals jump_with_an_impact(double t) {
+  Signals s = jump(t);
+  if (t >= 1.3 && t < 1.7) s.foot_acc = 17.0;  // the swinging feet, out of the band
+  if (t >= 1.7 && t < 1.75) {
+    s.root_z = 3.0 * std::round((t - 1.7) / 0.01 + 1.0);  // 3, 6, 9, 12, 15 m/s^2
+    s.foot_acc = 45.0;
+  }
+  return s;
+}
+
+TEST(GaitPattern, AHeldFlightLandsAtTheFootsImpact) {
+  const auto landing = [](const GaitPatternParams& params) {
+    GaitPatternDetector det(params);
+    const auto phases = run(100, 3.0, jump_with_an_impact, det);
+    EXPECT_EQ(det.jumps(), 1u);
+    std::size_t last = 0;
+    for (std::size_t i = 0; i < phases.size(); ++i) {
+      if (phases[i] == Phase::flight) last = i;
+    }
+    return static_cast<double>(last + 1) / 100.0;
+  };
+  GaitPatternParams held;
+  held.land_confirmed_acc_mps2 = 9.0;
+  GaitPatternParams held_no_impact = held;
+  held_no_impact.land_impact_mps3 = 0.0;
+  EXPECT_NEAR(landing({}), 1.71, 1e-9);  // the force past 5 m/s^2: the second sample of the ramp
+  EXPECT_NEAR(landing(held), 1.71, 1e-9);
+  EXPECT_NEAR(landing(held_no_impact), 1.73, 1e-9);  // past 9 m/s^2
+  // The heavy flight of the CMU clips has no impact (its feet go from 0.3 to g, 950 m/s^3): still held.
+  EXPECT_NEAR(landing_time(held), 1.7, 0.03);
+}
+
 // ... but only a flight the feet confirmed: the same heavy dip with the feet on the ground throughout (a fast
 // squat's, a foot spinning in a turn) ends at land_acc_mps2 whatever land_confirmed_acc_mps2 says (review12).
 TEST(GaitPattern, AnUnconfirmedDipEndsAtTheUsualLanding) {

@@ -110,7 +110,17 @@ Phase GaitPatternDetector::update(const GaitInput& raw) {
       // A flight (confirmed, min_flight_s long) may be held to land only when the legs take the weight; a shorter
       // or unconfirmed stretch is over as soon as the force is back past land_acc_mps2.
       const bool flight = confirmed_ && t - mode_since_ >= p_.min_flight_s - 1e-9;
-      const double land_acc = flight && p_.land_confirmed_acc_mps2 > 0 ? p_.land_confirmed_acc_mps2 : p_.land_acc_mps2;
+      // Held, it lands at land_acc_mps2 all the same once a foot's sensor has read the impact of touch-down
+      // (its |f| rising faster than land_impact_mps3, within the last edge_window_s).
+      const double dt = t - last_.time_s;
+      for (std::size_t s = 0; s < 2; ++s) {
+        const bool impact = p_.land_impact_mps3 > 0 && dt > 0 &&
+                            in.foot_acc_norm_mps2[s] - last_.foot_acc_norm_mps2[s] > p_.land_impact_mps3 * dt;
+        if (impact) last_impact_ = t;
+      }
+      const bool foot_down = t - last_impact_ <= p_.edge_window_s + 1e-9;
+      const bool held = flight && p_.land_confirmed_acc_mps2 > 0 && !foot_down;
+      const double land_acc = held ? p_.land_confirmed_acc_mps2 : p_.land_acc_mps2;
       if (a > land_acc || slope > p_.rise_slope_mps3) {
         if (flight) {
           events_.end_of_jump = true;

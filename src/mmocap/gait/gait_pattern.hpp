@@ -55,10 +55,17 @@ struct GaitPatternParams {
   // The same for a flight (confirmed by the feet and min_flight_s long), m/s^2: it lands when the legs take the
   // weight (the force back near g), not when the pelvis reads 5 m/s^2 in the air (the CMU clips' markers are not
   // ballistic, 5-10 m/s^2 through their flights: touch-downs seen early, the chain standing on a foot still in the
-  // air). A shorter or unconfirmed stretch keeps land_acc_mps2. <= 0 (the default): land_acc_mps2 for all; 9
-  // helps CMU 16_06 and 16_35 but costs 131_01's held-out seeds 12 mm, the run scenario's Est and point-sampled
-  // 09_03 (docs/METHOD.md, "Landing"); a value under land_acc_mps2 would land confirmed flights earlier still.
+  // air). A shorter or unconfirmed stretch keeps land_acc_mps2, and so does a flight whose foot has read its
+  // impact (land_impact_mps3). <= 0 (the default): land_acc_mps2 for all; 9 with min_flight_s 0.07 helps CMU 16_06
+  // and 16_35 but costs the run scenario's Est 6 mm and point-sampled 09_03 3-5 mm (docs/METHOD.md, "Landing");
+  // a value under land_acc_mps2 would land confirmed flights earlier still.
   double land_confirmed_acc_mps2 = 0.0;
+  // A flight held so lands at land_acc_mps2 all the same once a foot's |f| has risen faster than this within the
+  // last edge_window_s: the impact of touch-down on the landing foot's sensor (the simulated run's pelvis is
+  // ballistic and has no impact, its force rises 0 -> 3 -> 6 -> 8 -> 11 m/s^2 per 10 ms with the foot already down,
+  // while its landing foot reads a step of 25-50 m/s^2 within 10 ms; the CMU clips' swinging feet rise by at most
+  // ~12 m/s^2 per 10 ms in the air). Only with land_confirmed_acc_mps2 > 0; <= 0: the force alone. m/s^3
+  double land_impact_mps3 = 1500.0;
   double foot_band_mps2 = 2.5;      // e of the paper: a foot with | |f| - g | < e may be on the ground
   double push_max_s = 0.6;          // a push-off that does not take off within this is no jump, s
   double min_flight_s = 0.05;       // an airborne stretch shorter than this is no flight (a hop of 3 mm), s
@@ -133,6 +140,7 @@ class GaitPatternDetector {
   double resume_since_ = 0.0;    // goes on (from when it began)
   GaitInput last_{};
   double armed_until_ = -1e300;
+  double last_impact_ = -1e300;  // the last frame a foot's |f| rose faster than land_impact_mps3, s
   double mode_since_ = 0.0;
   double last_moving_ = -1e300;
   double stand_height_ = 0.0;
