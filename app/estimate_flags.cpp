@@ -30,9 +30,10 @@ void apply_param(pipeline::EstimateOptions& options, const std::string& text, co
 }
 
 const char* const kParamHelp =
-    "Parameter NAME=VALUE in SI units, repeatable: the pipeline's sole.*, gait.*, support.*, displacement.*, "
-    "foot_ins.*, swing_smoother.*, foot_anchoring.* (docs/METHOD.md) and the orientation filters' ckf.* (docs/ORIENTATION.md); an "
-    "unknown name lists them all";
+    "Parameter NAME=VALUE in SI units, repeatable: the pipeline's sole.*, joint_heading.*, gait.*, support.*, "
+    "displacement.*, foot_ins.*, swing_smoother.*, zupt_smoother.*, foot_anchoring.* (docs/METHOD.md), the feet "
+    "alone's feet.* (docs/GAIT.md) and the orientation filters' ckf.* (docs/ORIENTATION.md); an unknown name lists "
+    "them all";
 
 std::string EstimateFlags::command_line(std::string (*quote)(const std::string&)) const {
   std::string cmd;

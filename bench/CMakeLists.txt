@@ -2,6 +2,10 @@ find_package(benchmark REQUIRED)
 
 # One benchmark program per file: bench/<name>.cpp -> mmocap_bench_<name>.
 file(GLOB MMOCAP_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# ckf_bank lanes the filters with x86's SSE2 / AVX intrinsics: elsewhere it is left out.
+if(NOT CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i[3-6]86)$")
+  list(FILTER MMOCAP_BENCH_SOURCES EXCLUDE REGEX "/ckf_bank\\.cpp$")
+endif()
 foreach(src ${MMOCAP_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(mmocap_bench_${name} ${src})

@@ -26,6 +26,7 @@
 // there and the child (and every segment below it) is turned by delta; otherwise the assumption stands and
 // nothing changes. The sums are kept in the calibration-pose frames, so a correction higher up the leg does not
 // feed back into them.
+// Rates more than 0.1 s apart resolve no angular acceleration: below 10 Hz (or across a row gap) nothing counts.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
