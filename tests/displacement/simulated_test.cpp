@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "mmocap/core/statistics.hpp"
@@ -13,6 +15,7 @@
 #include "mmocap/report/reproduce.hpp"
 #include "mmocap/simulation/motion.hpp"
 #include "mmocap/simulation/simulate.hpp"
+#include "test_paths.hpp"
 
 namespace mmocap::pipeline {
 namespace {
@@ -231,6 +234,32 @@ TEST(Simulated, FigureEightKeepsTheStridesThroughItsOwnDips) {
     const evaluation::Metrics m = evaluation::evaluate(estimate_both(s.recording, s.measured_body).zupt, s.truth);
     EXPECT_LT(m.rmse_horizontal_m, 0.032) << "seed " << seed;
   }
+}
+
+// CMU run 16_35 starts from standing on its left foot, and through the first 0.3 s of the run the clip's foot,
+// flat (within 1 degree), slides 3 cm forward (and 3.5 cm down) while it bears the body: the chain, standing on a
+// fixed contact, lags the truth by up to 0.28 m/s there, and the take-off filter carries the deficit into every
+// flight after it. The foot's own strapdown, straight out of rest, sees the slide; the root moves with it
+// (displacement.slide_fresh_s, docs/METHOD.md "A sliding support foot"). Seed 1, the paper's method, horizontal
+// RMSE: 0.095 m without the rule, 0.052 m with it.
+TEST(SimulatedSharedData, ARunsSlidingSupportFootMovesTheRootWithIt) {
+  MMOCAP_NEEDS_SHARED_DATA();
+  sim::SimulationConfig cfg;
+  cfg.bvh_path = test::shared_data("bvh/cmu_16_35_run.bvh");
+  cfg.seed = 1;
+  cfg.noise = sim::NoisePreset::mems;
+  const sim::Simulation s = sim::simulate(cfg);
+  auto horizontal = [&](double slide_fresh_s) {
+    EstimateOptions o;
+    o.params.displacement.slide_fresh_s = slide_fresh_s;
+    const evaluation::Metrics m = evaluation::evaluate(estimate_both(s.recording, s.measured_body, o).paper, s.truth);
+    return std::hypot(m.rmse_m[0], m.rmse_m[1]);
+  };
+  const double with_slide = horizontal(EstimateOptions{}.params.displacement.slide_fresh_s);
+  const double without = horizontal(0.0);
+  std::printf("16_35 seed 1, Est horizontal: %.3f m without the slide, %.3f m with it\n", without, with_slide);
+  EXPECT_LT(with_slide, 0.065);
+  EXPECT_GT(without, 0.08);
 }
 
 }  // namespace

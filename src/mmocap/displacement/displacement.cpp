@@ -83,6 +83,7 @@ const Eigen::Vector3d& PatternAwareDisplacement::update(const DisplacementInput&
     const std::size_t k = prev_.leg(s).lowest_sole_point;
     const Eigen::Vector3d c_now = kinematics::calc_sole_point(*model_, *in.q_WB, pose.leg(s), s, k);
     pos_ -= c_now - prev_.leg(s).contact;  // eq. 10 with the contact point in the chain
+    if (dt > 0) pos_ += in.support_slide_W * dt;  // ... which slides where the foot's strapdown says so
     const bool on_floor = in.phase == Phase::walk || in.phase == Phase::stand || in.phase == Phase::squat ||
                           in.phase == Phase::landing || in.phase == Phase::run;
     if (on_floor && p_.floor_time_constant_s > 0 && dt > 0) {

@@ -6,7 +6,8 @@
 // point is what stays fixed in W. It is the lowest sole point (kinematics::calc_body_pose), so it rolls from
 // heel to toe; the increment over one frame is taken for the same material sole point at both ends,
 //     p_root(t) = p_root(t-1) - (c_k(t) - c_k(t-1)),   c_k = that sole point relative to the root,
-// which is eq. 10 with V_hip = hip + V_thigh + V_shank + the foot's ankle -> sole vector. A change of support
+// which is eq. 10 with V_hip = hip + V_thigh + V_shank + the foot's ankle -> sole vector; plus
+// support_slide_W dt where the foot's own strapdown says the contact slides (slide_fresh_s). A change of support
 // leg or of contact point changes only which point is differenced next: the position never jumps.
 // The vertical is in addition pulled towards the floor under the support contact (time constant
 // floor_time_constant_s), so that height does not random-walk over many steps and a landing's vertical drift
@@ -52,6 +53,15 @@ struct DisplacementParams {
   // too. <= 0 turns it off, rad/s.
   double takeoff_roll_rate_radps = 6.0;
   double takeoff_lookback_s = 0.12;  // the longest roll-off -> take-off stretch carried so, s
+  // The support foot slides (issue 12, session 13; docs/METHOD.md, "A sliding support foot"): its own strapdown
+  // (FootIns, from rest) says its sensor moves otherwise than the chain has it turn about the fixed contact. The
+  // pipeline passes that difference (DisplacementInput::support_slide_W, horizontal) while the strapdown left rest
+  // less than slide_fresh_s ago (its error is then millimetres), the foot turns slower than slide_max_rate_radps
+  // (a flat foot, not a roll-off over the sole model's forefoot) and the difference is at least slide_min_mps
+  // (below it the chain's and the strapdown's own errors). slide_fresh_s <= 0 turns it off.
+  double slide_fresh_s = 0.3;
+  double slide_max_rate_radps = 1.0;
+  double slide_min_mps = 0.1;
 };
 
 struct DisplacementInput {
@@ -76,6 +86,9 @@ struct DisplacementInput {
   Eigen::Matrix3d clipped_W = Eigen::Matrix3d::Zero();
   // The support foot's rate about W's horizontal axes (its pitch and roll, not its turn about the vertical), rad/s.
   double anchor_roll_rate_radps = 0.0;
+  // The support contact's own velocity in W, horizontal (zero unless the support foot's strapdown says it slides,
+  // DisplacementParams::slide_fresh_s): on the ground the root moves with it as well as by eq. 10, m/s.
+  Eigen::Vector3d support_slide_W = Eigen::Vector3d::Zero();
 };
 
 class PatternAwareDisplacement {

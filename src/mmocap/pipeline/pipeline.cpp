@@ -31,6 +31,37 @@ Pipeline::Pipeline(const Body& body, const std::array<Eigen::Quaterniond, kSegme
       p_B_foot_sensor_{sensor_position(body, Segment::foot_l), sensor_position(body, Segment::foot_r)},
       anchoring_(params.foot_anchoring) {}
 
+Eigen::Vector3d Pipeline::support_slide(double time_s, double dt, const kinematics::Orientations& q_WB,
+                                       const std::array<const ImuSample*, kSegmentCount>& imu, bool off) {
+  std::array<Eigen::Vector3d, 2> rel;  // root -> each foot sensor in W, from the chain
+  for (Side s : kSides) {
+    rel[index(s)] = kinematics::calc_segment_point(out_.pose, q_WB, foot(s), p_B_foot_sensor_[index(s)]);
+  }
+  const std::array<Eigen::Vector3d, 2> rel_prev = sensor_rel_prev_;
+  sensor_rel_prev_ = rel;
+  const displacement::DisplacementParams& p = params_.displacement;
+  if (!started_ || dt <= 0 || off || p.slide_fresh_s <= 0 || gait_.airborne()) return Eigen::Vector3d::Zero();
+  const Side s = out_.anchor;
+  const std::size_t i = index(s);
+  const ImuSample& f = *imu[index(foot(s))];
+  // The strapdown's velocity (at the last frame) is from a rest that began after the foot's last gap and the
+  // realignment after it (kDegradedAfter_s: its attitude is the bridge's until then), and fresh; a flat foot, not
+  // rolling over its sole.
+  if (foot_ins_[i].standing() || time_s - stood_at_s_[i] >= p.slide_fresh_s ||
+      rest_began_s_[i] - gap_at_s_[i] < kDegradedAfter_s ||
+      f.gyr_S.norm() >= p.slide_max_rate_radps) {
+    return Eigen::Vector3d::Zero();
+  }
+  // The sensor's velocity as the chain has it, turning about the fixed contact (the same material sole point at
+  // both ends, as eq. 10 differences it).
+  const std::size_t k = prev_pose_.leg(s).lowest_sole_point;
+  const Eigen::Vector3d c_now = kinematics::calc_sole_point(model_, q_WB, out_.pose.leg(s), s, k);
+  const Eigen::Vector3d v_chain = ((rel[i] - c_now) - (rel_prev[i] - prev_pose_.leg(s).contact)) / dt;
+  Eigen::Vector3d slide = foot_ins_[i].velocity() - v_chain;
+  slide.z() = 0.0;  // the height has its floor pull
+  return slide.norm() >= p.slide_min_mps ? slide : Eigen::Vector3d::Zero();
+}
+
 const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientations& q_WB,
                                     const std::array<const ImuSample*, kSegmentCount>& imu, const GapTracker& gaps,
                                     bool headings_turned) {
@@ -139,6 +170,10 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
         q_WB[k] * q_BS_[k] * (gyr_anchor_S.allFinite() ? gyr_anchor_S : Eigen::Vector3d::Zero());
     din.anchor_roll_rate_radps = std::hypot(w_W.x(), w_W.y());
   }
+  for (Side s : kSides) {
+    if (in_gap[index(foot(s))] || !imu[index(foot(s))]->gyr_S.allFinite()) gap_at_s_[index(s)] = time_s;
+  }
+  din.support_slide_W = support_slide(time_s, dt, q_WB, imu, headings_turned);
   if (headings_turned) disp_.rebase(out_.pose);
   out_.p_W_root = disp_.update(din);
   out_.p_W_root_int = int_.update(time_s, (clipped ? (q_WS * acc_read_S).eval() : f_W) + kGravity_W);
@@ -153,6 +188,10 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
     foot_ins_[i].update_with_chain(time_s, q_WB_foot * q_BS_[index(foot(s))], f.acc_S, f.gyr_S, feet[i].p_W_chain);
     // A foot without data is not standing where its strapdown last stood (the anchoring would hold the root to it).
     feet[i].standing = foot_ins_[i].standing() && !in_gap[index(foot(s))];
+    if (foot_ins_[i].standing()) {
+      if (stood_at_s_[i] < t_prev_ || !started_) rest_began_s_[i] = time_s;  // a new rest (not the last frame's)
+      stood_at_s_[i] = time_s;
+    }
     // A misread false flight in this foot's swing (the root in free fall, the feet down), and no flight: its
     // strapdown re-bases at the next stance. A swing through a flight lands as an ordinary stance.
     SwingFlags& w = swing_[i];

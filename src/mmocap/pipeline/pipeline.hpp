@@ -95,6 +95,12 @@ class Pipeline {
   const gait::GaitPatternDetector& gait_detector() const { return gait_; }
 
  private:
+  // The support contact's slide, horizontal, in W, m/s (DisplacementParams::slide_fresh_s; zero when it does not
+  // apply): the support foot strapdown's velocity less its sensor's as the chain turns it about the fixed contact.
+  // off: not at this frame (a heading turned).
+  Eigen::Vector3d support_slide(double time_s, double dt, const kinematics::Orientations& q_WB,
+                                const std::array<const ImuSample*, kSegmentCount>& imu, bool off);
+
   PipelineParams params_;
   kinematics::KinematicModel model_;
   std::array<Eigen::Quaterniond, kSegmentCount> q_BS_;
@@ -104,6 +110,10 @@ class Pipeline {
   displacement::PatternAwareDisplacement disp_;
   displacement::IntegrationBaseline int_;
   std::array<displacement::FootIns, 2> foot_ins_;       // left, right
+  std::array<double, 2> stood_at_s_{-1e300, -1e300};    // each foot strapdown's last standing sample, s
+  std::array<double, 2> rest_began_s_{-1e300, -1e300};  // ... the first sample of that rest, s
+  std::array<double, 2> gap_at_s_{-1e300, -1e300};      // each foot sensor's last sample in a gap or invalid, s
+  std::array<Eigen::Vector3d, 2> sensor_rel_prev_{};  // root -> each foot sensor in W at the last frame, m
   std::array<Eigen::Vector3d, 2> p_B_foot_sensor_;      // each foot sensor in its foot frame, m
   struct SwingFlags {        // since each foot last stood:
     bool airborne = false;      // the root was airborne (a flight or a candidate the feet had not confirmed)
