@@ -31,8 +31,9 @@ TEST(PipelineParameters, SetByName) {
   // 100 with gait.land_confirmed_acc_mps2, foot_ins.velocity_walk_m2ps3 and joint_heading.max_unsure (session 12)
   // 101 with feet.velocity_walk_m2ps3 (session 12, the feet alone's own)
   // 102 with feet.ckf_bias_noise, 103 with feet.acc_compensation (session 13, the feet alone's own), 104 with
-  // gait.land_impact_mps3 (session 13, the held landing's foot impact)
-  EXPECT_EQ(parameter_names().size(), 104u);
+  // gait.land_impact_mps3 (session 13, the held landing's foot impact), 107 with displacement.slide_fresh_s,
+  // slide_max_rate_radps and slide_min_mps (session 13, a sliding support foot)
+  EXPECT_EQ(parameter_names().size(), 107u);
   EXPECT_EQ(parameters(p).size(), parameter_names().size());
   // Every name reads back what was set (a value inside its range), in parameters()' listing.
   const auto inside = [](const ParameterRange& r) { return r.contains(0.25) ? 0.25 : -0.25; };
