@@ -85,7 +85,7 @@ echo "   set looking at CMU 131_01 seed 1, the rest held out): gaitmap's stride 
 param_rows foot_ins.stance_end_band_mps=0.01 se
 
 echo "== opt-in: the foot's own acceleration taken off before its orientation filter (--param feet.acc_compensation=1;"
-echo "   set looking at x-io's loops, gaitmap held out; not streamed): gaitmap's stride lengths and x-io's loops"
+echo "   set looking at x-io's loops, its 1 g gate at gaitmap; not streamed): gaitmap's stride lengths and x-io's loops"
 param_rows feet.acc_compensation=1 ac
 
 echo "== simulated (mems noise, 200 Hz; the feet only), stride length against the simulator's foot truth"

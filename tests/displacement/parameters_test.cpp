@@ -30,8 +30,9 @@ TEST(PipelineParameters, SetByName) {
   EXPECT_EQ(p.foot_anchoring.drift_m_per_sqrt_s, PipelineParams{}.foot_anchoring.drift_m_per_sqrt_s);
   // 100 with gait.land_confirmed_acc_mps2, foot_ins.velocity_walk_m2ps3 and joint_heading.max_unsure (session 12)
   // 101 with feet.velocity_walk_m2ps3 (session 12, the feet alone's own)
-  // 102 with feet.ckf_bias_noise, 103 with feet.acc_compensation (session 13, the feet alone's own)
-  EXPECT_EQ(parameter_names().size(), 103u);
+  // 102 with feet.ckf_bias_noise, 103 with feet.acc_compensation, 104 with feet.acc_compensation_gate_mps2 (session
+  // 13, the feet alone's own)
+  EXPECT_EQ(parameter_names().size(), 104u);
   EXPECT_EQ(parameters(p).size(), parameter_names().size());
   // Every name reads back what was set (a value inside its range), in parameters()' listing.
   const auto inside = [](const ParameterRange& r) { return r.contains(0.25) ? 0.25 : -0.25; };

@@ -138,6 +138,10 @@ TEST(FeetAlone, TakeTheirOwnVelocityWalkAndTheChainKeepsFootIns) {
   EXPECT_EQ(pipeline::FeetOptions{}.acc_compensation, 0.0);
   pipeline::set_parameter(suit, "feet.acc_compensation", 1.0, "--param");
   EXPECT_EQ(pipeline::feet_options(suit).acc_compensation, 1.0);
+  // Its gate: a swing sample more than 1 g off g after the compensation keeps its reading (docs/GAIT.md).
+  EXPECT_EQ(pipeline::FeetOptions{}.acc_compensation_gate_mps2, 9.81);
+  pipeline::set_parameter(suit, "feet.acc_compensation_gate_mps2", 5.0, "--param");
+  EXPECT_EQ(pipeline::feet_options(suit).acc_compensation_gate_mps2, 5.0);
   // The rest of foot_ins.* is the chain's and the feet's alike.
   pipeline::set_parameter(suit, "foot_ins.max_gyro_rad_s", 0.7, "--param");
   EXPECT_EQ(pipeline::feet_options(suit).foot_ins.max_gyro_rad_s, 0.7);

@@ -189,12 +189,16 @@ FootRun run_foot(const Recording& rec, const SensorSeries& series, double sensor
   if (options.acc_compensation > 0.0) {
     // The filter's tilt reference less the foot's own acceleration (FeetAloneParams::acc_compensation): a_E the
     // central difference of the landing-corrected velocity in the swings (zero where the foot stands), turned to S.
+    // A sample whose compensated force is still more than acc_compensation_gate_mps2 off g keeps its reading: there
+    // the first pass' acceleration is not the readings' (the central difference across a landing's velocity reset,
+    // the impact's correction; docs/GAIT.md, "x-io's loops against x-io's own method").
     std::vector<ImuSample> compensated = series.samples;
     for (std::size_t i = 1; i + 1 < n; ++i) {
       if (pass.run.standing[i]) continue;
       const Eigen::Vector3d a_E = (pass.v[i + 1] - pass.v[i - 1]) / (rec.time_s[i + 1] - rec.time_s[i - 1]);
       if (a_E.allFinite() && q_ES[i].coeffs().allFinite()) {
-        compensated[i].acc_S -= options.acc_compensation * (q_ES[i].conjugate() * a_E);
+        const Eigen::Vector3d f_S = series.samples[i].acc_S - options.acc_compensation * (q_ES[i].conjugate() * a_E);
+        if (std::abs(f_S.norm() - pass.g_mps2) <= options.acc_compensation_gate_mps2) compensated[i].acc_S = f_S;
       }
     }
     q_ES = estimate_orientation(rec.time_s, compensated, cfg);
@@ -330,6 +334,7 @@ FeetOptions feet_options(const EstimateOptions& suit) {
   f.orientation.ckf.bias_noise = suit.params.feet.ckf_bias_noise;  // the feet alone's, not ckf.bias_noise
   f.orientation.offline = suit.smooth_orientation;
   f.acc_compensation = suit.params.feet.acc_compensation;
+  f.acc_compensation_gate_mps2 = suit.params.feet.acc_compensation_gate_mps2;
   return f;
 }
 

@@ -70,6 +70,7 @@ struct FeetOptions {
   // FeetAloneParams::acc_compensation (pipeline.hpp): the foot's own acceleration taken off before the orientation
   // filter, this share of it; 0: off. Not streamed (can_stream_foot_sensors).
   double acc_compensation = FeetAloneParams{}.acc_compensation;
+  double acc_compensation_gate_mps2 = FeetAloneParams{}.acc_compensation_gate_mps2;  // m/s^2
 };
 
 struct FeetEstimate {

@@ -189,6 +189,11 @@ constexpr std::array kFields = {
           "the share of the foot's own acceleration (its zero-velocity strapdown's) taken off its specific force "
           "before the feet alone's orientation filter (0: off; not streamed), 1",
           kUnitInterval},
+    Field{"feet.acc_compensation_gate_mps2",
+          [](PipelineParams& p) -> double& { return p.feet.acc_compensation_gate_mps2; },
+          "with feet.acc_compensation, a swing sample whose compensated specific force is more than this off g "
+          "keeps its reading for the orientation filter, m/s^2",
+          kNonNegative},
     Field{"foot_ins.level_ground_max_step_m",
           [](PipelineParams& p) -> double& { return p.foot_ins.level_ground_max_step_m; },
           "with --level-ground, a landing more than this above or below the stance before is a step (stairs, a "

@@ -46,10 +46,14 @@ struct FeetAloneParams {
   // 1 (0: off, the default): the filter's tilt reference is then gravity as the zero-velocity strapdown sees it, not
   // the specific force low-passed through the swings, which holds the foot's velocity change (a first pass gives
   // the strapdown's landing-corrected velocity v_E, its central difference a_E in the swings; the filter and the
-  // strapdown then run again on f_S - share R_ES' a_E). Opt-in: x-io's loops 0.418 / 0.533 -> 0.077 / 0.232 m, but
-  // gaitmap 2.67 -> 2.84 cm and the simulated run seeds 2 / 3 0.15 / 0.04 -> 0.23 / 0.12 % (docs/GAIT.md, "x-io's
-  // loops against x-io's own method"). Needs the whole series: not streamed.
+  // strapdown then run again on f_S - share R_ES' a_E). Opt-in: x-io's loops 0.418 / 0.533 -> 0.078 / 0.232 m,
+  // gaitmap 2.67 -> 2.58 cm (with the gate below; 2.84 without), but the simulated run seeds 2 / 3 0.15 / 0.04 ->
+  // 0.23 / 0.12 % (docs/GAIT.md, "x-io's loops against x-io's own method"). Needs the whole series: not streamed.
   double acc_compensation = 0.0;
+  // A swing sample whose compensated specific force is more than this off g (m/s^2; 1 g) keeps its reading for the
+  // filter: there the first pass' acceleration is not the readings' (a landing's velocity reset in the central
+  // difference, the impact's share of the correction). Without it (a huge value) gaitmap 2.84 cm.
+  double acc_compensation_gate_mps2 = 9.81;
 };
 
 struct PipelineParams {
