@@ -6,12 +6,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "input_error.hpp"
 #include "test_paths.hpp"
 #include "mmocap/core/sensor_configuration.hpp"
 #include "mmocap/gait/stride_summary.hpp"
 #include "mmocap/gait/strides.hpp"
+#include "mmocap/io/recording_input.hpp"
 #include "mmocap/pipeline/feet_estimate.hpp"
 #include "mmocap/pipeline/parameters.hpp"
 #include "mmocap/report/stride_tables.hpp"
@@ -289,6 +291,30 @@ TEST(FeetAlone, RunningFootsInitialContactIsItsImpact) {
       EXPECT_GT(st.ic_s, truth[0].ic_s - 0.15);
     }
   }
+}
+
+// The foot's own acceleration taken off before its orientation filter (feet.acc_compensation, opt-in; docs/GAIT.md):
+// on x-io's short loop, which ends where it started, the filter's tilt in the swings no longer turns the forward
+// acceleration into a climb (0.078 m from the start with it, 0.418 m without). A sign or frame error in the
+// compensation would leave the loop open.
+TEST(FeetAloneSharedData, TakingTheFootsOwnAccelerationOffClosesXiosShortLoop) {
+  MMOCAP_NEEDS_SHARED_DATA();
+  RecordingInput in;
+  in.paths = {test::shared_data("feet/xio-gait-tracking/short_walk.csv")};
+  in.format = guess_recording_format(in.paths, "");
+  const Recording rec = read_recording_input(in);
+  const auto end_from_start = [&](double share) {
+    pipeline::FeetOptions options;
+    options.acc_compensation = share;
+    const Trajectory t = pipeline::estimate_feet(rec, nullptr, options).trajectory;
+    for (Side side : kSides) {
+      if (t.has_foot(side)) return (t.p_W_foot[index(side)].back() - t.p_W_foot[index(side)].front()).norm();
+    }
+    return std::numeric_limits<double>::infinity();
+  };
+  const double off = end_from_start(0.0), on = end_from_start(1.0);
+  EXPECT_LT(on, 0.15) << "without: " << off << " m";
+  EXPECT_LT(on, 0.5 * off);
 }
 
 TEST(FeetAlone, OneFootWritesItsPathAndContactOnly) {
