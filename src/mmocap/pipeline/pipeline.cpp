@@ -170,8 +170,11 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
         q_WB[k] * q_BS_[k] * (gyr_anchor_S.allFinite() ? gyr_anchor_S : Eigen::Vector3d::Zero());
     din.anchor_roll_rate_radps = std::hypot(w_W.x(), w_W.y());
   }
+  // A turn of the headings is a gap for the slide too: the strapdowns' velocities were integrated in the old ones.
   for (Side s : kSides) {
-    if (in_gap[index(foot(s))] || !imu[index(foot(s))]->gyr_S.allFinite()) gap_at_s_[index(s)] = time_s;
+    if (headings_turned || in_gap[index(foot(s))] || !imu[index(foot(s))]->gyr_S.allFinite()) {
+      gap_at_s_[index(s)] = time_s;
+    }
   }
   din.support_slide_W = support_slide(time_s, dt, q_WB, imu, headings_turned);
   if (headings_turned) disp_.rebase(out_.pose);

@@ -133,7 +133,8 @@ class Pipeline {
   std::array<double, 2> stood_at_s_{-1e300, -1e300};    // each foot strapdown's last standing sample, s
   std::array<double, 2> rest_began_s_{-1e300, -1e300};  // ... the first sample of that rest, s
   std::array<double, 2> gap_at_s_{-1e300, -1e300};      // each foot sensor's last sample in a gap or invalid, s
-  std::array<Eigen::Vector3d, 2> sensor_rel_prev_{};  // root -> each foot sensor in W at the last frame, m
+  // root -> each foot sensor in W at the last frame, m (`{}` would not zero Eigen's vectors)
+  std::array<Eigen::Vector3d, 2> sensor_rel_prev_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   std::array<Eigen::Vector3d, 2> p_B_foot_sensor_;      // each foot sensor in its foot frame, m
   struct SwingFlags {        // since each foot last stood:
     bool airborne = false;      // the root was airborne (a flight or a candidate the feet had not confirmed)
