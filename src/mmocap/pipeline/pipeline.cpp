@@ -32,7 +32,7 @@ Pipeline::Pipeline(const Body& body, const std::array<Eigen::Quaterniond, kSegme
       anchoring_(params.foot_anchoring) {}
 
 Eigen::Vector3d Pipeline::support_slide(double time_s, double dt, const kinematics::Orientations& q_WB,
-                                       const std::array<const ImuSample*, kSegmentCount>& imu, bool off) {
+                                       const std::array<const ImuSample*, kSegmentCount>& imu) {
   std::array<Eigen::Vector3d, 2> rel;  // root -> each foot sensor in W, from the chain
   for (Side s : kSides) {
     rel[index(s)] = kinematics::calc_segment_point(out_.pose, q_WB, foot(s), p_B_foot_sensor_[index(s)]);
@@ -40,13 +40,13 @@ Eigen::Vector3d Pipeline::support_slide(double time_s, double dt, const kinemati
   const std::array<Eigen::Vector3d, 2> rel_prev = sensor_rel_prev_;
   sensor_rel_prev_ = rel;
   const displacement::DisplacementParams& p = params_.displacement;
-  if (!started_ || dt <= 0 || off || p.slide_fresh_s <= 0 || gait_.airborne()) return Eigen::Vector3d::Zero();
+  if (!started_ || dt <= 0 || p.slide_fresh_s <= 0 || gait_.airborne()) return Eigen::Vector3d::Zero();
   const Side s = out_.anchor;
   const std::size_t i = index(s);
   const ImuSample& f = *imu[index(foot(s))];
-  // The strapdown's velocity (at the last frame) is from a rest that began after the foot's last gap and the
-  // realignment after it (kDegradedAfter_s: its attitude is the bridge's until then), and fresh; a flat foot, not
-  // rolling over its sole.
+  // The strapdown's velocity (at the last frame) is from a rest that began after the foot's last gap or turn of
+  // the headings and the realignment after it (kDegradedAfter_s: its attitude is the bridge's until then), and
+  // fresh; a flat foot, not rolling over its sole.
   if (foot_ins_[i].standing() || time_s - stood_at_s_[i] >= p.slide_fresh_s ||
       rest_began_s_[i] - gap_at_s_[i] < kDegradedAfter_s ||
       f.gyr_S.norm() >= p.slide_max_rate_radps) {
@@ -176,7 +176,7 @@ const FrameOutput& Pipeline::update(double time_s, const kinematics::Orientation
       gap_at_s_[index(s)] = time_s;
     }
   }
-  din.support_slide_W = support_slide(time_s, dt, q_WB, imu, headings_turned);
+  din.support_slide_W = support_slide(time_s, dt, q_WB, imu);
   if (headings_turned) disp_.rebase(out_.pose);
   out_.p_W_root = disp_.update(din);
   out_.p_W_root_int = int_.update(time_s, (clipped ? (q_WS * acc_read_S).eval() : f_W) + kGravity_W);

@@ -117,9 +117,9 @@ class Pipeline {
  private:
   // The support contact's slide, horizontal, in W, m/s (DisplacementParams::slide_fresh_s; zero when it does not
   // apply): the support foot strapdown's velocity less its sensor's as the chain turns it about the fixed contact.
-  // off: not at this frame (a heading turned).
+  // Reads gap_at_s_, which a turn of the headings sets as a gap does.
   Eigen::Vector3d support_slide(double time_s, double dt, const kinematics::Orientations& q_WB,
-                                const std::array<const ImuSample*, kSegmentCount>& imu, bool off);
+                                const std::array<const ImuSample*, kSegmentCount>& imu);
 
   PipelineParams params_;
   kinematics::KinematicModel model_;
